@@ -1,0 +1,12 @@
+"""UniAct motion modality: G1 joint positions at 30 fps as FSQ tokens (levels [8,8,8,6,5])."""
+
+from uniact_core.hookspecs import hookimpl
+
+from uniact_motion.tokenizer import MotionTokenizer
+
+__all__ = ["MotionTokenizer"]
+
+
+@hookimpl
+def register_modalities(register):
+    register(MotionTokenizer())

@@ -1,0 +1,41 @@
+"""Motion tokens: 29 G1 joint positions per frame at 30 fps, FSQ levels [8,8,8,6,5] = 15,360
+codes, downsampled 2× in time → 15 tokens/s (paper §3.2, supplement "Tokenization")."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from uniact_core.errors import UniactInputError
+from uniact_core.fsq_tokenizer import FSQTokenizer
+from uniact_core.motion import MotionClip
+from uniact_core.robot import g1
+
+MOTION_FPS = 30.0
+
+
+class MotionTokenizer(FSQTokenizer):
+    name = "motion"
+    order = 10
+    default_levels = (8, 8, 8, 6, 5)
+    feature_fps = MOTION_FPS
+    feature_dim = 29
+
+    def features(self, raw: Any) -> np.ndarray:
+        clip = self.load(raw) if isinstance(raw, (str, os.PathLike)) else raw
+        if not isinstance(clip, MotionClip):
+            raise UniactInputError(f"motion input must be a MotionClip or a .npz path, got {type(raw).__name__}")
+        return clip.resample(MOTION_FPS).dof_pos
+
+    def decode(self, codes: np.ndarray) -> MotionClip:
+        dof_pos = g1().clip(self.decode_features(codes))
+        return MotionClip(dof_pos, MOTION_FPS, meta={"source": "motion tokens"})
+
+    def load(self, path: str | os.PathLike) -> MotionClip:
+        path = Path(path)
+        if path.suffix.lower() != ".npz":
+            raise UniactInputError(f"{path}: motion files are MotionClip .npz archives")
+        return MotionClip.load(path)

@@ -1,0 +1,12 @@
+"""UniAct text modality: the Qwen2.5 byte-level BPE vocabulary (151,643 ranks), offline."""
+
+from uniact_core.hookspecs import hookimpl
+
+from uniact_text.tokenizer import QWEN25_SPECIAL_TOKENS, QwenTextTokenizer
+
+__all__ = ["QwenTextTokenizer", "QWEN25_SPECIAL_TOKENS"]
+
+
+@hookimpl
+def register_modalities(register):
+    register(QwenTextTokenizer.from_environment())

@@ -1,0 +1,244 @@
+"""Trajectory tokens (paper §3.2).
+
+The root path is resampled to 5 FPS. At each step ``i`` the displacement is expressed in the
+previous step's heading frame, ``r_i = R_{i-1}^T (p_i - p_{i-1})``; its angle is the heading
+change, quantized into 6° bins centred on multiples of 6° (code 0 = straight on, 30 = turn
+back), 60 codes in all. Steps shorter than ``still_threshold`` keep the heading (code 0), so
+standing still never produces spurious turns. Speed is not coded: ``decode`` rebuilds a path
+from a given step length.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Iterable, Iterator
+
+import numpy as np
+
+from uniact_core.errors import UniactInputError
+from uniact_core.tokenizer import ModalityTokenizer
+
+TOKEN_FPS = 5.0
+BIN_DEGREES = 6.0
+NUM_BINS = int(round(360.0 / BIN_DEGREES))
+MAX_POINTS = 10_000_000  # a path this long (~3 days at 30 Hz) is a mistake, not a walk
+
+
+@dataclass
+class Trajectory:
+    """A root path on the floor: ``positions [N, 2|3]`` (m) sampled at ``fps``.
+
+    ``heading`` (rad) is the initial facing direction; if ``None`` it is the direction of the
+    first step that moves.
+    """
+
+    positions: np.ndarray
+    fps: float
+    heading: float | None = None
+
+    def __post_init__(self) -> None:
+        positions = np.asarray(self.positions, dtype=np.float64)
+        if positions.ndim != 2 or positions.shape[1] not in (2, 3):
+            raise UniactInputError(f"trajectory positions must have shape [N, 2] or [N, 3], got {list(positions.shape)}")
+        if len(positions) < 2:
+            raise UniactInputError(f"trajectory needs at least 2 points, got {len(positions)}")
+        if len(positions) > MAX_POINTS:
+            raise UniactInputError(f"trajectory has {len(positions)} points; the limit is {MAX_POINTS}")
+        bad = ~np.isfinite(positions).all(axis=1)
+        if bad.any():
+            raise UniactInputError(f"trajectory has NaN or infinite positions (first at point {int(np.argmax(bad))})")
+        if not (isinstance(self.fps, (int, float)) and math.isfinite(self.fps) and self.fps > 0):
+            raise UniactInputError(f"trajectory fps must be a positive number, got {self.fps!r}")
+        if self.heading is not None and not math.isfinite(self.heading):
+            raise UniactInputError("trajectory heading is NaN")
+        self.positions = positions[:, :2]
+
+    @property
+    def duration(self) -> float:
+        return (len(self.positions) - 1) / self.fps
+
+    @classmethod
+    def from_waypoints(cls, waypoints: np.ndarray, speed: float, heading: float | None = None) -> "Trajectory":
+        """Walk the polyline through ``waypoints`` at constant ``speed`` (m/s), sampled at 5 FPS."""
+        points = np.asarray(waypoints, dtype=np.float64)
+        if points.ndim != 2 or points.shape[1] not in (2, 3) or len(points) < 2:
+            raise UniactInputError(f"waypoints must have shape [N>=2, 2|3], got {list(points.shape)}")
+        if not np.isfinite(points).all():
+            raise UniactInputError("waypoints contain NaN or infinite values")
+        if not (math.isfinite(speed) and speed > 0):
+            raise UniactInputError(f"speed must be a positive number of m/s, got {speed!r}")
+        points = points[:, :2]
+        arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+        if arc[-1] <= 0:
+            raise UniactInputError("waypoints do not move: the path has zero length")
+        steps = np.arange(0.0, arc[-1] + 1e-9, speed / TOKEN_FPS)
+        if steps[-1] < arc[-1]:
+            steps = np.append(steps, arc[-1])
+        path = np.stack([np.interp(steps, arc, points[:, k]) for k in range(2)], axis=1)
+        return cls(path, TOKEN_FPS, heading)
+
+
+def _wrap(angle: np.ndarray | float) -> np.ndarray:
+    return (np.asarray(angle) + math.pi) % (2 * math.pi) - math.pi
+
+
+class TrajectoryStreamEncoder:
+    """Encodes a path that arrives in pieces (or is too long to hold twice in memory).
+
+    ``push(points)`` takes the next points at the stream's ``fps`` and returns the codes that
+    became complete; concatenating every ``push`` gives exactly ``TrajectoryTokenizer.encode``
+    of the whole path.
+    """
+
+    def __init__(self, fps: float, heading: float | None = None, still_threshold: float = 0.02):
+        if not (math.isfinite(fps) and fps > 0):
+            raise UniactInputError(f"trajectory fps must be a positive number, got {fps!r}")
+        self.fps = float(fps)
+        self.still_threshold = still_threshold
+        self._heading = heading
+        self._count = 0  # input points seen
+        self._last_point: np.ndarray | None = None  # last input point (for interpolation)
+        self._next_sample = 0  # index of the next 5 FPS sample
+        self._prev_sample: np.ndarray | None = None
+
+    def push(self, points: np.ndarray) -> np.ndarray:
+        points = np.asarray(points, dtype=np.float64)
+        if points.ndim != 2 or points.shape[1] not in (2, 3):
+            raise UniactInputError(f"trajectory positions must have shape [N, 2] or [N, 3], got {list(points.shape)}")
+        bad = ~np.isfinite(points).all(axis=1)
+        if bad.any():
+            raise UniactInputError(f"trajectory has NaN or infinite positions (first at point {self._count + int(np.argmax(bad))})")
+        if len(points) == 0:
+            return np.zeros(0, dtype=np.int64)
+        times = (self._count + np.arange(len(points))) / self.fps
+        points = points[:, :2]
+        if self._last_point is not None:  # interpolate across the seam between pushes
+            times = np.concatenate([[(self._count - 1) / self.fps], times])
+            points = np.concatenate([self._last_point[None], points])
+        self._count += len(points) - (self._last_point is not None)
+        self._last_point = points[-1]
+        last_sample = math.floor(times[-1] * TOKEN_FPS + 1e-9)
+        sample_times = np.arange(self._next_sample, last_sample + 1) / TOKEN_FPS
+        self._next_sample = last_sample + 1
+        samples = np.stack([np.interp(sample_times, times, points[:, k]) for k in range(2)], axis=1)
+        return self._codes(samples)
+
+    def _codes(self, samples: np.ndarray) -> np.ndarray:
+        codes = []
+        for point in samples:
+            if self._prev_sample is not None:
+                step = point - self._prev_sample
+                if np.hypot(*step) >= self.still_threshold:
+                    direction = math.atan2(step[1], step[0])
+                    if self._heading is None:
+                        self._heading = direction
+                    # r_i = R_{i-1}^T (p_i - p_{i-1}); its angle is the heading change.
+                    change = float(_wrap(direction - self._heading))
+                    self._heading = direction
+                else:
+                    change = 0.0
+                codes.append(int(round(math.degrees(change) / BIN_DEGREES)) % NUM_BINS)
+            self._prev_sample = point
+        return np.asarray(codes, dtype=np.int64)
+
+
+class TrajectoryTokenizer(ModalityTokenizer):
+    name = "trajectory"
+    token_rate = TOKEN_FPS
+    order = 30
+
+    def __init__(self, still_threshold: float = 0.02):
+        self.still_threshold = still_threshold
+
+    @property
+    def codebook_size(self) -> int:
+        return NUM_BINS
+
+    def _coerce(self, raw: Any) -> Trajectory:
+        if isinstance(raw, Trajectory):
+            return raw
+        if isinstance(raw, (str, os.PathLike)):
+            return self.load(raw)
+        if isinstance(raw, tuple) and len(raw) == 2:
+            return Trajectory(raw[0], raw[1])
+        raise UniactInputError(
+            f"trajectory input must be a Trajectory, a (positions, fps) pair or a file path, got {type(raw).__name__}"
+        )
+
+    def encode(self, raw: Any) -> np.ndarray:
+        trajectory = self._coerce(raw)
+        if trajectory.duration < 1.0 / TOKEN_FPS:
+            raise UniactInputError(
+                f"trajectory lasts {trajectory.duration:.3f} s; at least {1 / TOKEN_FPS:.1f} s is needed for one token"
+            )
+        stream = TrajectoryStreamEncoder(trajectory.fps, trajectory.heading, self.still_threshold)
+        return stream.push(trajectory.positions)
+
+    def encode_stream(self, chunks: Iterable[np.ndarray], fps: float, heading: float | None = None) -> Iterator[np.ndarray]:
+        stream = TrajectoryStreamEncoder(fps, heading, self.still_threshold)
+        for chunk in chunks:
+            yield stream.push(chunk)
+
+    def decode(
+        self, codes: np.ndarray, step_length: float = 0.16, start: tuple[float, float] = (0.0, 0.0), heading: float = 0.0
+    ) -> Trajectory:
+        """Rebuild a 5 FPS path: each code turns the heading, then one step of ``step_length`` m."""
+        codes = self.check_codes(codes)
+        changes = np.where(codes > NUM_BINS // 2, codes - NUM_BINS, codes) * math.radians(BIN_DEGREES)
+        headings = heading + np.cumsum(changes)
+        steps = step_length * np.stack([np.cos(headings), np.sin(headings)], axis=1)
+        path = np.concatenate([np.asarray(start, dtype=np.float64)[None], np.asarray(start) + np.cumsum(steps, axis=0)])
+        return Trajectory(path, TOKEN_FPS, heading)
+
+    def load(self, path: str | os.PathLike) -> Trajectory:
+        """Read ``.json`` (``{"fps", "positions"}`` or ``{"waypoints", "speed"}``) or ``.csv``
+        (columns ``t,x,y`` — rate from the timestamps — or ``x,y`` with a ``speed`` column / header value)."""
+        path = Path(path)
+        if not path.is_file():
+            raise UniactInputError(f"{path}: trajectory file not found")
+        try:
+            if path.suffix.lower() == ".json":
+                return self._from_mapping(json.loads(path.read_text()), path)
+            if path.suffix.lower() == ".csv":
+                return self._from_csv(path)
+        except (ValueError, KeyError, TypeError) as exc:
+            if isinstance(exc, UniactInputError):
+                raise
+            raise UniactInputError(f"{path}: cannot read trajectory ({exc})") from exc
+        raise UniactInputError(f"{path}: unknown trajectory format {path.suffix!r}; use .json or .csv")
+
+    @staticmethod
+    def _from_mapping(spec: dict, path: Path) -> Trajectory:
+        heading = spec.get("heading")
+        if "positions" in spec:
+            return Trajectory(np.asarray(spec["positions"], dtype=np.float64), float(spec["fps"]), heading)
+        if "waypoints" in spec:
+            return Trajectory.from_waypoints(np.asarray(spec["waypoints"], dtype=np.float64), float(spec["speed"]), heading)
+        raise UniactInputError(f"{path}: expected keys 'positions'+'fps' or 'waypoints'+'speed'")
+
+    @staticmethod
+    def _from_csv(path: Path) -> Trajectory:
+        with open(path, newline="") as handle:
+            rows = list(csv.DictReader(line for line in handle if not line.startswith("#")))
+        if not rows:
+            raise UniactInputError(f"{path}: no rows")
+        columns = set(rows[0])
+        if not {"x", "y"} <= columns:
+            raise UniactInputError(f"{path}: needs columns x,y (found {sorted(columns)})")
+        xy = np.array([[float(r["x"]), float(r["y"])] for r in rows])
+        if "t" in columns:
+            t = np.array([float(r["t"]) for r in rows])
+            if not np.isfinite(t).all() or np.any(np.diff(t) <= 0):
+                raise UniactInputError(f"{path}: timestamps must increase strictly")
+            # Arbitrary timestamps: resample onto a uniform 5 FPS grid before tokenizing.
+            grid = np.arange(t[0], t[-1] + 1e-9, 1.0 / TOKEN_FPS)
+            uniform = np.stack([np.interp(grid, t, xy[:, k]) for k in range(2)], axis=1)
+            return Trajectory(uniform, TOKEN_FPS)
+        if "speed" in columns:
+            return Trajectory.from_waypoints(xy, float(rows[0]["speed"]))
+        raise UniactInputError(f"{path}: needs a 't' column (timestamps) or a 'speed' column (waypoints)")

@@ -1,0 +1,28 @@
+"""UniAct core: interfaces (tokenizer, vocabulary, tracker), the plugin registry and shared tools.
+
+The core knows no modality: every modality and tracker is a plugin (see ``docs/plugins``).
+"""
+
+from uniact_core.errors import MissingCheckpointError, PluginError, UniactError, UniactInputError, VocabularyError
+from uniact_core.motion import MotionClip
+from uniact_core.robot import RobotSpec, g1
+from uniact_core.tokenizer import ModalityTokenizer, TextTokenizer
+from uniact_core.tracker import StepResult, Tracker, TrackResult
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "ModalityTokenizer",
+    "TextTokenizer",
+    "Tracker",
+    "TrackResult",
+    "StepResult",
+    "MotionClip",
+    "RobotSpec",
+    "g1",
+    "UniactError",
+    "UniactInputError",
+    "PluginError",
+    "VocabularyError",
+    "MissingCheckpointError",
+]

@@ -1,0 +1,51 @@
+"""Hook specifications: the complete reference for plugin authors.
+
+A plugin is a module (or object) with functions decorated by :data:`hookimpl`, exposed
+through an entry point in the ``uniact`` group of its distribution::
+
+    [project.entry-points.uniact]
+    gesture = "uniact_gesture"
+
+Every hook receives ``register``, a callable bound to your plugin. You register objects; you
+never choose global token ids: the vocabulary allocator places every codebook, in a
+deterministic order, when the unified vocabulary is built.
+"""
+
+from __future__ import annotations
+
+import pluggy
+
+hookspec = pluggy.HookspecMarker("uniact")
+hookimpl = pluggy.HookimplMarker("uniact")
+
+
+@hookspec
+def register_modalities(register):
+    """Register modality tokenizers.
+
+    Call ``register(tokenizer)`` once per modality with an instance of
+    :class:`uniact_core.tokenizer.ModalityTokenizer` (or :class:`~uniact_core.tokenizer.TextTokenizer`
+    for a text vocabulary). Construction must not load weights: load them on first ``encode``.
+    The tokenizer's ``name`` must be unique across all plugins; its ``codebook_size`` decides how
+    many ids the allocator reserves, and its ``order`` where they go (lower first, then by name).
+    """
+
+
+@hookspec
+def register_trackers(register):
+    """Register motion trackers.
+
+    Call ``register(name, factory, description="")`` once per tracker: ``factory(**options)``
+    returns a :class:`uniact_core.tracker.Tracker`. Register only trackers that can run with what
+    your distribution installs; the name must be unique across all plugins.
+    """
+
+
+@hookspec
+def register_commands(app):
+    """Add commands to the ``uniact`` command line.
+
+    ``app`` is the root :class:`typer.Typer`. Add a sub-application with
+    ``app.add_typer(sub, name="...")`` or a command with ``@app.command()``. Called once, from
+    ``main()``, after all plugins are loaded; never at import time.
+    """

@@ -1,0 +1,115 @@
+"""``MotionClip``: the one container for robot motion, used by every tokenizer, tracker and tool."""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from uniact_core.atomic import atomic_path
+from uniact_core.errors import UniactInputError
+from uniact_core.robot import g1
+
+
+@dataclass
+class MotionClip:
+    """Joint-space motion of the G1.
+
+    ``dof_pos`` is ``[N, 29]`` in radians, in :func:`uniact_core.robot.g1` joint order.
+    ``root_pos`` ``[N, 3]`` (m, world) and ``root_quat`` ``[N, 4]`` (wxyz) are optional:
+    generated references carry no root, trajectories and tracked robots do.
+    """
+
+    dof_pos: np.ndarray
+    fps: float
+    root_pos: np.ndarray | None = None
+    root_quat: np.ndarray | None = None
+    meta: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.dof_pos = np.asarray(self.dof_pos, dtype=np.float32)
+        num_dof = g1().num_dof
+        if self.dof_pos.ndim != 2 or self.dof_pos.shape[1] != num_dof:
+            raise UniactInputError(f"dof_pos must have shape [N, {num_dof}], got {list(self.dof_pos.shape)}")
+        if len(self.dof_pos) == 0:
+            raise UniactInputError("motion clip is empty (0 frames)")
+        if not np.isfinite(self.dof_pos).all():
+            raise UniactInputError("dof_pos contains NaN or infinite values")
+        if not (np.isfinite(self.fps) and self.fps > 0):
+            raise UniactInputError(f"fps must be a positive number, got {self.fps}")
+        self.fps = float(self.fps)
+        for name, width in (("root_pos", 3), ("root_quat", 4)):
+            value = getattr(self, name)
+            if value is None:
+                continue
+            value = np.asarray(value, dtype=np.float32)
+            if value.shape != (len(self.dof_pos), width):
+                raise UniactInputError(f"{name} must have shape [{len(self.dof_pos)}, {width}], got {list(value.shape)}")
+            if not np.isfinite(value).all():
+                raise UniactInputError(f"{name} contains NaN or infinite values")
+            setattr(self, name, value)
+
+    @property
+    def num_frames(self) -> int:
+        return len(self.dof_pos)
+
+    @property
+    def duration(self) -> float:
+        return self.num_frames / self.fps
+
+    def dof_vel(self) -> np.ndarray:
+        """Joint velocities (rad/s) by finite differences, same length as ``dof_pos``."""
+        if self.num_frames < 2:
+            return np.zeros_like(self.dof_pos)
+        return np.gradient(self.dof_pos, 1.0 / self.fps, axis=0).astype(np.float32)
+
+    def resample(self, fps: float) -> "MotionClip":
+        """Linear resampling of joints and root position; root orientation by nearest frame."""
+        if fps == self.fps:
+            return self
+        src_t = np.arange(self.num_frames) / self.fps
+        n_out = max(1, int(round(self.duration * fps)))
+        dst_t = np.minimum(np.arange(n_out) / fps, src_t[-1])
+        interp = lambda x: np.stack([np.interp(dst_t, src_t, x[:, j]) for j in range(x.shape[1])], axis=1)  # noqa: E731
+        nearest = np.clip(np.round(dst_t * self.fps).astype(int), 0, self.num_frames - 1)
+        return MotionClip(
+            dof_pos=interp(self.dof_pos),
+            fps=fps,
+            root_pos=None if self.root_pos is None else interp(self.root_pos),
+            root_quat=None if self.root_quat is None else self.root_quat[nearest],
+            meta=dict(self.meta),
+        )
+
+    def save(self, path: str | os.PathLike) -> None:
+        arrays: dict[str, Any] = {"dof_pos": self.dof_pos, "fps": np.float64(self.fps), "meta": json.dumps(self.meta)}
+        if self.root_pos is not None:
+            arrays["root_pos"] = self.root_pos
+        if self.root_quat is not None:
+            arrays["root_quat"] = self.root_quat
+        with atomic_path(path) as tmp:
+            with open(tmp, "wb") as handle:
+                np.savez(handle, **arrays)
+
+    @classmethod
+    def load(cls, path: str | os.PathLike) -> "MotionClip":
+        path = Path(path)
+        try:
+            with np.load(path, allow_pickle=False) as data:
+                missing = {"dof_pos", "fps"} - set(data.files)
+                if missing:
+                    raise UniactInputError(f"{path}: not a MotionClip file, missing {sorted(missing)}")
+                return cls(
+                    dof_pos=data["dof_pos"],
+                    fps=float(data["fps"]),
+                    root_pos=data["root_pos"] if "root_pos" in data.files else None,
+                    root_quat=data["root_quat"] if "root_quat" in data.files else None,
+                    meta=json.loads(str(data["meta"])) if "meta" in data.files else {},
+                )
+        except (OSError, ValueError) as exc:
+            if isinstance(exc, UniactInputError):
+                raise
+            raise UniactInputError(f"{path}: cannot read motion file ({exc})") from exc

@@ -1,0 +1,206 @@
+"""Finding plugins, calling their hooks, and remembering who registered what.
+
+Built-in and third-party plugins load the same way: through entry points of group ``uniact``.
+Loading happens once, on first use of :func:`get_registry`.
+
+Environment:
+  ``UNIACT_LOAD_PLUGINS=a,b``        load only these (entry-point or distribution names); empty = none
+  ``UNIACT_DISABLE_PLUGIN_AUTOLOAD`` load no entry points at all (tests register plugins by hand)
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from dataclasses import dataclass, field
+from importlib import metadata
+from typing import Any, Callable
+
+import pluggy
+
+from uniact_core import hookspecs
+from uniact_core.errors import PluginConflictError, PluginError, UniactError
+from uniact_core.tokenizer import ModalityTokenizer
+from uniact_core.tracker import Tracker
+
+ENTRY_POINT_GROUP = "uniact"
+
+
+@dataclass(frozen=True)
+class PluginInfo:
+    name: str  # pluggy registration name (the entry-point name)
+    distribution: str | None
+    version: str | None
+
+
+@dataclass(frozen=True)
+class ModalityEntry:
+    tokenizer: ModalityTokenizer
+    plugin: PluginInfo
+
+
+@dataclass(frozen=True)
+class TrackerEntry:
+    name: str
+    factory: Callable[..., Tracker]
+    description: str
+    plugin: PluginInfo
+
+
+@dataclass(frozen=True)
+class PluginFailure:
+    name: str
+    distribution: str | None
+    error: str
+
+
+@dataclass
+class Registry:
+    """Everything the loaded plugins registered, with the plugin that registered it."""
+
+    manager: pluggy.PluginManager
+    plugins: dict[str, PluginInfo] = field(default_factory=dict)
+    modalities: dict[str, ModalityEntry] = field(default_factory=dict)
+    trackers: dict[str, TrackerEntry] = field(default_factory=dict)
+    failures: list[PluginFailure] = field(default_factory=list)
+    hooks_of: dict[str, list[str]] = field(default_factory=dict)
+
+    # -- registration ------------------------------------------------------------------------
+    def add_plugin(self, plugin: Any, name: str, distribution: str | None = None, version: str | None = None) -> None:
+        """Register a plugin object and collect what its hooks register.
+
+        Used for entry points and, in tests, for plugins defined in place.
+        """
+        if name in self.plugins:
+            raise PluginError(f"a plugin named {name!r} is already loaded")
+        info = PluginInfo(name, distribution, version)
+        self.manager.register(plugin, name=name)
+        self.plugins[name] = info
+        self.hooks_of[name] = sorted(
+            impl_hook for impl_hook in _HOOK_NAMES if self._impl_of(impl_hook, name) is not None
+        )
+        try:
+            self._collect(info)
+        except Exception:
+            self.remove_plugin(name)
+            raise
+
+    def remove_plugin(self, name: str) -> None:
+        self.manager.unregister(name=name)
+        self.plugins.pop(name, None)
+        self.hooks_of.pop(name, None)
+        self.modalities = {k: v for k, v in self.modalities.items() if v.plugin.name != name}
+        self.trackers = {k: v for k, v in self.trackers.items() if v.plugin.name != name}
+
+    def _impl_of(self, hook_name: str, plugin_name: str):
+        for impl in getattr(self.manager.hook, hook_name).get_hookimpls():
+            if impl.plugin_name == plugin_name:
+                return impl
+        return None
+
+    def _collect(self, info: PluginInfo) -> None:
+        def register_modality(tokenizer: ModalityTokenizer) -> None:
+            if not isinstance(tokenizer, ModalityTokenizer):
+                raise PluginError(f"plugin {_who(info)} registered {tokenizer!r}, which is not a ModalityTokenizer")
+            size = tokenizer.codebook_size
+            if not isinstance(size, int) or size <= 0:
+                raise PluginError(f"plugin {_who(info)}: modality {tokenizer.name!r} has invalid codebook_size {size!r}")
+            if tokenizer.name in self.modalities:
+                other = self.modalities[tokenizer.name].plugin
+                raise PluginConflictError(
+                    f"modality {tokenizer.name!r} is registered by both {_who(other)} and {_who(info)}"
+                )
+            self.modalities[tokenizer.name] = ModalityEntry(tokenizer, info)
+
+        def register_tracker(name: str, factory: Callable[..., Tracker], description: str = "") -> None:
+            if name in self.trackers:
+                other = self.trackers[name].plugin
+                raise PluginConflictError(f"tracker {name!r} is registered by both {_who(other)} and {_who(info)}")
+            self.trackers[name] = TrackerEntry(name, factory, description, info)
+
+        for hook_name, register in (("register_modalities", register_modality), ("register_trackers", register_tracker)):
+            impl = self._impl_of(hook_name, info.name)
+            if impl is not None:
+                impl.function(register=register)
+
+    # -- use ---------------------------------------------------------------------------------
+    def modality(self, name: str) -> ModalityTokenizer:
+        try:
+            return self.modalities[name].tokenizer
+        except KeyError:
+            raise PluginError(f"unknown modality {name!r}; loaded: {', '.join(sorted(self.modalities)) or 'none'}") from None
+
+    def tracker(self, name: str, **options: Any) -> Tracker:
+        try:
+            entry = self.trackers[name]
+        except KeyError:
+            raise PluginError(f"unknown tracker {name!r}; loaded: {', '.join(sorted(self.trackers)) or 'none'}") from None
+        return entry.factory(**options)
+
+    def register_commands(self, app: Any) -> None:
+        self.manager.hook.register_commands(app=app)
+
+
+_HOOK_NAMES = ("register_modalities", "register_trackers", "register_commands")
+
+
+def _who(info: PluginInfo) -> str:
+    return f"{info.distribution or info.name} (plugin {info.name!r})" if info.distribution else f"plugin {info.name!r}"
+
+
+def new_registry() -> Registry:
+    manager = pluggy.PluginManager(ENTRY_POINT_GROUP)
+    manager.add_hookspecs(hookspecs)
+    return Registry(manager)
+
+
+def _selected(entry_point: metadata.EntryPoint) -> bool:
+    wanted = os.environ.get("UNIACT_LOAD_PLUGINS")
+    if wanted is None:
+        return True
+    names = {part.strip() for part in wanted.split(",") if part.strip()}
+    dist = entry_point.dist.name if entry_point.dist else None
+    return entry_point.name in names or dist in names
+
+
+def load_entry_points(registry: Registry) -> None:
+    """Load every selected entry point; a failing plugin is recorded by name, the others still load."""
+    if os.environ.get("UNIACT_DISABLE_PLUGIN_AUTOLOAD"):
+        return
+    entry_points = sorted(metadata.entry_points(group=ENTRY_POINT_GROUP), key=lambda ep: ep.name)
+    for entry_point in entry_points:
+        if not _selected(entry_point):
+            continue
+        dist = entry_point.dist
+        dist_name, version = (dist.name, dist.version) if dist else (None, None)
+        try:
+            plugin = entry_point.load()
+            registry.add_plugin(plugin, entry_point.name, dist_name, version)
+        except PluginConflictError:
+            raise  # two plugins claiming one name is never silently resolved
+        except UniactError as exc:
+            registry.failures.append(PluginFailure(entry_point.name, dist_name, str(exc)))
+        except Exception as exc:  # a broken third-party plugin must not hide the others
+            registry.failures.append(PluginFailure(entry_point.name, dist_name, f"{type(exc).__name__}: {exc}"))
+
+
+_registry: Registry | None = None
+_lock = threading.Lock()
+
+
+def get_registry() -> Registry:
+    """The process-wide registry, loaded on first call."""
+    global _registry
+    with _lock:
+        if _registry is None:
+            registry = new_registry()
+            load_entry_points(registry)
+            _registry = registry
+        return _registry
+
+
+def reset_registry() -> None:
+    """Forget loaded plugins (tests, or after installing a plugin in a running process)."""
+    global _registry
+    with _lock:
+        _registry = None
