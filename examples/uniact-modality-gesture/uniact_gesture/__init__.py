@@ -1,0 +1,42 @@
+"""A complete third-party UniAct modality: where a hand points, as one of 100 grid cells.
+
+Input: ``[N, 2]`` pointing positions in [0, 1]^2 at 10 Hz. Each frame becomes the code of the
+10x10 cell it falls in. Installing this distribution adds 100 ids to the unified vocabulary
+(and a ``<gesture>``/``</gesture>`` delimiter pair) with no change to the core.
+"""
+
+import numpy as np
+
+from uniact_core.errors import UniactInputError
+from uniact_core.hookspecs import hookimpl
+from uniact_core.tokenizer import ModalityTokenizer
+
+GRID = 10
+
+
+class GestureTokenizer(ModalityTokenizer):
+    name = "gesture"
+    token_rate = 10.0
+    order = 50  # after motion/music/trajectory, whatever order plugins load in
+
+    @property
+    def codebook_size(self) -> int:
+        return GRID * GRID
+
+    def encode(self, raw) -> np.ndarray:
+        points = np.asarray(raw, dtype=np.float64)
+        if points.ndim != 2 or points.shape[1] != 2 or len(points) == 0:
+            raise UniactInputError(f"gesture must be [N, 2] points, got shape {list(points.shape)}")
+        if not np.isfinite(points).all():
+            raise UniactInputError("gesture contains NaN or infinite values")
+        cells = np.clip((points * GRID).astype(int), 0, GRID - 1)
+        return cells[:, 1] * GRID + cells[:, 0]
+
+    def decode(self, codes) -> np.ndarray:
+        codes = self.check_codes(codes)
+        return np.stack([codes % GRID, codes // GRID], axis=1) / GRID + 0.5 / GRID
+
+
+@hookimpl
+def register_modalities(register):
+    register(GestureTokenizer())

@@ -1,0 +1,72 @@
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT, run_cli
+
+
+def test_plugins_json_lists_everything():
+    result = run_cli("plugins", "--json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    by_name = {p["name"]: p for p in data["plugins"]}
+    assert by_name["motion"]["distribution"] == "uniact-modality-motion"
+    motion = by_name["motion"]["modalities"][0]
+    assert motion["codebook_size"] == 15_360 and motion["global_ids"] == [130_079, 145_438]
+    assert by_name["text"]["modalities"][0]["global_ids"] == [0, 130_076]
+    assert by_name["trajectory"]["hooks"] == ["register_modalities"]
+    assert data["failures"] == []
+
+
+def test_plugins_table_for_people():
+    result = run_cli("plugins")
+    assert result.returncode == 0, result.stderr
+    for word in ("uniact-modality-music", "6,144", "145,439–151,582"):
+        assert word in result.stdout
+
+
+def test_vocab_json_and_table():
+    layout = json.loads(run_cli("vocab", "--json").stdout)
+    assert layout["mode"] == "substitute"
+    starts = {r["name"]: r["start"] for r in layout["ranges"]}
+    assert starts["<SOM>"] == 130_077 and starts["trajectory"] == 151_583
+    table = run_cli("vocab", "--mode", "append").stdout
+    assert "0–151,642" in table
+
+
+def test_errors_are_one_line_with_exit_code_2():
+    result = run_cli("vocab", "--mode", "sideways")
+    assert result.returncode == 2
+    assert result.stderr.strip() == "error: unknown allocation mode 'sideways'; use 'substitute' or 'append'"
+    debug = run_cli("--debug", "vocab", "--mode", "sideways")
+    assert debug.returncode != 0 and "Traceback" in debug.stderr
+
+
+def test_no_plugins_is_reported_not_crashed():
+    result = run_cli("plugins", env={"UNIACT_LOAD_PLUGINS": ""})
+    assert result.returncode == 0
+    assert "exactly one text vocabulary is needed" in result.stdout
+
+
+def test_example_plugin_joins_the_vocabulary_with_no_core_change(tmp_path):
+    """Install examples/uniact-modality-gesture for real (into a target dir) and look for it."""
+    subprocess.run(
+        [sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--no-build-isolation",
+         "--target", str(tmp_path), str(ROOT / "examples" / "uniact-modality-gesture")],
+        check=True, capture_output=True, timeout=300,
+    )  # fmt: skip
+    env = {"PYTHONPATH": os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")])}
+    data = json.loads(run_cli("plugins", "--json", env=env).stdout)
+    gesture = {p["name"]: p for p in data["plugins"]}["gesture"]
+    assert gesture["distribution"] == "uniact-modality-gesture"
+    assert gesture["modalities"][0]["codebook_size"] == 100
+    layout = json.loads(run_cli("vocab", "--json", env=env).stdout)
+    ranges = {r["name"]: r for r in layout["ranges"]}
+    # 100 more codes: the text range shrinks by 100, everything stays contiguous below 151,643.
+    assert ranges["text"]["size"] == 130_077 - 100
+    assert ranges["gesture"]["start"] == ranges["trajectory"]["start"] + 60
+    assert ranges["gesture"]["start"] + 100 == 151_643
+    assert "<gesture>" in ranges and "</gesture>" in ranges

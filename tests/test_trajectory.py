@@ -1,0 +1,93 @@
+import json
+import math
+
+import numpy as np
+import pytest
+
+from uniact_core.errors import UniactInputError
+from uniact_trajectory import Trajectory, TrajectoryTokenizer
+
+
+@pytest.fixture
+def tok():
+    return TrajectoryTokenizer()
+
+
+def line(n, fps=30.0, speed=1.0, heading=0.0):
+    s = np.arange(n) / fps * speed
+    return np.stack([s * math.cos(heading), s * math.sin(heading)], axis=1)
+
+
+def test_straight_line_is_all_zero(tok):
+    codes = tok.encode((line(301, heading=1.0), 30.0))
+    assert len(codes) == 50 and set(codes.tolist()) == {0}
+    assert tok.codebook_size == 60 and tok.token_rate == 5.0
+
+
+def test_turns_are_binned_in_6_degrees(tok):
+    # A 5 FPS polyline turning left 12 degrees, then right 30 degrees.
+    headings = np.radians([0, 0, 12, 12, -18, -18])
+    steps = 0.2 * np.stack([np.cos(headings), np.sin(headings)], axis=1)
+    path = np.concatenate([[[0, 0]], np.cumsum(steps, axis=0)])
+    assert tok.encode((path, 5.0)).tolist() == [0, 0, 2, 0, 55, 0]
+
+
+def test_reversal_and_standing_still(tok):
+    path = np.concatenate([line(11, fps=5), line(11, fps=5)[::-1][1:], np.zeros((10, 2))])
+    codes = tok.encode((path, 5.0)).tolist()
+    assert codes[10] == 30  # turn back
+    assert set(codes[11:]) == {0}  # walking back, then standing: no spurious turns
+
+
+def test_nan_and_short_paths_are_errors(tok):
+    path = line(30)
+    path[7] = np.nan
+    with pytest.raises(UniactInputError, match="NaN .* point 7"):
+        tok.encode((path, 30.0))
+    with pytest.raises(UniactInputError, match="at least 2 points"):
+        tok.encode((line(1), 30.0))
+    with pytest.raises(UniactInputError, match="0.2 s is needed"):
+        tok.encode((line(3), 30.0))
+    with pytest.raises(UniactInputError, match="fps"):
+        tok.encode((line(30), -1.0))
+
+
+def test_any_rate_is_resampled_to_5fps(tok):
+    for fps in (5.0, 30.0, 120.0):
+        n = int(10 * fps) + 1
+        assert len(tok.encode((line(n, fps=fps), fps))) == 50
+
+
+def test_streaming_equals_offline_for_long_paths(tok):
+    t = np.arange(0, 600, 1 / 30)  # 10 minutes at 30 Hz
+    path = np.stack([np.cos(t / 20) * 8 + 0.01 * t, np.sin(t / 13) * 5], axis=1)
+    offline = tok.encode((path, 30.0))
+    chunks = [path[i : i + 997] for i in range(0, len(path), 997)]
+    streamed = np.concatenate(list(tok.encode_stream(chunks, 30.0)))
+    np.testing.assert_array_equal(streamed, offline)
+
+
+def test_decode_rebuilds_exact_bin_paths(tok):
+    rng = np.random.default_rng(1)
+    codes = rng.integers(-3, 4, size=40) % 60
+    path = tok.decode(codes, step_length=0.2, heading=0.3)
+    assert len(path.positions) == 41
+    np.testing.assert_array_equal(tok.encode(Trajectory(path.positions, 5.0, heading=0.3)), codes)
+
+
+def test_file_formats(tok, tmp_path):
+    (tmp_path / "a.json").write_text(json.dumps({"waypoints": [[0, 0], [2, 0], [2, 2]], "speed": 1.0}))
+    codes = tok.encode(tmp_path / "a.json")
+    assert codes.sum() == 15 and len(codes) == 20  # one 90 degree left turn, 4 m at 1 m/s
+    (tmp_path / "b.csv").write_text("t,x,y\n0,0,0\n0.5,0.5,0\n1.0,1.0,0\n2.0,2.0,0\n")
+    assert tok.encode(tmp_path / "b.csv").tolist() == [0] * 10
+    (tmp_path / "c.csv").write_text("x,y,speed\n0,0,0.5\n1,0,0.5\n")
+    assert len(tok.encode(tmp_path / "c.csv")) == 10
+    (tmp_path / "d.csv").write_text("t,x,y\n0,0,0\n0,1,0\n")
+    with pytest.raises(UniactInputError, match="increase strictly"):
+        tok.encode(tmp_path / "d.csv")
+    (tmp_path / "e.json").write_text("{broken")
+    with pytest.raises(UniactInputError, match="cannot read trajectory"):
+        tok.encode(tmp_path / "e.json")
+    with pytest.raises(UniactInputError, match="not found"):
+        tok.encode(tmp_path / "missing.json")

@@ -1,0 +1,124 @@
+"""Base class of the modality tokenizers backed by an FSQ autoencoder (motion, music).
+
+A checkpoint is a directory written by ``uniact train tokenizer``::
+
+    config.json    {"modality", "fsq": FSQConfig fields, "feature_fps", "trained": {...}}
+    model.pt       state dict of the FSQAutoencoder
+    stats.npz      per-feature mean / std of the training data
+
+Nothing is read until the first ``encode``/``decode`` (``codebook_size`` reads only the JSON),
+so listing plugins stays cheap and a missing checkpoint is reported where it matters.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from functools import cached_property
+from pathlib import Path
+from typing import Any, ClassVar
+
+import numpy as np
+
+from uniact_core.errors import MissingCheckpointError, UniactInputError
+from uniact_core.paths import tokenizer_checkpoint
+from uniact_core.tokenizer import ModalityTokenizer
+
+
+class FSQTokenizer(ModalityTokenizer):
+    #: FSQ levels of the default configuration; the checkpoint's own levels win when present.
+    default_levels: ClassVar[tuple[int, ...]]
+    #: Frame rate of the features the autoencoder sees.
+    feature_fps: ClassVar[float] = 30.0
+    feature_dim: ClassVar[int]
+    default_downsample: ClassVar[int] = 2
+
+    def __init__(self, checkpoint: str | os.PathLike | None = None):
+        self.checkpoint = Path(checkpoint) if checkpoint else tokenizer_checkpoint(self.name)
+
+    # -- configuration -------------------------------------------------------------------------
+    @cached_property
+    def saved_config(self) -> dict[str, Any] | None:
+        file = self.checkpoint / "config.json"
+        return json.loads(file.read_text()) if file.is_file() else None
+
+    @property
+    def levels(self) -> tuple[int, ...]:
+        config = self.saved_config
+        return tuple(config["fsq"]["levels"]) if config else tuple(self.default_levels)
+
+    @property
+    def downsample(self) -> int:
+        config = self.saved_config
+        return int(config["fsq"]["downsample"]) if config else self.default_downsample
+
+    @property
+    def codebook_size(self) -> int:
+        return math.prod(self.levels)
+
+    @property
+    def token_rate(self) -> float:  # type: ignore[override]
+        return self.feature_fps / self.downsample
+
+    def describe(self) -> dict[str, Any]:
+        config = self.saved_config
+        return {
+            "levels": list(self.levels),
+            "downsample": self.downsample,
+            "checkpoint": str(self.checkpoint) if config else None,
+            "trained": (config or {}).get("trained"),
+        }
+
+    # -- model ---------------------------------------------------------------------------------
+    @cached_property
+    def loaded(self):
+        """``(model, mean, std)`` from the checkpoint; the error names the training command."""
+        import torch
+
+        from uniact_core.fsq_autoencoder import FSQAutoencoder, FSQConfig
+
+        if self.saved_config is None:
+            raise MissingCheckpointError(
+                f"no trained {self.name} tokenizer at {self.checkpoint}; train one with "
+                f"`uniact train tokenizer {self.name} --data DIR --out {self.checkpoint}` "
+                f"(or point UNIACT_MODELS at a folder that has tokenizers/{self.name})"
+            )
+        model = FSQAutoencoder(FSQConfig(**self.saved_config["fsq"]))
+        model.load_state_dict(torch.load(self.checkpoint / "model.pt", map_location="cpu", weights_only=True))
+        with np.load(self.checkpoint / "stats.npz") as data:
+            mean, std = data["mean"].astype(np.float32), data["std"].astype(np.float32)
+        return model.eval(), mean, std
+
+    # -- subclasses ----------------------------------------------------------------------------
+    def features(self, raw: Any) -> np.ndarray:
+        """Raw input → ``[T, feature_dim]`` float32 features at ``feature_fps``."""
+        raise UniactInputError(f"{self.name}: no feature extractor")
+
+    # -- encode / decode -----------------------------------------------------------------------
+    def encode_features(self, features: np.ndarray) -> np.ndarray:
+        import torch
+
+        features = np.asarray(features, dtype=np.float32)
+        if features.ndim != 2 or features.shape[1] != self.feature_dim:
+            raise UniactInputError(f"{self.name}: features must be [T, {self.feature_dim}], got {list(features.shape)}")
+        if len(features) < self.downsample:
+            raise UniactInputError(f"{self.name}: need at least {self.downsample} frames for one token, got {len(features)}")
+        if not np.isfinite(features).all():
+            raise UniactInputError(f"{self.name}: features contain NaN or infinite values")
+        model, mean, std = self.loaded
+        with torch.no_grad():
+            codes = model.encode(torch.from_numpy((features - mean) / std)[None])[0]
+        return codes.numpy().astype(np.int64)
+
+    def decode_features(self, codes: np.ndarray) -> np.ndarray:
+        import torch
+
+        codes = self.check_codes(codes)
+        model, mean, std = self.loaded
+        with torch.no_grad():
+            x = model.decode(torch.from_numpy(codes)[None])[0].numpy()
+        return x * std + mean
+
+    def encode(self, raw: Any) -> np.ndarray:
+        return self.encode_features(self.features(raw))
