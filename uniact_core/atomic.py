@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 import contextlib
+import io
 import os
 import tempfile
+import zipfile
 from pathlib import Path
-from typing import Iterator
+from typing import Iterator, Mapping
+
+import numpy as np
 
 
 @contextlib.contextmanager
@@ -29,3 +33,18 @@ def atomic_path(target: str | os.PathLike) -> Iterator[Path]:
 def write_text_atomic(target: str | os.PathLike, text: str) -> None:
     with atomic_path(target) as tmp:
         tmp.write_text(text)
+
+
+def save_npz(target: str | os.PathLike, arrays: Mapping[str, np.ndarray]) -> None:
+    """``np.savez`` that is atomic and byte-identical for identical arrays.
+
+    ``np.savez`` stamps every member with the current time; datasets must be reproducible
+    byte for byte, so members get a fixed timestamp and a fixed order.
+    """
+    with atomic_path(target) as tmp:
+        with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_STORED) as archive:
+            for name in arrays:
+                buffer = io.BytesIO()
+                np.lib.format.write_array(buffer, np.asanyarray(arrays[name]), allow_pickle=False)
+                info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+                archive.writestr(info, buffer.getvalue())

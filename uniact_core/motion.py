@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from uniact_core.atomic import atomic_path
+from uniact_core.atomic import save_npz
 from uniact_core.errors import UniactInputError
 from uniact_core.robot import g1
 
@@ -85,14 +85,16 @@ class MotionClip:
         )
 
     def save(self, path: str | os.PathLike) -> None:
-        arrays: dict[str, Any] = {"dof_pos": self.dof_pos, "fps": np.float64(self.fps), "meta": json.dumps(self.meta)}
+        arrays: dict[str, Any] = {
+            "dof_pos": self.dof_pos,
+            "fps": np.float64(self.fps),
+            "meta": np.array(json.dumps(self.meta, sort_keys=True)),
+        }
         if self.root_pos is not None:
             arrays["root_pos"] = self.root_pos
         if self.root_quat is not None:
             arrays["root_quat"] = self.root_quat
-        with atomic_path(path) as tmp:
-            with open(tmp, "wb") as handle:
-                np.savez(handle, **arrays)
+        save_npz(path, arrays)
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> "MotionClip":

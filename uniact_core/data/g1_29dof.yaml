@@ -6,42 +6,42 @@
 # default: the stance every synthesized motion starts and ends near.
 name: unitree_g1_29dof
 motors:          # armature of each motor type
-  7520_14: 0.010177520
-  7520_22: 0.025101925
-  5020: 0.003609725
-  5020x2: 0.007219450   # two 5020 in parallel (ankles, waist roll/pitch)
-  4010: 0.004250000
+  "7520_14": 0.010177520
+  "7520_22": 0.025101925
+  "5020": 0.003609725
+  "5020x2": 0.007219450   # two 5020 in parallel (ankles, waist roll/pitch)
+  "4010": 0.004250000
 joints:
   # name                        lower         upper        effort motor    default body
-  - [left_hip_pitch_joint,        -2.5307,      2.8798,      88,    7520_14, -0.312, lower]
-  - [left_hip_roll_joint,         -0.5236,      2.9671,      139,   7520_22, 0.0,    lower]
-  - [left_hip_yaw_joint,          -2.7576,      2.7576,      88,    7520_14, 0.0,    lower]
-  - [left_knee_joint,             -0.087267,    2.8798,      139,   7520_22, 0.669,  lower]
-  - [left_ankle_pitch_joint,      -0.87267,     0.5236,      50,    5020x2,  -0.363, lower]
-  - [left_ankle_roll_joint,       -0.2618,      0.2618,      50,    5020x2,  0.0,    lower]
-  - [right_hip_pitch_joint,       -2.5307,      2.8798,      88,    7520_14, -0.312, lower]
-  - [right_hip_roll_joint,        -2.9671,      0.5236,      139,   7520_22, 0.0,    lower]
-  - [right_hip_yaw_joint,         -2.7576,      2.7576,      88,    7520_14, 0.0,    lower]
-  - [right_knee_joint,            -0.087267,    2.8798,      139,   7520_22, 0.669,  lower]
-  - [right_ankle_pitch_joint,     -0.87267,     0.5236,      50,    5020x2,  -0.363, lower]
-  - [right_ankle_roll_joint,      -0.2618,      0.2618,      50,    5020x2,  0.0,    lower]
-  - [waist_yaw_joint,             -2.618,       2.618,       88,    7520_14, 0.0,    upper]
-  - [waist_roll_joint,            -0.52,        0.52,        50,    5020x2,  0.0,    upper]
-  - [waist_pitch_joint,           -0.52,        0.52,        50,    5020x2,  0.0,    upper]
-  - [left_shoulder_pitch_joint,   -3.0892,      2.6704,      25,    5020,    0.2,    upper]
-  - [left_shoulder_roll_joint,    -1.5882,      2.2515,      25,    5020,    0.2,    upper]
-  - [left_shoulder_yaw_joint,     -2.618,       2.618,       25,    5020,    0.0,    upper]
-  - [left_elbow_joint,            -1.0472,      2.0944,      25,    5020,    0.6,    upper]
-  - [left_wrist_roll_joint,       -1.972222054, 1.972222054, 25,    5020,    0.0,    upper]
-  - [left_wrist_pitch_joint,      -1.614429558, 1.614429558, 5,     4010,    0.0,    upper]
-  - [left_wrist_yaw_joint,        -1.614429558, 1.614429558, 5,     4010,    0.0,    upper]
-  - [right_shoulder_pitch_joint,  -3.0892,      2.6704,      25,    5020,    0.2,    upper]
-  - [right_shoulder_roll_joint,   -2.2515,      1.5882,      25,    5020,    -0.2,   upper]
-  - [right_shoulder_yaw_joint,    -2.618,       2.618,       25,    5020,    0.0,    upper]
-  - [right_elbow_joint,           -1.0472,      2.0944,      25,    5020,    0.6,    upper]
-  - [right_wrist_roll_joint,      -1.972222054, 1.972222054, 25,    5020,    0.0,    upper]
-  - [right_wrist_pitch_joint,     -1.614429558, 1.614429558, 5,     4010,    0.0,    upper]
-  - [right_wrist_yaw_joint,       -1.614429558, 1.614429558, 5,     4010,    0.0,    upper]
+  - [left_hip_pitch_joint,        -2.5307,      2.8798,      88,    "7520_14", -0.312, lower]
+  - [left_hip_roll_joint,         -0.5236,      2.9671,      139,   "7520_22", 0.0,    lower]
+  - [left_hip_yaw_joint,          -2.7576,      2.7576,      88,    "7520_14", 0.0,    lower]
+  - [left_knee_joint,             -0.087267,    2.8798,      139,   "7520_22", 0.669,  lower]
+  - [left_ankle_pitch_joint,      -0.87267,     0.5236,      50,    "5020x2",  -0.363, lower]
+  - [left_ankle_roll_joint,       -0.2618,      0.2618,      50,    "5020x2",  0.0,    lower]
+  - [right_hip_pitch_joint,       -2.5307,      2.8798,      88,    "7520_14", -0.312, lower]
+  - [right_hip_roll_joint,        -2.9671,      0.5236,      139,   "7520_22", 0.0,    lower]
+  - [right_hip_yaw_joint,         -2.7576,      2.7576,      88,    "7520_14", 0.0,    lower]
+  - [right_knee_joint,            -0.087267,    2.8798,      139,   "7520_22", 0.669,  lower]
+  - [right_ankle_pitch_joint,     -0.87267,     0.5236,      50,    "5020x2",  -0.363, lower]
+  - [right_ankle_roll_joint,      -0.2618,      0.2618,      50,    "5020x2",  0.0,    lower]
+  - [waist_yaw_joint,             -2.618,       2.618,       88,    "7520_14", 0.0,    upper]
+  - [waist_roll_joint,            -0.52,        0.52,        50,    "5020x2",  0.0,    upper]
+  - [waist_pitch_joint,           -0.52,        0.52,        50,    "5020x2",  0.0,    upper]
+  - [left_shoulder_pitch_joint,   -3.0892,      2.6704,      25,    "5020",    0.2,    upper]
+  - [left_shoulder_roll_joint,    -1.5882,      2.2515,      25,    "5020",    0.2,    upper]
+  - [left_shoulder_yaw_joint,     -2.618,       2.618,       25,    "5020",    0.0,    upper]
+  - [left_elbow_joint,            -1.0472,      2.0944,      25,    "5020",    0.6,    upper]
+  - [left_wrist_roll_joint,       -1.972222054, 1.972222054, 25,    "5020",    0.0,    upper]
+  - [left_wrist_pitch_joint,      -1.614429558, 1.614429558, 5,     "4010",    0.0,    upper]
+  - [left_wrist_yaw_joint,        -1.614429558, 1.614429558, 5,     "4010",    0.0,    upper]
+  - [right_shoulder_pitch_joint,  -3.0892,      2.6704,      25,    "5020",    0.2,    upper]
+  - [right_shoulder_roll_joint,   -2.2515,      1.5882,      25,    "5020",    -0.2,   upper]
+  - [right_shoulder_yaw_joint,    -2.618,       2.618,       25,    "5020",    0.0,    upper]
+  - [right_elbow_joint,           -1.0472,      2.0944,      25,    "5020",    0.6,    upper]
+  - [right_wrist_roll_joint,      -1.972222054, 1.972222054, 25,    "5020",    0.0,    upper]
+  - [right_wrist_pitch_joint,     -1.614429558, 1.614429558, 5,     "4010",    0.0,    upper]
+  - [right_wrist_yaw_joint,       -1.614429558, 1.614429558, 5,     "4010",    0.0,    upper]
 
 # ---------------------------------------------------------------------------------------------
 # Kinematic and inertial table: the rigid bodies of the G1, parents before children, in the
