@@ -95,6 +95,14 @@ class FSQTokenizer(ModalityTokenizer):
         """Raw input → ``[T, feature_dim]`` float32 features at ``feature_fps``."""
         raise UniactInputError(f"{self.name}: no feature extractor")
 
+    def training_clips(self, dataset, split: str) -> list:
+        """The dataset clips this tokenizer trains on (all of them unless overridden)."""
+        return dataset.select(split=split)
+
+    def clip_features(self, dataset, record) -> np.ndarray:
+        """Features of one dataset clip, for training."""
+        raise UniactInputError(f"{self.name}: cannot read training features from a dataset")
+
     # -- encode / decode -----------------------------------------------------------------------
     def encode_features(self, features: np.ndarray) -> np.ndarray:
         import torch

@@ -30,6 +30,9 @@ class MotionTokenizer(FSQTokenizer):
             raise UniactInputError(f"motion input must be a MotionClip or a .npz path, got {type(raw).__name__}")
         return clip.resample(MOTION_FPS).dof_pos
 
+    def clip_features(self, dataset, record) -> np.ndarray:
+        return self.features(dataset.motion(record))
+
     def decode(self, codes: np.ndarray) -> MotionClip:
         dof_pos = g1().clip(self.decode_features(codes))
         return MotionClip(dof_pos, MOTION_FPS, meta={"source": "motion tokens"})

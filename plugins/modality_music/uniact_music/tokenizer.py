@@ -31,3 +31,9 @@ class MusicTokenizer(FSQTokenizer):
         if isinstance(raw, tuple) and len(raw) == 2:
             return music_features(raw[0], int(raw[1]))
         raise UniactInputError(f"music input must be an audio path or a (waveform, sample_rate) pair, got {type(raw).__name__}")
+
+    def training_clips(self, dataset, split: str) -> list:
+        return dataset.select(modality="music", split=split)
+
+    def clip_features(self, dataset, record) -> np.ndarray:
+        return self.features(dataset.audio_path(record))

@@ -1,0 +1,198 @@
+"""Training an FSQ tokenizer (``uniact train tokenizer MODALITY``).
+
+Features come from the modality's own plugin (``FSQTokenizer.clip_features``), so this loop
+knows no modality. Random fixed-length windows, AdamW, MSE reconstruction (paper: L_FSQ =
+||X - X_hat||^2), per-feature normalisation from the training split.
+
+Resumable: ``OUT/train_state.pt`` (model, optimiser, step, RNG) is written atomically every
+``checkpoint_every`` steps; running the same command again continues from it. The final
+checkpoint directory (``config.json``, ``model.pt``, ``stats.npz``) is swapped in atomically.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import torch
+
+from uniact_core.atomic import atomic_path
+from uniact_core.errors import UniactInputError
+from uniact_core.fsq_autoencoder import FSQAutoencoder, FSQConfig
+
+
+@dataclass
+class TokenizerTraining:
+    levels: tuple[int, ...]
+    downsample: int = 2
+    hidden: int = 256
+    causal_encoder: bool = False
+    steps: int = 3000
+    batch_size: int = 32
+    window: int = 64  # frames per training window (2.1 s at 30 fps)
+    lr: float = 3e-4
+    weight_decay: float = 1e-4
+    seed: int = 0
+    eval_every: int = 250
+    checkpoint_every: int = 250
+    half_precision_weights: bool = True  # shipped checkpoints stay small; loaded back as float32
+    extra: dict = field(default_factory=dict)
+
+
+def _stats(features: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    stacked = np.concatenate(features, axis=0).astype(np.float64)
+    mean = stacked.mean(axis=0)
+    # Constant features (e.g. a joint no clip moves) would divide by ~0.
+    std = np.maximum(stacked.std(axis=0), 1e-3)
+    return mean.astype(np.float32), std.astype(np.float32)
+
+
+def _windows(features: list[np.ndarray], window: int, batch: int, rng: np.random.Generator) -> np.ndarray:
+    lengths = np.array([len(f) for f in features])
+    weights = np.maximum(lengths - window + 1, 1).astype(np.float64)
+    picks = rng.choice(len(features), size=batch, p=weights / weights.sum())
+    out = np.empty((batch, window, features[0].shape[1]), dtype=np.float32)
+    for row, i in enumerate(picks):
+        clip = features[i]
+        if len(clip) >= window:
+            start = int(rng.integers(0, len(clip) - window + 1))
+            out[row] = clip[start : start + window]
+        else:  # short clip: hold the last frame, as the encoder's own padding does
+            out[row, : len(clip)] = clip
+            out[row, len(clip) :] = clip[-1]
+    return out
+
+
+@torch.no_grad()
+def evaluate(model: FSQAutoencoder, features: list[np.ndarray]) -> dict[str, float]:
+    """Whole-clip reconstruction: MSE in normalised units and codebook usage."""
+    model.eval()
+    errors, frames, used = 0.0, 0, []
+    for clip in features:
+        x = torch.from_numpy(clip)[None]
+        x_hat, indices = model(x)
+        errors += float(((x_hat - x) ** 2).sum())
+        frames += x.numel()
+        used.append(indices.flatten().numpy())
+    model.train()
+    codes = np.concatenate(used)
+    counts = np.bincount(codes, minlength=model.codebook_size)
+    p = counts[counts > 0] / counts.sum()
+    return {
+        "mse": errors / frames,
+        "codes_used": float((counts > 0).mean()),
+        "perplexity": float(np.exp(-(p * np.log(p)).sum())),
+    }
+
+
+def train_tokenizer(
+    modality: str,
+    train: list[np.ndarray],
+    val: list[np.ndarray],
+    feature_fps: float,
+    config: TokenizerTraining,
+    out: str | os.PathLike,
+    progress: Callable[[int, dict], None] | None = None,
+) -> dict:
+    """Train and write a tokenizer checkpoint directory; returns the final metrics."""
+    if not train:
+        raise UniactInputError(f"no training clips for the {modality} tokenizer")
+    out = Path(out)
+    torch.manual_seed(config.seed)
+    rng = np.random.default_rng(config.seed)
+    mean, std = _stats(train)
+    norm = lambda clips: [((c - mean) / std).astype(np.float32) for c in clips]  # noqa: E731
+    train_n, val_n = norm(train), norm(val or train[:8])
+    fsq = FSQConfig(
+        input_dim=train[0].shape[1], levels=tuple(config.levels), hidden=config.hidden,
+        downsample=config.downsample, causal_encoder=config.causal_encoder,
+    )  # fmt: skip
+    model = FSQAutoencoder(fsq)
+    optimiser = torch.optim.AdamW(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
+    schedule = torch.optim.lr_scheduler.LambdaLR(
+        optimiser, lambda s: min(1.0, (s + 1) / 100) * 0.5 * (1 + math.cos(math.pi * min(s, config.steps) / config.steps))
+    )
+    state_file = out / "train_state.pt"
+    step = 0
+    if state_file.is_file():
+        state = torch.load(state_file, map_location="cpu", weights_only=False)
+        if state["fsq"] != fsq.to_dict() or state["seed"] != config.seed:
+            raise UniactInputError(f"{state_file} was written with another configuration; use a new --out")
+        model.load_state_dict(state["model"])
+        optimiser.load_state_dict(state["optimiser"])
+        schedule.load_state_dict(state["schedule"])
+        rng.bit_generator.state = state["rng"]
+        torch.set_rng_state(state["torch_rng"])
+        step = state["step"]
+
+    def save_state() -> None:
+        state = {
+            "fsq": fsq.to_dict(), "seed": config.seed, "step": step, "model": model.state_dict(),
+            "optimiser": optimiser.state_dict(), "schedule": schedule.state_dict(),
+            "rng": rng.bit_generator.state, "torch_rng": torch.get_rng_state(),
+        }  # fmt: skip
+        with atomic_path(state_file) as tmp:
+            torch.save(state, tmp)
+
+    started = time.perf_counter()
+    metrics: dict = {}
+    model.train()
+    while step < config.steps:
+        batch = torch.from_numpy(_windows(train_n, config.window, config.batch_size, rng))
+        x_hat, _ = model(batch)
+        loss = torch.nn.functional.mse_loss(x_hat, batch)
+        optimiser.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
+        optimiser.step()
+        schedule.step()
+        step += 1
+        metrics = {"loss": float(loss)}
+        if step % config.eval_every == 0 or step == config.steps:
+            metrics |= {f"val_{k}": v for k, v in evaluate(model, val_n).items()}
+        if step % config.checkpoint_every == 0 or step == config.steps:
+            save_state()
+        if progress:
+            progress(step, metrics)
+
+    final = evaluate(model, val_n)
+    trained = {
+        "steps": config.steps, "seed": config.seed, "train_clips": len(train), "val_clips": len(val_n),
+        "seconds": round(time.perf_counter() - started, 1), "val": final, **config.extra,
+    }  # fmt: skip
+    write_checkpoint(out, modality, model, mean, std, feature_fps, trained, config.half_precision_weights)
+    return final
+
+
+def write_checkpoint(
+    out: Path, modality: str, model: FSQAutoencoder, mean: np.ndarray, std: np.ndarray,
+    feature_fps: float, trained: dict, half: bool,
+) -> None:  # fmt: skip
+    """Write ``config.json``, ``model.pt`` and ``stats.npz`` next to each other, all or nothing."""
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=".ckpt.", dir=out))
+    try:
+        state = {k: (v.half() if half and v.is_floating_point() else v) for k, v in model.state_dict().items()}
+        torch.save(state, tmp / "model.pt")
+        np.savez(tmp / "stats.npz", mean=mean, std=std)
+        config = {"modality": modality, "fsq": model.config.to_dict(), "feature_fps": feature_fps, "trained": trained}
+        (tmp / "config.json").write_text(json.dumps(config, indent=2))
+        # config.json last: a reader that sees it finds the other two complete.
+        for name in ("model.pt", "stats.npz", "config.json"):
+            os.replace(tmp / name, out / name)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def training_config(**overrides) -> TokenizerTraining:
+    names = {f.name for f in dataclasses.fields(TokenizerTraining)}
+    return TokenizerTraining(**{k: v for k, v in overrides.items() if k in names and v is not None})
