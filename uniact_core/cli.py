@@ -187,6 +187,85 @@ def train_tokenizer_command(
     console.print(f"{modality} tokenizer → {out}: " + ", ".join(f"{k} {v:.4g}" for k, v in final.items()))
 
 
+def data_synth_command(
+    out: Path = typer.Option(..., "--out", help="Dataset directory to write (replaced atomically)."),
+    scale: str = typer.Option("demo", "--scale", help="tiny, demo or full."),
+    seed: int = typer.Option(0, "--seed"),
+) -> None:
+    """Build UA-Net-mini, the embedded procedural benchmark (same seed → byte-identical files)."""
+    import time
+
+    from uniact_core.dataset.synth import synthesize
+
+    started = time.perf_counter()
+    path = synthesize(out, scale, seed, log=console.print)
+    console.print(f"wrote {path} in {time.perf_counter() - started:.1f} s")
+
+
+def dataset_summary(data: Path) -> dict[str, Any]:
+    from collections import Counter
+
+    from uniact_core.dataset import Dataset
+
+    dataset = Dataset(data)
+    summary: dict[str, Any] = {"info": dataset.info, "modalities": {}}
+    for modality in sorted({c.modality for c in dataset}):
+        clips = dataset.select(modality)
+        splits = Counter(c.split for c in clips)
+        entry = {
+            "clips": len(clips),
+            "hours": round(sum(c.duration for c in clips) / 3600, 3),
+            "train": splits.get("train", 0),
+            "test": splits.get("test", 0),
+            "groups": len({c.group for c in clips}),
+        }
+        verbs = Counter(v for c in clips for v in c.verbs)
+        if verbs:
+            entry["verbs"] = len(verbs)
+            entry["top_verbs"] = dict(verbs.most_common(10))
+        genres = Counter(c.labels["genre"] for c in clips if "genre" in c.labels)
+        if genres:
+            entry["genres"] = dict(sorted(genres.items()))
+        summary["modalities"][modality] = entry
+    return summary
+
+
+def data_show_command(
+    data: Path = typer.Argument(..., help="Dataset directory."),
+    json_output: bool = typer.Option(False, "--json"),
+) -> None:
+    """Hours per modality, verbs, genres and splits of a dataset."""
+    summary = dataset_summary(data)
+    if json_output:
+        typer.echo(json.dumps(summary, indent=2))
+        return
+    table = Table(title=f"{data} ({summary['info'].get('name')}, scale {summary['info'].get('scale')}, seed {summary['info'].get('seed')})")
+    for column in ("modality", "clips", "hours", "train/test", "groups", "details"):
+        table.add_column(column)
+    for modality, entry in summary["modalities"].items():
+        details = []
+        if "verbs" in entry:
+            details.append(f"{entry['verbs']} verbs (top: {', '.join(list(entry['top_verbs'])[:5])})")
+        if "genres" in entry:
+            details.append("genres: " + ", ".join(f"{g} {n}" for g, n in entry["genres"].items()))
+        table.add_row(modality, str(entry["clips"]), f"{entry['hours']:.2f}", f"{entry['train']}/{entry['test']}",
+                      str(entry["groups"]), "; ".join(details))  # fmt: skip
+    console.print(table)
+
+
+def render_command(
+    clip: Path = typer.Argument(..., help="A MotionClip .npz."),
+    out: Path = typer.Option(..., "--out", help=".mp4, .gif or .png (a strip of 5 frames)."),
+    fps: float = typer.Option(15.0, "--fps"),
+) -> None:
+    """Render a motion with MuJoCo's offscreen renderer."""
+    from uniact_core.motion import MotionClip
+    from uniact_core.render import render_clip
+
+    render_clip(MotionClip.load(clip), out, fps=fps)
+    console.print(f"rendered {out}")
+
+
 def group(app: typer.Typer, name: str) -> typer.Typer:
     """The sub-application ``name`` of ``app`` (e.g. ``train``), for plugins adding commands to it."""
     for info in app.registered_groups:
@@ -209,7 +288,16 @@ def build_app() -> typer.Typer:
     app.command("vocab")(vocab_command)
     train = typer.Typer(help="Train tokenizers, generators and trackers.", no_args_is_help=True)
     train.command("tokenizer")(train_tokenizer_command)
+    from uniact_core.generator.commands import generate_command, train_generator_command
+
+    train.command("generator")(train_generator_command)
+    app.command("generate")(generate_command)
+    app.command("render")(render_command)
     app.add_typer(train, name="train")
+    data = typer.Typer(help="Build, inspect, import and export datasets.", no_args_is_help=True)
+    data.command("synth")(data_synth_command)
+    data.command("show")(data_show_command)
+    app.add_typer(data, name="data")
     return app
 
 

@@ -126,7 +126,34 @@ class FSQTokenizer(ModalityTokenizer):
         model, mean, std = self.loaded
         with torch.no_grad():
             x = model.decode(torch.from_numpy(codes)[None])[0].numpy()
-        return x * std + mean
+        return self.postprocess(x * std + mean)
 
     def encode(self, raw: Any) -> np.ndarray:
         return self.encode_features(self.features(raw))
+
+    def postprocess(self, features: np.ndarray) -> np.ndarray:
+        """Decoded features → the modality's valid range (e.g. joint limits)."""
+        return features
+
+    def stream_decoder(self) -> "FeatureStream":
+        """A causal decoder that turns codes into features chunk by chunk (same as one offline decode)."""
+        from uniact_core.fsq_autoencoder import ChunkedDecoder
+
+        model, mean, std = self.loaded
+        return FeatureStream(ChunkedDecoder(model), mean, std, self)
+
+
+class FeatureStream:
+    def __init__(self, chunked, mean: np.ndarray, std: np.ndarray, tokenizer: FSQTokenizer):
+        self.chunked, self.mean, self.std, self.tokenizer = chunked, mean, std, tokenizer
+
+    def push(self, codes) -> np.ndarray:
+        import torch
+
+        codes = self.tokenizer.check_codes(np.asarray(codes))
+        with torch.no_grad():
+            frames = self.chunked.push(torch.from_numpy(codes)).numpy()
+        return self.tokenizer.postprocess(frames * self.std + self.mean)
+
+    def reset(self) -> None:
+        self.chunked.reset()

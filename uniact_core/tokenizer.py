@@ -51,6 +51,11 @@ class ModalityTokenizer(abc.ABC):
         """Read the user's file format into the raw input :meth:`encode` takes."""
         raise UniactInputError(f"modality {self.name!r} has no file loader")
 
+    def dataset_inputs(self, dataset: Any, record: Any) -> list[Any]:
+        """What this modality contributes for one dataset clip, as raw inputs for :meth:`encode`
+        (several for paraphrased text; none if the clip has nothing of this modality)."""
+        return []
+
     def describe(self) -> dict[str, Any]:
         """Extra facts for ``uniact plugins`` (checkpoint path, levels, ...)."""
         return {}
@@ -85,8 +90,10 @@ class TextTokenizer(ModalityTokenizer):
         """The text model's own special tokens (ids ≥ ``codebook_size``), kept where they are."""
 
     @abc.abstractmethod
-    def restricted(self, num_kept: int) -> "TextTokenizer":
-        """A tokenizer that emits only ids ``< num_kept``: rarer words are re-encoded with what is left."""
+    def restricted(self, num_kept: int, allowed: frozenset[int] | None = None) -> "TextTokenizer":
+        """A tokenizer that emits only ids ``< num_kept`` (and, if given, only ``allowed`` ones):
+        words whose tokens were dropped are re-encoded with what is left. Every byte token must
+        stay, so any string still encodes."""
 
     @abc.abstractmethod
     def decode(self, codes: np.ndarray) -> str:  # text is always decodable

@@ -33,8 +33,11 @@ class MotionTokenizer(FSQTokenizer):
     def clip_features(self, dataset, record) -> np.ndarray:
         return self.features(dataset.motion(record))
 
+    def postprocess(self, features: np.ndarray) -> np.ndarray:
+        return g1().clip(features).astype(np.float32)
+
     def decode(self, codes: np.ndarray) -> MotionClip:
-        dof_pos = g1().clip(self.decode_features(codes))
+        dof_pos = self.decode_features(codes)
         return MotionClip(dof_pos, MOTION_FPS, meta={"source": "motion tokens"})
 
     def load(self, path: str | os.PathLike) -> MotionClip:
@@ -42,3 +45,6 @@ class MotionTokenizer(FSQTokenizer):
         if path.suffix.lower() != ".npz":
             raise UniactInputError(f"{path}: motion files are MotionClip .npz archives")
         return MotionClip.load(path)
+
+    def dataset_inputs(self, dataset, record) -> list[MotionClip]:
+        return [dataset.motion(record)]

@@ -37,3 +37,6 @@ class MusicTokenizer(FSQTokenizer):
 
     def clip_features(self, dataset, record) -> np.ndarray:
         return self.features(dataset.audio_path(record))
+
+    def dataset_inputs(self, dataset, record) -> list:
+        return [dataset.audio_path(record)] if record.audio else []

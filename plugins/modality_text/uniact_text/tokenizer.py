@@ -85,11 +85,15 @@ def read_hf_tokenizer_dir(path: Path) -> tuple[dict[bytes, int], dict[str, int]]
 class QwenTextTokenizer(TextTokenizer):
     name = "text"
 
-    def __init__(self, ranks: dict[bytes, int], special_tokens: dict[str, int], source: str, num_kept: int | None = None):
+    def __init__(
+        self, ranks: dict[bytes, int], special_tokens: dict[str, int], source: str,
+        num_kept: int | None = None, allowed: frozenset[int] | None = None,
+    ):  # fmt: skip
         self._ranks = ranks
         self._specials = special_tokens
         self.source = source
         self.num_kept = len(ranks) if num_kept is None else num_kept
+        self.allowed = allowed
 
     @classmethod
     def from_rank_file(cls, path: str | os.PathLike | None = None) -> "QwenTextTokenizer":
@@ -118,14 +122,20 @@ class QwenTextTokenizer(TextTokenizer):
     def special_tokens(self) -> dict[str, int]:
         return dict(self._specials)
 
-    def restricted(self, num_kept: int) -> "QwenTextTokenizer":
+    def restricted(self, num_kept: int, allowed: frozenset[int] | None = None) -> "QwenTextTokenizer":
         if not 256 <= num_kept <= len(self._ranks):
             raise UniactInputError(f"cannot keep {num_kept} of {len(self._ranks)} text ranks")
-        return QwenTextTokenizer(self._ranks, self._specials, self.source, num_kept)
+        if self.allowed is not None:
+            allowed = self.allowed if allowed is None else self.allowed & allowed
+        return QwenTextTokenizer(self._ranks, self._specials, self.source, min(num_kept, self.num_kept), allowed)
 
     @cached_property
     def kept_ranks(self) -> dict[bytes, int]:
-        kept = {token: rank for token, rank in self._ranks.items() if rank < self.num_kept}
+        allowed = self.allowed
+        kept = {
+            token: rank for token, rank in self._ranks.items()
+            if rank < self.num_kept and (allowed is None or rank in allowed or len(token) == 1)
+        }  # fmt: skip
         missing = [b for b in range(256) if bytes([b]) not in kept]
         if missing:
             raise UniactInputError(f"{self.source}: byte tokens {missing[:5]}... fall below the cut; text would not round-trip")
@@ -156,6 +166,10 @@ class QwenTextTokenizer(TextTokenizer):
         codes = self.check_codes(codes) if len(codes) else np.zeros(0, dtype=np.int64)
         if len(codes) and codes.max() >= self.num_kept:
             raise UniactInputError(f"text id {int(codes.max())} is substituted by another modality")
+        if self.allowed is not None and len(codes):
+            unknown = [int(c) for c in codes if int(c) not in self.allowed and int(c) >= 256]
+            if unknown:
+                raise UniactInputError(f"text ids {unknown[:5]} are not in this model's vocabulary")
         return self._encoding.decode(codes.tolist())
 
     def describe(self) -> dict[str, Any]:
@@ -175,3 +189,6 @@ class QwenTextTokenizer(TextTokenizer):
         converter = _Converter(vocab_file="<in-memory>", pattern=QWEN_PATTERN)
         tokenizer = PreTrainedTokenizerFast(tokenizer_object=converter.converted())
         return tokenizer
+
+    def dataset_inputs(self, dataset, record) -> list[str]:
+        return list(record.texts)

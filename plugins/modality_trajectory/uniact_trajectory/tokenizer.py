@@ -195,6 +195,16 @@ class TrajectoryTokenizer(ModalityTokenizer):
         path = np.concatenate([np.asarray(start, dtype=np.float64)[None], np.asarray(start) + np.cumsum(steps, axis=0)])
         return Trajectory(path, TOKEN_FPS, heading)
 
+    def dataset_inputs(self, dataset, record) -> list[Trajectory]:
+        clip = dataset.motion(record)
+        if record.modality != "trajectory" or clip.root_pos is None:
+            return []
+        heading = None
+        if clip.root_quat is not None:
+            w, x, y, z = clip.root_quat[0]
+            heading = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+        return [Trajectory(clip.root_pos[:, :2], clip.fps, heading)]
+
     def load(self, path: str | os.PathLike) -> Trajectory:
         """Read ``.json`` (``{"fps", "positions"}`` or ``{"waypoints", "speed"}``) or ``.csv``
         (columns ``t,x,y`` — rate from the timestamps — or ``x,y`` with a ``speed`` column / header value)."""

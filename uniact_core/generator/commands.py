@@ -1,0 +1,131 @@
+"""CLI glue: ``uniact train generator`` and ``uniact generate``."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import typer
+
+from uniact_core.errors import UniactInputError
+from uniact_core.paths import models_dir
+
+
+def default_generator_dir() -> Path:
+    return models_dir() / "generator"
+
+
+def train_generator_command(
+    data: Path = typer.Option(..., "--data", help="Dataset directory (uniact data synth)."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Checkpoint directory [default: models/generator]."),
+    tokenizers: Optional[Path] = typer.Option(None, "--tokenizers", help="Folder with tokenizers/<modality> [default: models]."),
+    base_model: Optional[Path] = typer.Option(None, "--base-model", help="Local Qwen2/2.5 checkpoint to fine-tune."),
+    lora: bool = typer.Option(False, "--lora", help="Fine-tune the base model with peft LoRA adapters."),
+    steps: int = typer.Option(2000, "--steps"),
+    batch_size: int = typer.Option(16, "--batch-size"),
+    lr: float = typer.Option(5e-4, "--lr"),
+    seed: int = typer.Option(0, "--seed"),
+    hidden: int = typer.Option(256, "--hidden", help="Demo model width."),
+    layers: int = typer.Option(4, "--layers", help="Demo model depth."),
+    window_seconds: float = typer.Option(10.0, "--window-seconds", help="Sliding window over music/trajectory."),
+) -> None:
+    """Train the motion generator (demo model from scratch, or LoRA on a real Qwen2.5)."""
+    import os
+
+    from uniact_core.generator.model import GeneratorSpec
+    from uniact_core.generator.training import GeneratorTraining, train_generator
+    from uniact_core.vocabulary import build_vocabulary
+
+    if tokenizers:
+        os.environ["UNIACT_MODELS"] = str(tokenizers)
+        from uniact_core.plugins import reset_registry
+
+        reset_registry()
+    vocab = build_vocabulary("substitute")
+    spec = GeneratorSpec(hidden_size=hidden, layers=layers, window_seconds=window_seconds,
+                         intermediate_size=3 * hidden, heads=max(1, hidden // 64), kv_heads=max(1, hidden // 128))  # fmt: skip
+    config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed)
+    train_generator(vocab, data, out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
+
+
+def load_conditions(vocab, text, music, trajectory, motion) -> dict[str, np.ndarray]:
+    conditions = {}
+    for modality, raw in (("text", text), ("music", music), ("trajectory", trajectory), ("motion", motion)):
+        if raw is None:
+            continue
+        tokenizer = vocab.tokenizer(modality)
+        value = raw if modality == "text" else tokenizer.load(raw)
+        conditions[modality] = tokenizer.encode(value)
+    if not conditions:
+        raise UniactInputError("give at least one instruction: --text, --music, --trajectory or --motion")
+    return conditions
+
+
+def unseen_share(generator, text: str) -> float:
+    """Share of an instruction's characters the demo model only knows as raw bytes."""
+    ids = generator.vocab.tokenizer("text").encode(text)
+    return float(np.mean([i < 256 and text.strip() != "" for i in ids]))
+
+
+def generate_command(
+    text: Optional[str] = typer.Option(None, "--text", help="A text instruction."),
+    music: Optional[Path] = typer.Option(None, "--music", help="Audio file (WAV/FLAC/OGG/MP3)."),
+    trajectory: Optional[Path] = typer.Option(None, "--trajectory", help="Root path, CSV or JSON."),
+    motion: Optional[Path] = typer.Option(None, "--motion", help="Reference motion (.npz) to refine."),
+    compose: bool = typer.Option(False, "--compose", help="Upper body from --text, lower body from --trajectory."),
+    model: Optional[Path] = typer.Option(None, "--model", help="Generator directory [default: the shipped demo model]."),
+    seconds: Optional[float] = typer.Option(None, "--seconds", help="Maximum duration."),
+    seed: int = typer.Option(0, "--seed"),
+    temperature: float = typer.Option(0.8, "--temperature"),
+    out: Path = typer.Option(..., "--out", help="Where to write the MotionClip (.npz, 30 fps)."),
+    render: Optional[Path] = typer.Option(None, "--render", help="Also render it (.mp4, .gif or .png)."),
+) -> None:
+    """Generate a G1 motion from any subset of text, music, trajectory and reference motion."""
+    from uniact_core.dataset.compose import compose_body_parts
+    from uniact_core.generator.model import MotionGenerator
+    from uniact_core.generator.sampling import Sampling, Timing, generate_conditioned, stream_frames
+    from uniact_core.motion import MotionClip
+    from uniact_core.vocabulary import build_vocabulary
+
+    vocab = build_vocabulary("substitute")
+    generator = MotionGenerator.load(model or default_generator_dir(), vocab)
+    target = vocab.tokenizer(generator.spec.target_modality)
+    rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
+    sampling = Sampling(temperature=temperature, seed=seed)
+    if text and unseen_share(generator, text) > 0.5:
+        typer.echo("warning: most of this instruction is unknown to the model's vocabulary; expect a generic motion", err=True)
+
+    def run(conditions: dict[str, np.ndarray]) -> tuple[MotionClip, Timing, int]:
+        timing = Timing()
+        decoder = target.stream_decoder()
+        tokens = generate_conditioned(generator, conditions, rates, float(target.token_rate), None, seconds, sampling, timing)
+        frames = list(stream_frames(tokens, decoder, chunk=2))
+        if not frames:
+            raise UniactInputError("the model ended the motion before producing any frame; try another --seed")
+        dof = np.concatenate(frames)
+        return MotionClip(dof, target.feature_fps, meta={"conditions": sorted(conditions)}), timing, timing.tokens
+
+    started = time.perf_counter()
+    if compose:
+        if not (text and trajectory):
+            raise UniactInputError("--compose needs both --text and --trajectory")
+        upper, t1, n1 = run(load_conditions(vocab, text, None, None, None))
+        lower, t2, n2 = run(load_conditions(vocab, None, None, trajectory, None))
+        clip, timing, n = compose_body_parts(upper, lower), t1, n1 + n2
+    else:
+        clip, timing, n = run(load_conditions(vocab, text, music, trajectory, motion))
+    wall = time.perf_counter() - started
+    clip.meta.update({"text": text, "seed": seed})
+    clip.save(out)
+    rtf = clip.duration / wall if wall else float("inf")
+    typer.echo(
+        f"{out}: {n} tokens, {clip.duration:.2f} s of motion; first token {1000 * (timing.first_token_s or 0):.1f} ms, "
+        f"{timing.tokens_per_s:.0f} tokens/s, {rtf:.1f}x real time"
+    )
+    if render:
+        from uniact_core.render import render_clip
+
+        render_clip(clip, render)
+        typer.echo(f"rendered {render}")

@@ -1,0 +1,232 @@
+"""The generator network and its checkpoints.
+
+Two ways to get one:
+
+* **demo** (``MotionGenerator.new_compact``): a small Qwen2 trained from scratch. It keeps the
+  Table A1 global ids but has embedding rows only for ids it can meet — the text ids of its
+  corpus (plus all 256 byte tokens, so any instruction still encodes), the special tokens and
+  every codebook — through an explicit :class:`IdMap` saved with the checkpoint. A 151k-row
+  head is ~9× slower to train on a CPU than a compact one.
+* **a real Qwen2.5 checkpoint** (``MotionGenerator.from_base_model``): global ids are model ids
+  (substitute layout); the substituted rows are re-initialised from the mean text embedding
+  plus noise and fine-tuned with peft LoRA, modality rows trainable.
+
+A checkpoint directory holds ``generator.json`` (spec + vocabulary layout), ``id_map.npy`` and
+``model/`` (``save_pretrained``; adapters in ``adapter/`` for LoRA). Loading checks the layout
+against the vocabulary of the installed plugins: a mismatch is an error, not silent garbage.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from uniact_core.errors import MissingCheckpointError, UniactInputError, VocabularyError
+from uniact_core.vocabulary import EOM, SOM, UnifiedVocabulary
+
+LORA_TARGETS = ["q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj"]
+
+
+@dataclass
+class GeneratorSpec:
+    target_modality: str = "motion"
+    mode: str = "compact"  # "compact" (demo id map) or "full" (global ids are model ids)
+    window_seconds: float = 10.0  # training window of music/trajectory conditions
+    max_seconds: float = 12.0  # default cap for open-ended (text) generation
+    hidden_size: int = 256
+    layers: int = 4
+    heads: int = 4
+    kv_heads: int = 2
+    intermediate_size: int = 768
+    base_model: str | None = None
+    lora: bool = False
+    trained: dict[str, Any] = field(default_factory=dict)
+
+
+class IdMap:
+    """Global vocabulary id ↔ model row."""
+
+    def __init__(self, global_ids: np.ndarray, vocab_size: int):
+        self.global_ids = np.asarray(global_ids, dtype=np.int64)
+        if np.any(np.diff(self.global_ids) <= 0):
+            raise VocabularyError("id map must be strictly increasing")
+        self.lookup = np.full(vocab_size, -1, dtype=np.int64)
+        self.lookup[self.global_ids] = np.arange(len(self.global_ids))
+
+    @classmethod
+    def identity(cls, vocab_size: int) -> "IdMap":
+        return cls(np.arange(vocab_size), vocab_size)
+
+    def __len__(self) -> int:
+        return len(self.global_ids)
+
+    def to_rows(self, global_ids: np.ndarray) -> np.ndarray:
+        rows = self.lookup[np.asarray(global_ids, dtype=np.int64)]
+        if np.any(rows < 0):
+            missing = np.asarray(global_ids)[rows < 0][:5].tolist()
+            raise VocabularyError(f"ids {missing} have no row in this model")
+        return rows
+
+    def to_global(self, rows: np.ndarray) -> np.ndarray:
+        return self.global_ids[np.asarray(rows, dtype=np.int64)]
+
+
+def compact_ids(vocab: UnifiedVocabulary, text_ids: set[int]) -> np.ndarray:
+    """Rows of a demo model: seen text ids, byte tokens, specials, delimiters and all codebooks."""
+    keep = set(range(256)) | {int(i) for i in text_ids}
+    for r in vocab.ranges:
+        if r.kind in ("special", "delimiter", "codebook"):
+            keep.update(range(r.start, r.stop))
+    return np.array(sorted(keep), dtype=np.int64)
+
+
+class MotionGenerator:
+    """A causal LM over the unified vocabulary, with the id map and the spec it was built with."""
+
+    def __init__(self, vocab: UnifiedVocabulary, model, id_map: IdMap, spec: GeneratorSpec):
+        self.vocab = vocab
+        self.model = model
+        self.id_map = id_map
+        self.spec = spec
+        if spec.mode == "compact":
+            # The text ids this model has rows for; BPE over them (plus bytes) never leaves the map.
+            text = vocab.range_of("text")
+            allowed = frozenset(int(i) for i in id_map.global_ids if text.start <= i < text.stop)
+            vocab.tokenizers["text"] = vocab.tokenizer("text").restricted(len(text), allowed)
+
+    # -- construction --------------------------------------------------------------------------
+    @classmethod
+    def new_compact(cls, vocab: UnifiedVocabulary, text_ids: set[int], spec: GeneratorSpec, seed: int = 0):
+        from transformers import Qwen2Config, Qwen2ForCausalLM
+
+        id_map = IdMap(compact_ids(vocab, text_ids), vocab.size)
+        config = Qwen2Config(
+            vocab_size=len(id_map), hidden_size=spec.hidden_size, num_hidden_layers=spec.layers,
+            num_attention_heads=spec.heads, num_key_value_heads=spec.kv_heads,
+            intermediate_size=spec.intermediate_size, max_position_embeddings=2048,
+            tie_word_embeddings=True, rope_theta=10000.0,
+            bos_token_id=None, eos_token_id=int(id_map.to_rows([vocab.special(EOM)])[0]), pad_token_id=0,
+        )  # fmt: skip
+        torch.manual_seed(seed)
+        return cls(vocab, Qwen2ForCausalLM(config), id_map, spec)
+
+    @classmethod
+    def from_base_model(cls, path: str | os.PathLike, vocab: UnifiedVocabulary, spec: GeneratorSpec, lora: bool = True,
+                        lora_rank: int = 16, seed: int = 0):  # fmt: skip
+        """A local Qwen2/2.5 checkpoint with modality rows placed per the vocabulary (substitute mode)."""
+        from transformers import AutoModelForCausalLM
+
+        path = Path(path)
+        if not (path / "config.json").is_file():
+            raise UniactInputError(f"{path}: not a Hugging Face model directory (no config.json)")
+        if vocab.mode != "substitute":
+            raise VocabularyError("a pretrained text model needs the substitute layout (paper Table A1)")
+        model = AutoModelForCausalLM.from_pretrained(path, torch_dtype=torch.float32)
+        rows = model.get_input_embeddings().weight.shape[0]
+        if rows < vocab.size:
+            model.resize_token_embeddings(vocab.size)
+        new_ids = np.array([i for r in vocab.ranges if r.kind in ("special", "delimiter", "codebook") for i in range(r.start, r.stop)])
+        generator = torch.Generator().manual_seed(seed)
+        with torch.no_grad():
+            text = vocab.range_of("text")
+            for weight in {id(w): w for w in (model.get_input_embeddings().weight, model.get_output_embeddings().weight)}.values():
+                mean = weight[: text.stop].mean(0)
+                std = weight[: text.stop].std(0)
+                noise = torch.randn(len(new_ids), weight.shape[1], generator=generator) * std * 0.1
+                weight[torch.from_numpy(new_ids)] = mean + noise
+        spec.mode, spec.base_model, spec.lora = "full", str(path), lora
+        if lora:
+            from peft import LoraConfig, get_peft_model
+
+            model = get_peft_model(
+                model,
+                LoraConfig(
+                    r=lora_rank, lora_alpha=2 * lora_rank, lora_dropout=0.0, target_modules=LORA_TARGETS,
+                    trainable_token_indices={"embed_tokens": new_ids.tolist()}, task_type="CAUSAL_LM",
+                ),
+            )  # fmt: skip
+        return cls(vocab, model, IdMap.identity(model.get_input_embeddings().weight.shape[0]), spec)
+
+    # -- persistence ---------------------------------------------------------------------------
+    def save(self, out: str | os.PathLike) -> Path:
+        """Write the checkpoint directory atomically (built aside, then swapped in)."""
+        out = Path(out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+        try:
+            meta = {"spec": asdict(self.spec), "layout": self.vocab.layout()}
+            np.save(tmp / "id_map.npy", self.id_map.global_ids)
+            if self.spec.lora:
+                self.model.save_pretrained(tmp / "adapter")
+            else:
+                half = self.spec.mode == "compact"  # the shipped demo model stays small
+                model = self.model.to(torch.float16) if half else self.model
+                model.save_pretrained(tmp / "model", safe_serialization=True)
+                self.model.to(torch.float32)
+            (tmp / "generator.json").write_text(json.dumps(meta, indent=2))
+            if out.exists():
+                old = out.with_name(f".{out.name}.old")
+                shutil.rmtree(old, ignore_errors=True)
+                os.replace(out, old)
+                os.replace(tmp, out)
+                shutil.rmtree(old, ignore_errors=True)
+            else:
+                os.replace(tmp, out)
+            return out
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+    @classmethod
+    def load(cls, path: str | os.PathLike, vocab: UnifiedVocabulary) -> "MotionGenerator":
+        from transformers import AutoModelForCausalLM
+
+        path = Path(path)
+        meta_file = path / "generator.json"
+        if not meta_file.is_file():
+            raise MissingCheckpointError(
+                f"no generator at {path}; train one with `uniact train generator --data DIR --out {path}`"
+            )
+        meta = json.loads(meta_file.read_text())
+        vocab.check_layout(meta["layout"], source=f"generator checkpoint {path}")
+        spec = GeneratorSpec(**meta["spec"])
+        id_map = IdMap(np.load(path / "id_map.npy"), max(vocab.size, int(np.load(path / "id_map.npy").max()) + 1))
+        if spec.lora:
+            from peft import PeftModel
+
+            base = AutoModelForCausalLM.from_pretrained(spec.base_model, torch_dtype=torch.float32)
+            if base.get_input_embeddings().weight.shape[0] < vocab.size:
+                base.resize_token_embeddings(vocab.size)
+            model = PeftModel.from_pretrained(base, path / "adapter")
+        else:
+            model = AutoModelForCausalLM.from_pretrained(path / "model", torch_dtype=torch.float32)
+        return cls(vocab, model.eval(), id_map, spec)
+
+    # -- helpers -------------------------------------------------------------------------------
+    def base_lm(self):
+        """The plain ``Qwen2ForCausalLM`` (LoRA adapters merged for inference)."""
+        model = self.model
+        if hasattr(model, "merge_and_unload"):
+            model = model.merge_and_unload()
+            self.model = model
+        return model
+
+    def target_rows(self) -> np.ndarray:
+        ids = self.vocab.range_of(self.spec.target_modality)
+        return self.id_map.to_rows(np.arange(ids.start, ids.stop))
+
+    def special_row(self, name: str) -> int:
+        return int(self.id_map.to_rows([self.vocab.special(name)])[0])
+
+    def som_row(self) -> int:
+        return self.special_row(SOM)
+
+    def eom_row(self) -> int:
+        return self.special_row(EOM)

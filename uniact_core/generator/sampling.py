@@ -1,0 +1,158 @@
+"""Constrained, streaming generation.
+
+After ``<SOM>`` only target-modality ids and ``<EOM>`` can be produced: the head is evaluated
+for those rows only (one matrix slice, computed once), which both enforces the grammar and
+saves work. Tokens are yielded as they are sampled; ``stream_frames`` decodes them through the
+causal :class:`~uniact_core.fsq_autoencoder.ChunkedDecoder` every ``chunk`` tokens.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Iterator
+
+import numpy as np
+import torch
+
+from uniact_core.generator.model import MotionGenerator
+from uniact_core.generator.sequences import HISTORY_TOKENS
+from uniact_core.vocabulary import SOM
+
+
+@dataclass
+class Sampling:
+    temperature: float = 0.8
+    top_k: int = 50
+    top_p: float = 0.95
+    seed: int = 0
+
+
+@dataclass
+class Timing:
+    first_token_s: float | None = None
+    tokens: int = 0
+    seconds: float = 0.0
+
+    @property
+    def tokens_per_s(self) -> float:
+        return self.tokens / self.seconds if self.seconds else 0.0
+
+
+def prompt_ids(generator: MotionGenerator, conditions: dict[str, np.ndarray], history: np.ndarray | None) -> np.ndarray:
+    """Global ids of the prompt: wrapped conditions, ``<SOM>``, then the motion history."""
+    vocab = generator.vocab
+    target = generator.spec.target_modality
+    parts = [vocab.wrap(m, vocab.to_global(m, conditions[m])) for m in sorted(conditions, key=lambda m: vocab.range_of(m).start)]
+    parts.append(np.array([vocab.special(SOM)]))
+    if history is not None and len(history):
+        parts.append(vocab.to_global(target, np.asarray(history)[-HISTORY_TOKENS:]))
+    return np.concatenate(parts).astype(np.int64)
+
+
+def _sample(logits: torch.Tensor, cfg: Sampling, rng: torch.Generator) -> int:
+    if cfg.temperature <= 0:
+        return int(torch.argmax(logits))
+    logits = logits / cfg.temperature
+    if cfg.top_k and cfg.top_k < logits.numel():
+        kth = torch.topk(logits, cfg.top_k).values[-1]
+        logits = torch.where(logits < kth, torch.full_like(logits, -torch.inf), logits)
+    probs = torch.softmax(logits, dim=-1)
+    if cfg.top_p < 1.0:
+        sorted_p, order = torch.sort(probs, descending=True)
+        cut = torch.cumsum(sorted_p, 0) - sorted_p > cfg.top_p
+        sorted_p[cut] = 0.0
+        probs = torch.zeros_like(probs).scatter(0, order, sorted_p)
+    return int(torch.multinomial(probs / probs.sum(), 1, generator=rng))
+
+
+@torch.inference_mode()
+def generate_tokens(
+    generator: MotionGenerator,
+    conditions: dict[str, np.ndarray],
+    history: np.ndarray | None = None,
+    max_tokens: int = 180,
+    min_tokens: int = 0,
+    sampling: Sampling = Sampling(),
+    timing: Timing | None = None,
+) -> Iterator[int]:
+    """Yield local target codes until ``<EOM>`` (not before ``min_tokens``) or ``max_tokens``."""
+    lm = generator.base_lm().eval()
+    rng = torch.Generator().manual_seed(sampling.seed)
+    rows = torch.from_numpy(generator.target_rows())
+    eom_row = generator.eom_row()
+    allowed = torch.cat([rows, torch.tensor([eom_row])])
+    head = lm.get_output_embeddings().weight[allowed].contiguous()  # [n_allowed, hidden]
+    eom_index = len(rows)
+    ids = torch.from_numpy(generator.id_map.to_rows(prompt_ids(generator, conditions, history)))[None]
+    started = time.perf_counter()
+    past = None
+    for step in range(max_tokens):
+        out = lm.model(input_ids=ids, past_key_values=past, use_cache=True)
+        past = out.past_key_values
+        logits = out.last_hidden_state[0, -1] @ head.T
+        if step < min_tokens:
+            logits[eom_index] = -torch.inf
+        choice = _sample(logits, sampling, rng)
+        if timing is not None:
+            if timing.first_token_s is None:
+                timing.first_token_s = time.perf_counter() - started
+            timing.tokens = step + 1
+            timing.seconds = time.perf_counter() - started
+        if choice == eom_index:
+            return
+        yield choice
+        ids = allowed[choice].view(1, 1)
+
+
+def generate_conditioned(
+    generator: MotionGenerator,
+    conditions: dict[str, np.ndarray],
+    rates: dict[str, float | None],
+    target_rate: float,
+    history: np.ndarray | None = None,
+    max_seconds: float | None = None,
+    sampling: Sampling = Sampling(),
+    timing: Timing | None = None,
+) -> Iterator[int]:
+    """Generation for any condition set, sliding the window over long music/trajectory conditions.
+
+    Timed conditions (a rate) fix the motion's length: ``<EOM>`` is masked until it is covered.
+    Windows after the first keep the last 10 motion tokens as history, so the motion is seamless.
+    """
+    timed = {m: r for m, r in rates.items() if r is not None and m in conditions}
+    window = generator.spec.window_seconds
+    if not timed:
+        limit = int(round((max_seconds or generator.spec.max_seconds) * target_rate))
+        yield from generate_tokens(generator, conditions, history, limit, 0, sampling, timing)
+        return
+    duration = min(len(conditions[m]) / r for m, r in timed.items())
+    if max_seconds:
+        duration = min(duration, max_seconds)
+    produced: list[int] = list(history) if history is not None else []
+    start = 0.0
+    while start < duration - 1e-6:
+        stop = min(duration, start + window)
+        window_conditions = {
+            m: (codes[int(round(start * timed[m])) : int(round(stop * timed[m]))] if m in timed else codes)
+            for m, codes in conditions.items()
+        }
+        n = int(round((stop - start) * target_rate))
+        hist = np.asarray(produced[-HISTORY_TOKENS:]) if produced else None
+        for token in generate_tokens(generator, window_conditions, hist, n, n, sampling, timing):
+            produced.append(token)
+            yield token
+        start = stop
+        sampling = Sampling(sampling.temperature, sampling.top_k, sampling.top_p, sampling.seed + 1)
+
+
+def stream_frames(tokens: Iterator[int], decoder, chunk: int = 2) -> Iterator[np.ndarray]:
+    """Decode tokens as they arrive: ``decoder.push`` every ``chunk`` tokens (frames [n, D])."""
+    pending: list[int] = []
+    for token in tokens:
+        pending.append(token)
+        if len(pending) >= chunk:
+            yield decoder.push(pending)
+            pending = []
+    if pending:
+        yield decoder.push(pending)

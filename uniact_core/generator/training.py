@@ -1,0 +1,175 @@
+"""``uniact train generator``: tokenize a dataset, build examples, train with the HF Trainer.
+
+The same command scales to several GPUs unchanged (``accelerate launch`` / ``torchrun``), since
+the loop is the Hugging Face ``Trainer``; on this CPU it trains the compact demo model.
+Resumable: Trainer checkpoints go to ``OUT/checkpoints`` and a rerun continues from the last.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from uniact_core.dataset import Dataset
+from uniact_core.dataset.noise import NoiseModel
+from uniact_core.generator.model import GeneratorSpec, MotionGenerator
+from uniact_core.generator.sequences import IGNORE, ClipTokens, Example, window_examples
+from uniact_core.vocabulary import UnifiedVocabulary
+
+
+@dataclass
+class GeneratorTraining:
+    steps: int = 2000
+    batch_size: int = 16
+    lr: float = 5e-4
+    warmup_steps: int = 100
+    seed: int = 0
+    text_dropout: float = 0.3  # share of music/trajectory examples trained without their text
+    reference_share: float = 0.15  # share of clips that also give a noisy-reference → motion example
+    epochs_of_windows: int = 8  # window draws per clip (fresh random windows each draw)
+    eval_steps: int = 250
+    save_steps: int = 250
+
+
+def tokenize_dataset(vocab: UnifiedVocabulary, dataset: Dataset, split: str, target: str, log=print) -> list[ClipTokens]:
+    """Every clip of ``split`` as local codes of every modality it has."""
+    target_tok = vocab.tokenizer(target)
+    rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
+    clips = []
+    records = dataset.select(split=split)
+    started = time.perf_counter()
+    for i, record in enumerate(records):
+        motion = target_tok.dataset_inputs(dataset, record)[0]
+        tokens = ClipTokens(target=target_tok.encode(motion), target_rate=float(target_tok.token_rate), rates=rates)
+        for modality in vocab.modalities:
+            if modality == target:
+                continue
+            inputs = vocab.tokenizer(modality).dataset_inputs(dataset, record)
+            if not inputs:
+                continue
+            if modality == "text":
+                tokens.texts = [vocab.tokenizer("text").encode(t) for t in inputs]
+            else:
+                tokens.conditions[modality] = vocab.tokenizer(modality).encode(inputs[0])
+        clips.append(tokens)
+        if log and (i + 1) % 200 == 0:
+            log(f"tokenized {i + 1}/{len(records)} {split} clips ({time.perf_counter() - started:.0f} s)")
+    return clips
+
+
+def reference_examples(vocab, dataset, split, target, share, rng) -> list[tuple[np.ndarray, np.ndarray]]:
+    """(noisy reference codes, clean codes) pairs: the paper's motion → denoised motion task."""
+    target_tok = vocab.tokenizer(target)
+    noise = NoiseModel()
+    pairs = []
+    for record in dataset.select(split=split):
+        if rng.random() >= share:
+            continue
+        clip = target_tok.dataset_inputs(dataset, record)[0]
+        noisy = noise.apply(clip, rng)
+        pairs.append((target_tok.encode(noisy), target_tok.encode(clip)))
+    return pairs
+
+
+def build_examples(vocab, clips, pairs, spec: GeneratorSpec, config: GeneratorTraining, rng) -> list[Example]:
+    from uniact_core.generator.sequences import build_example
+
+    examples = []
+    for _ in range(config.epochs_of_windows):
+        for clip in clips:
+            dropout = config.text_dropout if clip.conditions else 0.0
+            examples += window_examples(vocab, spec.target_modality, clip, spec.window_seconds, rng, dropout)
+    window = int(spec.window_seconds * 15)
+    for noisy, clean in pairs:
+        examples.append(build_example(vocab, spec.target_modality, clean[:window], {spec.target_modality: noisy[:window]}, end=len(clean) <= window))
+    order = rng.permutation(len(examples))
+    return [examples[i] for i in order]
+
+
+class _Examples(torch.utils.data.Dataset):
+    def __init__(self, examples: list[Example], generator: MotionGenerator):
+        self.rows = [(generator.id_map.to_rows(e.input_ids), e.labels) for e in examples]
+        self.id_map = generator.id_map
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def __getitem__(self, i: int) -> dict[str, Any]:
+        ids, labels = self.rows[i]
+        label_rows = np.where(labels == IGNORE, IGNORE, self.id_map.lookup[np.maximum(labels, 0)])
+        return {"input_ids": ids, "labels": label_rows}
+
+
+def collate(batch: list[dict[str, Any]]) -> dict[str, torch.Tensor]:
+    n = max(len(b["input_ids"]) for b in batch)
+    ids = torch.zeros(len(batch), n, dtype=torch.long)
+    labels = torch.full((len(batch), n), IGNORE, dtype=torch.long)
+    mask = torch.zeros(len(batch), n, dtype=torch.long)
+    for i, b in enumerate(batch):
+        k = len(b["input_ids"])
+        ids[i, :k] = torch.from_numpy(b["input_ids"])
+        labels[i, :k] = torch.from_numpy(b["labels"])
+        mask[i, :k] = 1
+    return {"input_ids": ids, "labels": labels, "attention_mask": mask}
+
+
+def train_generator(
+    vocab: UnifiedVocabulary,
+    data: str | Path,
+    out: str | Path,
+    spec: GeneratorSpec,
+    config: GeneratorTraining,
+    base_model: str | None = None,
+    lora: bool = False,
+    log=print,
+) -> MotionGenerator:
+    from transformers import Trainer, TrainingArguments
+
+    out = Path(out)
+    dataset = Dataset(data)
+    rng = np.random.default_rng(config.seed)
+    train_clips = tokenize_dataset(vocab, dataset, "train", spec.target_modality, log)
+    test_clips = tokenize_dataset(vocab, dataset, "test", spec.target_modality, log)
+    pairs = reference_examples(vocab, dataset, "train", spec.target_modality, config.reference_share, rng)
+    if base_model:
+        generator = MotionGenerator.from_base_model(base_model, vocab, spec, lora=lora, seed=config.seed)
+    else:
+        text_ids = {int(i) for c in train_clips + test_clips for t in c.texts for i in t}
+        generator = MotionGenerator.new_compact(vocab, text_ids, spec, seed=config.seed)
+    train_examples = build_examples(vocab, train_clips, pairs, spec, config, rng)
+    eval_examples = build_examples(vocab, test_clips, [], spec, GeneratorTraining(epochs_of_windows=1), rng)[:256]
+    tokens = sum(len(e.input_ids) for e in train_examples)
+    log(f"{len(train_examples)} training examples ({tokens:,} tokens), {len(eval_examples)} eval; "
+        f"model {sum(p.numel() for p in generator.model.parameters()) / 1e6:.1f} M parameters, {len(generator.id_map):,} rows")  # fmt: skip
+    args = TrainingArguments(
+        output_dir=str(out / "checkpoints"), max_steps=config.steps, per_device_train_batch_size=config.batch_size,
+        per_device_eval_batch_size=config.batch_size, learning_rate=config.lr, warmup_steps=config.warmup_steps,
+        lr_scheduler_type="cosine", weight_decay=0.01, logging_steps=50, eval_strategy="steps",
+        eval_steps=config.eval_steps, save_steps=config.save_steps, save_total_limit=2, seed=config.seed,
+        data_seed=config.seed, report_to=[], use_cpu=not torch.cuda.is_available(), dataloader_num_workers=0,
+        remove_unused_columns=False, disable_tqdm=False, save_safetensors=True,
+    )  # fmt: skip
+    trainer = Trainer(
+        model=generator.model, args=args, train_dataset=_Examples(train_examples, generator),
+        eval_dataset=_Examples(eval_examples, generator), data_collator=collate,
+    )  # fmt: skip
+    resume = any((out / "checkpoints").glob("checkpoint-*")) if (out / "checkpoints").exists() else False
+    started = time.perf_counter()
+    result = trainer.train(resume_from_checkpoint=True if resume else None)
+    seconds = time.perf_counter() - started
+    metrics = trainer.evaluate()
+    tokens_seen = config.steps * config.batch_size * (tokens / max(1, len(train_examples)))
+    spec.trained = {
+        "steps": config.steps, "seed": config.seed, "data": str(data), "dataset_scale": dataset.info.get("scale"),
+        "train_examples": len(train_examples), "train_loss": round(float(result.training_loss), 4),
+        "eval_loss": round(float(metrics["eval_loss"]), 4), "seconds": round(seconds, 1),
+        "train_tokens_per_s": round(tokens_seen / seconds, 1) if not resume else None,
+    }  # fmt: skip
+    generator.save(out)
+    log(f"generator → {out}: eval loss {metrics['eval_loss']:.3f}, {spec.trained['train_tokens_per_s']} train tokens/s")
+    return generator
