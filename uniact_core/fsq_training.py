@@ -156,7 +156,7 @@ def train_tokenizer(
         optimiser.step()
         schedule.step()
         step += 1
-        metrics = {"loss": float(loss)}
+        metrics = {"loss": float(loss.detach())}
         if step % config.eval_every == 0 or step == config.steps:
             metrics |= {f"val_{k}": v for k, v in evaluate(model, val_n).items()}
         if step % config.checkpoint_every == 0 or step == config.steps:

@@ -152,7 +152,7 @@ def train_generator(
         lr_scheduler_type="cosine", weight_decay=0.01, logging_steps=50, eval_strategy="steps",
         eval_steps=config.eval_steps, save_steps=config.save_steps, save_total_limit=2, seed=config.seed,
         data_seed=config.seed, report_to=[], use_cpu=not torch.cuda.is_available(), dataloader_num_workers=0,
-        remove_unused_columns=False, disable_tqdm=False, save_safetensors=True,
+        remove_unused_columns=False, disable_tqdm=False,
     )  # fmt: skip
     trainer = Trainer(
         model=generator.model, args=args, train_dataset=_Examples(train_examples, generator),

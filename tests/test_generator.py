@@ -1,0 +1,172 @@
+"""The generator end to end on a tiny dataset: tokenizer → LM training → constrained generation.
+
+Also the path a user's real Qwen2.5 checkpoint takes: a tiny random Qwen2 saved to disk,
+reloaded, fine-tuned with LoRA, adapters saved, loaded and merged.
+"""
+
+import json
+
+import numpy as np
+import pytest
+
+from uniact_core.dataset.format import Sample, write_dataset
+from uniact_core.errors import VocabularyError
+from uniact_core.motion import MotionClip
+from uniact_core.robot import g1
+
+
+def wave(side: str, seconds: float, rng) -> MotionClip:
+    spec = g1()
+    t = np.arange(int(seconds * 30)) / 30
+    dof = np.tile(spec.default_pos, (len(t), 1))
+    env = np.sin(np.pi * t / t[-1])
+    joint = spec.index(f"{side}_shoulder_roll_joint")
+    sign = 1 if side == "left" else -1
+    dof[:, joint] += sign * env * (1.0 + 0.2 * np.sin(2 * np.pi * 1.5 * t + rng.uniform(0, 1)))
+    return MotionClip(dof, 30.0)
+
+
+@pytest.fixture(scope="module")
+def tiny_world(tmp_path_factory):
+    """A 2-instruction dataset, a tiny motion tokenizer, and a registry that sees it."""
+    import os
+
+    from uniact_core.fsq_training import train_tokenizer, training_config
+    from uniact_core.plugins import load_entry_points, new_registry
+
+    root = tmp_path_factory.mktemp("world")
+    rng = np.random.default_rng(0)
+    samples = []
+    for i in range(24):
+        side = "left" if i % 2 == 0 else "right"
+        samples.append(Sample("text", f"{side}{i // 4}", wave(side, rng.uniform(2.0, 3.0), rng),
+                              texts=[f"wave the {side} hand", f"raise the {side} arm and wave"], verbs=["wave"]))  # fmt: skip
+    data = write_dataset(root / "data", samples, {"name": "tiny", "scale": "test"}, seed=0)
+    features = [s.motion.dof_pos for s in samples]
+    config = training_config(levels=(4, 4, 3), hidden=32, steps=150, batch_size=8, window=32, seed=0, lr=1e-3)
+    train_tokenizer("motion", features, features[:4], 30.0, config, root / "models" / "tokenizers" / "motion")
+    old = os.environ.get("UNIACT_MODELS")
+    os.environ["UNIACT_MODELS"] = str(root / "models")
+    registry = new_registry()
+    load_entry_points(registry)
+    yield root, data, registry
+    if old is None:
+        os.environ.pop("UNIACT_MODELS")
+    else:
+        os.environ["UNIACT_MODELS"] = old
+
+
+@pytest.fixture(scope="module")
+def trained(tiny_world):
+    from uniact_core.generator.model import GeneratorSpec
+    from uniact_core.generator.training import GeneratorTraining, train_generator
+    from uniact_core.vocabulary import build_vocabulary
+
+    root, data, registry = tiny_world
+    vocab = build_vocabulary("substitute", registry)
+    spec = GeneratorSpec(hidden_size=64, layers=2, heads=2, kv_heads=1, intermediate_size=128, window_seconds=4.0)
+    generator = train_generator(vocab, data, root / "gen", spec, GeneratorTraining(steps=120, batch_size=8, lr=2e-3, eval_steps=60, save_steps=60), log=lambda *_: None)
+    return root, registry, generator
+
+
+def test_vocab_reflects_the_checkpoint_levels(tiny_world):
+    from uniact_core.vocabulary import build_vocabulary
+
+    _, _, registry = tiny_world
+    vocab = build_vocabulary("substitute", registry)
+    assert len(vocab.range_of("motion")) == 48  # levels (4, 4, 3)
+
+
+def test_generation_is_constrained_and_loads_back(trained):
+    from uniact_core.generator.model import MotionGenerator
+    from uniact_core.generator.sampling import Sampling, Timing, generate_tokens, stream_frames
+    from uniact_core.vocabulary import build_vocabulary
+
+    root, registry, _ = trained
+    vocab = build_vocabulary("substitute", registry)
+    generator = MotionGenerator.load(root / "gen", vocab)
+    assert generator.spec.trained["steps"] == 120
+    text = vocab.tokenizer("text").encode("wave the left hand")
+    timing = Timing()
+    tokens = list(generate_tokens(generator, {"text": text}, max_tokens=60, sampling=Sampling(seed=1), timing=timing))
+    assert tokens and all(0 <= t < 48 for t in tokens)
+    assert timing.first_token_s is not None and timing.tokens >= len(tokens)
+    # frames streamed through the causal decoder equal one offline decode
+    decoder = vocab.tokenizer("motion").stream_decoder()
+    streamed = np.concatenate(list(stream_frames(iter(tokens), decoder, chunk=3)))
+    offline = vocab.tokenizer("motion").decode(np.array(tokens)).dof_pos
+    np.testing.assert_allclose(streamed, offline, atol=1e-4)
+    assert np.all(streamed >= g1().lower - 1e-6) and np.all(streamed <= g1().upper + 1e-6)
+
+
+def test_follows_the_instruction_side(trained):
+    from uniact_core.generator.model import MotionGenerator
+    from uniact_core.generator.sampling import Sampling, generate_tokens
+    from uniact_core.vocabulary import build_vocabulary
+
+    root, registry, _ = trained
+    vocab = build_vocabulary("substitute", registry)
+    generator = MotionGenerator.load(root / "gen", vocab)
+    spec = g1()
+    motion = vocab.tokenizer("motion")
+    left, right = spec.index("left_shoulder_roll_joint"), spec.index("right_shoulder_roll_joint")
+    wins = 0
+    for seed in range(4):
+        for side in ("left", "right"):
+            codes = list(generate_tokens(generator, {"text": vocab.tokenizer("text").encode(f"wave the {side} hand")},
+                                         max_tokens=60, sampling=Sampling(temperature=0.7, seed=seed)))  # fmt: skip
+            if not codes:
+                continue
+            dof = motion.decode(np.array(codes)).dof_pos - spec.default_pos
+            moved_left, moved_right = np.abs(dof[:, left]).mean(), np.abs(dof[:, right]).mean()
+            wins += (moved_left > moved_right) == (side == "left")
+    assert wins >= 6, f"only {wins}/8 generations moved the instructed arm more"
+
+
+def test_layout_mismatch_refuses_to_load(trained):
+    from uniact_core.generator.model import MotionGenerator
+    from uniact_core.vocabulary import build_vocabulary
+
+    from uniact_core.vocabulary import VocabularyAllocator
+    from uniact_motion import MotionTokenizer
+
+    root, registry, _ = trained
+    others = [e.tokenizer for e in registry.modalities.values() if e.tokenizer.name != "motion"]
+    # an untrained motion tokenizer has the default 15,360 codes, not the checkpoint's 48
+    vocab = VocabularyAllocator("substitute").allocate([*others, MotionTokenizer(checkpoint=root / "none")])
+    with pytest.raises(VocabularyError, match="motion at"):
+        MotionGenerator.load(root / "gen", vocab)
+
+
+def test_lora_on_a_saved_qwen2_checkpoint(tiny_world, tmp_path):
+    import torch
+    from transformers import Qwen2Config, Qwen2ForCausalLM
+
+    from uniact_core.generator.model import GeneratorSpec, MotionGenerator
+    from uniact_core.generator.sampling import Sampling, generate_tokens
+    from uniact_core.generator.training import GeneratorTraining, train_generator
+    from uniact_core.vocabulary import build_vocabulary
+
+    root, data, registry = tiny_world
+    base = tmp_path / "qwen-tiny"
+    torch.manual_seed(0)
+    config = Qwen2Config(vocab_size=151_936, hidden_size=32, num_hidden_layers=1, num_attention_heads=2,
+                         num_key_value_heads=1, intermediate_size=64, tie_word_embeddings=True)  # fmt: skip
+    Qwen2ForCausalLM(config).save_pretrained(base)
+    vocab = build_vocabulary("substitute", registry)
+    before = Qwen2ForCausalLM.from_pretrained(base).get_input_embeddings().weight.detach().clone()
+    spec = GeneratorSpec(window_seconds=4.0)
+    generator = train_generator(vocab, data, tmp_path / "lora", spec, GeneratorTraining(steps=4, batch_size=4, eval_steps=4, save_steps=4),
+                                base_model=str(base), lora=True, log=lambda *_: None)  # fmt: skip
+    assert (tmp_path / "lora" / "adapter" / "adapter_config.json").is_file()
+    meta = json.loads((tmp_path / "lora" / "generator.json").read_text())
+    assert meta["spec"]["mode"] == "full" and meta["spec"]["lora"]
+    loaded = MotionGenerator.load(tmp_path / "lora", build_vocabulary("substitute", registry))
+    tokens = list(generate_tokens(loaded, {"text": vocab.tokenizer("text").encode("wave")}, max_tokens=5, sampling=Sampling(seed=0)))
+    assert all(0 <= t < 48 for t in tokens)
+    merged = loaded.base_lm().get_input_embeddings().weight.detach()
+    text_rows = slice(0, vocab.range_of("text").stop)
+    # text rows untouched by fine-tuning; modality rows re-initialised and trained
+    torch.testing.assert_close(merged[text_rows], before[text_rows])
+    motion = vocab.range_of("motion")
+    assert not torch.allclose(merged[motion.start : motion.stop], before[motion.start : motion.stop])

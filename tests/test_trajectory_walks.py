@@ -1,0 +1,120 @@
+"""Procedural walking + motion-matching expansion for the trajectory modality."""
+
+import numpy as np
+import pytest
+
+from uniact_core.dataset import trajectory_walks as tw
+from uniact_core.kinematics import G1Kinematics
+from uniact_core.robot import g1
+
+BASE_SECONDS, TOTAL_SECONDS = 60.0, 100.0
+
+
+@pytest.fixture(scope="module")
+def samples():
+    return tw.generate_trajectory_samples(np.random.default_rng(7), TOTAL_SECONDS, BASE_SECONDS)
+
+
+@pytest.fixture(scope="module")
+def feet():
+    return G1Kinematics(body_names=["left_foot", "right_foot"])
+
+
+def _contact_slides(world: np.ndarray, threshold: float = tw.CONTACT_HEIGHT) -> list[float]:
+    slides = []
+    for side in (0, 1):
+        contact = world[:, side, 2] < threshold
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], contact.astype(np.int8), [0]])))
+        for a, b in zip(edges[::2], edges[1::2]):
+            xy = world[a:b, side, :2]
+            slides.append(float(np.linalg.norm(xy - xy[0], axis=1).max()))
+    return slides
+
+
+def test_numpy_leg_kinematics_match_mujoco(feet):
+    seq = tw.generate_base_gait(np.random.default_rng(0), 8.0)
+    pos, _ = feet.forward(seq.dof, seq.root_pos, tw.yaw_quat(seq.yaw))
+    world = np.concatenate([tw._rot2(seq.yaw[:, None], seq.feet_rel[..., :2]), seq.feet_rel[..., 2:]], axis=-1)
+    assert np.abs(pos - (world + seq.root_pos[:, None])).max() < 1e-6
+
+
+def test_base_gait_stance_foot_is_fixed(feet):
+    seq = tw.generate_base_gait(np.random.default_rng(1), 40.0)
+    pos, _ = feet.forward(seq.dof, seq.root_pos, tw.yaw_quat(seq.yaw))
+    assert max(_contact_slides(pos)) < 0.01
+    assert feet.feet_heights(seq.dof, seq.root_pos, tw.yaw_quat(seq.yaw)).min() > -0.01
+    # the planned stance foot never moves at all
+    for side in (0, 1):
+        run = seq.stance == side
+        idx = np.flatnonzero(run)
+        breaks = np.flatnonzero(np.diff(idx) > 1)
+        for part in np.split(idx, breaks + 1):
+            xy = pos[part, side, :2]
+            assert np.abs(xy - xy[0]).max() < 1e-6
+
+
+def test_deterministic(samples):
+    again = tw.generate_trajectory_samples(np.random.default_rng(7), TOTAL_SECONDS, BASE_SECONDS)
+    assert len(again) == len(samples)
+    for a, b in zip(samples, again):
+        assert a.group == b.group and a.labels == b.labels
+        np.testing.assert_array_equal(a.motion.dof_pos, b.motion.dof_pos)
+        np.testing.assert_array_equal(a.motion.root_pos, b.motion.root_pos)
+
+
+def test_clips_shape_and_labels(samples):
+    total = sum(s.motion.duration for s in samples)
+    assert total >= TOTAL_SECONDS
+    assert total / BASE_SECONDS > 1.0  # expansion factor
+    for s in samples:
+        assert s.modality == "trajectory"
+        assert 10.0 - 1e-6 <= s.motion.duration <= 20.0 + 1e-6
+        assert s.motion.fps == 30.0
+        assert s.motion.root_pos.shape == (s.motion.num_frames, 3)
+        assert np.allclose(np.linalg.norm(s.motion.root_quat, axis=1), 1.0, atol=1e-5)
+        assert s.labels["kind"] in ("walk", "mixed")
+        assert 0.2 <= s.labels["speed_mean"] <= 1.2
+        assert len(s.labels["segments"]) >= 2  # motion matching stitched several base clips
+        assert s.group.startswith("trajectory-walk-")
+    assert np.mean([len(s.labels["segments"]) for s in samples]) >= 3
+    groups = [s.group for s in samples]
+    assert len(set(groups)) < len(groups)  # some paths gave several clips
+
+
+def test_root_speed(samples):
+    for s in samples:
+        speed = np.linalg.norm(np.diff(s.motion.root_pos[:, :2], axis=0), axis=1) * 30.0
+        assert 0.2 <= speed.mean() <= 1.2
+        assert speed.max() < 2.5
+
+
+def test_feet_do_not_slide_or_sink(samples, feet):
+    slides, lowest = [], []
+    for s in samples:
+        m = s.motion
+        pos, _ = feet.forward(m.dof_pos, m.root_pos, m.root_quat)
+        slides += _contact_slides(pos)
+        lowest.append(feet.feet_heights(m.dof_pos, m.root_pos, m.root_quat).min())
+    assert max(slides) < 0.01
+    assert min(lowest) > -0.01
+
+
+def test_joint_limits_and_smoothness(samples):
+    spec = g1()
+    for s in samples:
+        d = s.motion.dof_pos.astype(np.float64)
+        assert (d >= spec.lower - 1e-5).all() and (d <= spec.upper + 1e-5).all()
+        assert np.abs(np.diff(d, 2, axis=0)).max() * 900 <= tw.MAX_ACCEL
+
+
+def test_trajectory_tokens_see_the_turns(samples):
+    from uniact_trajectory import TrajectoryTokenizer
+
+    tok = TrajectoryTokenizer()
+    curvy = [s for s in samples if s.labels["turn_rate_abs_mean"] > 0.15]
+    assert curvy
+    for s in curvy:
+        codes = np.asarray(tok.encode((s.motion.root_pos[:, :2].astype(np.float64), 30.0)))
+        assert len(codes) >= 45
+        assert (codes != 0).mean() > 0.1
+        assert len(set(codes.tolist())) >= 3
