@@ -13,6 +13,8 @@ $(PY):
 install: $(PY)
 	@$(PY) -c "import torch" 2>/dev/null || $(PIP) install -q torch==2.13.0
 	$(PIP) install -q -e '.[test]' $(foreach p,$(PLUGINS),-e $(p))
+	@# The pretrained holosoma G1 policies (Apache-2.0): one `pip download --no-deps` into the cache, never at run time.
+	$(PY) -c "from uniact_core.holosoma_assets import holosoma_wheel; print('holosoma wheel:', holosoma_wheel())"
 
 demo: install
 	$(VENV)/bin/uniact plugins

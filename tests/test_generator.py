@@ -9,64 +9,8 @@ import json
 import numpy as np
 import pytest
 
-from uniact_core.dataset.format import Sample, write_dataset
 from uniact_core.errors import VocabularyError
-from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
-
-
-def wave(side: str, seconds: float, rng) -> MotionClip:
-    spec = g1()
-    t = np.arange(int(seconds * 30)) / 30
-    dof = np.tile(spec.default_pos, (len(t), 1))
-    env = np.sin(np.pi * t / t[-1])
-    joint = spec.index(f"{side}_shoulder_roll_joint")
-    sign = 1 if side == "left" else -1
-    dof[:, joint] += sign * env * (1.0 + 0.2 * np.sin(2 * np.pi * 1.5 * t + rng.uniform(0, 1)))
-    return MotionClip(dof, 30.0)
-
-
-@pytest.fixture(scope="module")
-def tiny_world(tmp_path_factory):
-    """A 2-instruction dataset, a tiny motion tokenizer, and a registry that sees it."""
-    import os
-
-    from uniact_core.fsq_training import train_tokenizer, training_config
-    from uniact_core.plugins import load_entry_points, new_registry
-
-    root = tmp_path_factory.mktemp("world")
-    rng = np.random.default_rng(0)
-    samples = []
-    for i in range(24):
-        side = "left" if i % 2 == 0 else "right"
-        samples.append(Sample("text", f"{side}{i // 4}", wave(side, rng.uniform(2.0, 3.0), rng),
-                              texts=[f"wave the {side} hand", f"raise the {side} arm and wave"], verbs=["wave"]))  # fmt: skip
-    data = write_dataset(root / "data", samples, {"name": "tiny", "scale": "test"}, seed=0)
-    features = [s.motion.dof_pos for s in samples]
-    config = training_config(levels=(4, 4, 3), hidden=32, steps=150, batch_size=8, window=32, seed=0, lr=1e-3)
-    train_tokenizer("motion", features, features[:4], 30.0, config, root / "models" / "tokenizers" / "motion")
-    old = os.environ.get("UNIACT_MODELS")
-    os.environ["UNIACT_MODELS"] = str(root / "models")
-    registry = new_registry()
-    load_entry_points(registry)
-    yield root, data, registry
-    if old is None:
-        os.environ.pop("UNIACT_MODELS")
-    else:
-        os.environ["UNIACT_MODELS"] = old
-
-
-@pytest.fixture(scope="module")
-def trained(tiny_world):
-    from uniact_core.generator.model import GeneratorSpec
-    from uniact_core.generator.training import GeneratorTraining, train_generator
-    from uniact_core.vocabulary import build_vocabulary
-
-    root, data, registry = tiny_world
-    vocab = build_vocabulary("substitute", registry)
-    spec = GeneratorSpec(hidden_size=64, layers=2, heads=2, kv_heads=1, intermediate_size=128, window_seconds=4.0)
-    generator = train_generator(vocab, data, root / "gen", spec, GeneratorTraining(steps=120, batch_size=8, lr=2e-3, eval_steps=60, save_steps=60), log=lambda *_: None)
-    return root, registry, generator
 
 
 def test_vocab_reflects_the_checkpoint_levels(tiny_world):

@@ -1,4 +1,39 @@
-"""UniAct trackers for the G1 in MuJoCo (BeyondMimic-style policies, PD baseline).
+"""UniAct trackers in MuJoCo: a PD baseline, holosoma's pretrained BeyondMimic-style tracker and
+UniAct's own 151-D tracker distilled from it. See docs/TRACKERS.md."""
 
-Trackers are registered only once they can run with what this distribution installs.
-"""
+from uniact_core.hookspecs import hookimpl
+
+__all__ = ["register_trackers", "register_commands"]
+
+
+def _pd(**options):
+    from uniact_beyondmimic.trackers import PDTracker
+
+    options.pop("policy", None)
+    return PDTracker(**options)
+
+
+def _wbt(**options):
+    from uniact_beyondmimic.trackers import HolosomaWBTTracker
+
+    return HolosomaWBTTracker(**options)
+
+
+def _student(**options):
+    from uniact_beyondmimic.trackers import BeyondMimicTracker
+
+    return BeyondMimicTracker(**options)
+
+
+@hookimpl
+def register_trackers(register):
+    register("pd", _pd, "reference joints straight to PD targets (baseline)")
+    register("holosoma-wbt", _wbt, "holosoma pretrained whole-body tracker (ONNX, 154-D obs, Apache-2.0)")
+    register("beyondmimic", _student, "UniAct tracker, 151-D obs without global orientation (distilled student)")
+
+
+@hookimpl
+def register_commands(app):
+    from uniact_beyondmimic.cli import register
+
+    register(app)

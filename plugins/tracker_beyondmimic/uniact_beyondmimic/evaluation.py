@@ -1,0 +1,66 @@
+"""Tracking a clip and measuring it: joint error, joint velocity error, MPJPE (FK, root-relative)."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from uniact_core.atomic import save_npz
+from uniact_core.kinematics import G1Kinematics, mpjpe
+from uniact_core.motion import MotionClip
+from uniact_core.tracker import TrackResult, Tracker
+
+
+def track_clip(tracker: Tracker, clip: MotionClip, seed: int | None = 0) -> tuple[TrackResult, MotionClip]:
+    ref = clip.resample(tracker.control_hz)
+    return tracker.run(ref, seed=seed), ref
+
+
+def metrics(result: TrackResult, ref: MotionClip) -> dict[str, np.ndarray | float]:
+    n = len(result.dof_pos)
+    fps = ref.fps
+    q_ref = ref.dof_pos[:n].astype(np.float64)
+    v_ref = ref.dof_vel()[:n].astype(np.float64)
+    v = np.gradient(result.dof_pos, 1.0 / fps, axis=0) if n > 1 else np.zeros_like(result.dof_pos)
+    kin = G1Kinematics()
+    robot_pos, _ = kin.forward(result.dof_pos, result.root_pos, result.root_quat)
+    ref_pos, _ = kin.forward(q_ref, on_floor=True)
+    # root-relative positions in each one's pelvis frame (reference pelvis upright; robot: rotate back)
+    from uniact_beyondmimic.rotations import quat_to_mat
+
+    rel = robot_pos - robot_pos[:, :1]
+    rot = np.stack([quat_to_mat(q) for q in result.root_quat])
+    rel_local = np.einsum("nji,nbj->nbi", rot, rel)
+    per_frame = np.linalg.norm(rel_local - (ref_pos - ref_pos[:, :1]), axis=-1).mean(axis=1)
+    return {
+        "joint_error": np.abs(result.dof_pos - q_ref).mean(axis=1),
+        "joint_vel_error": np.abs(v - v_ref).mean(axis=1),
+        "mpjpe_per_frame_cm": per_frame * 100,
+        "mpjpe_cm": mpjpe(rel_local, ref_pos - ref_pos[:, :1]) * 100,
+    }
+
+
+def save_result(path: str | os.PathLike, result: TrackResult, ref: MotionClip) -> dict:
+    m = metrics(result, ref)
+    fall_time = (result.fall_step + 1) / ref.fps if result.fell else -1.0
+    save_npz(
+        path,
+        {
+            "dof_pos": result.dof_pos.astype(np.float32),
+            "root_pos": result.root_pos.astype(np.float32),
+            "root_quat": result.root_quat.astype(np.float32),
+            "fps": np.float64(ref.fps),
+            "fell": np.bool_(result.fell),
+            "fall_time_s": np.float64(fall_time),
+            "joint_error": m["joint_error"].astype(np.float32),
+            "joint_vel_error": m["joint_vel_error"].astype(np.float32),
+            "mpjpe_per_frame_cm": m["mpjpe_per_frame_cm"].astype(np.float32),
+            "mpjpe_cm": np.float64(m["mpjpe_cm"]),
+            "tracker": np.array(result.info.get("tracker", "")),
+        },
+    )
+    return {
+        "frames": len(result.dof_pos), "fell": result.fell, "fall_time_s": fall_time,
+        "mean_joint_error": float(m["joint_error"].mean()), "mpjpe_cm": float(m["mpjpe_cm"]),
+    }
