@@ -55,7 +55,7 @@ def _frames(clip: MotionClip, fps: float, width: int, height: int) -> list[np.nd
                 if scene.ngeom >= scene.maxgeom:
                     break
                 mujoco.mjv_initGeom(
-                    scene.geoms[scene.ngeom], mujoco.mjtGeom.mjGEOM_SPHERE, np.array([0.03, 0, 0]),
+                    scene.geoms[scene.ngeom], mujoco.mjtGeom.mjGEOM_SPHERE, np.array([0.04, 0, 0]),
                     np.array([point[0], point[1], 0.01]), np.eye(3).ravel(), np.array([1.0, 0.8, 0.1, 1.0], dtype=np.float32),
                 )  # fmt: skip
                 scene.ngeom += 1
