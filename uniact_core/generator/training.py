@@ -118,6 +118,37 @@ def collate(batch: list[dict[str, Any]]) -> dict[str, torch.Tensor]:
     return {"input_ids": ids, "labels": labels, "attention_mask": mask}
 
 
+def make_trainer_class():
+    """The HF ``Trainer`` with the loss the generator is used for.
+
+    Only motion tokens and ``<EOM>`` are targets, and generation only ever chooses among them
+    (constrained decoding), so the softmax runs over those rows only and only at target
+    positions: the same objective for the predicted tokens, at a fraction of a full-vocabulary
+    head's cost on a CPU.
+    """
+    from transformers import Trainer
+
+    class ConstrainedHeadTrainer(Trainer):
+        allowed_rows: torch.Tensor  # model rows of the target codebook, then <EOM>
+        row_to_class: torch.Tensor  # model row → index in allowed_rows (-1 elsewhere)
+
+        def compute_loss(self, model, inputs, return_outputs=False, num_items_in_batch=None):
+            labels = inputs["labels"]
+            lm = model.get_base_model() if hasattr(model, "get_base_model") else model
+            hidden = lm.model(input_ids=inputs["input_ids"], attention_mask=inputs["attention_mask"]).last_hidden_state
+            # position t predicts token t + 1
+            hidden, targets = hidden[:, :-1], labels[:, 1:]
+            keep = targets != IGNORE
+            head = lm.get_output_embeddings().weight[self.allowed_rows.to(hidden.device)]
+            logits = hidden[keep] @ head.T
+            classes = self.row_to_class.to(hidden.device)[targets[keep]]
+            loss = torch.nn.functional.cross_entropy(logits.float(), classes, reduction="sum")
+            loss = loss / (num_items_in_batch if num_items_in_batch is not None else keep.sum().clamp(min=1))
+            return (loss, {"logits": logits}) if return_outputs else loss
+
+    return ConstrainedHeadTrainer
+
+
 def train_generator(
     vocab: UnifiedVocabulary,
     data: str | Path,
@@ -128,7 +159,7 @@ def train_generator(
     lora: bool = False,
     log=print,
 ) -> MotionGenerator:
-    from transformers import Trainer, TrainingArguments
+    from transformers import TrainingArguments
 
     out = Path(out)
     dataset = Dataset(data)
@@ -152,9 +183,15 @@ def train_generator(
         lr_scheduler_type="cosine", weight_decay=0.01, logging_steps=50, eval_strategy="steps",
         eval_steps=config.eval_steps, save_steps=config.save_steps, save_total_limit=2, seed=config.seed,
         data_seed=config.seed, report_to=[], use_cpu=not torch.cuda.is_available(), dataloader_num_workers=0,
-        remove_unused_columns=False, disable_tqdm=False,
+        remove_unused_columns=False, disable_tqdm=False, prediction_loss_only=True,
     )  # fmt: skip
-    trainer = Trainer(
+    trainer_class = make_trainer_class()
+    allowed = torch.cat([torch.from_numpy(generator.target_rows()), torch.tensor([generator.eom_row()])])
+    trainer_class.allowed_rows = allowed
+    row_to_class = torch.full((len(generator.id_map),), -1, dtype=torch.long)
+    row_to_class[allowed] = torch.arange(len(allowed))
+    trainer_class.row_to_class = row_to_class
+    trainer = trainer_class(
         model=generator.model, args=args, train_dataset=_Examples(train_examples, generator),
         eval_dataset=_Examples(eval_examples, generator), data_collator=collate,
     )  # fmt: skip

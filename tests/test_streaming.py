@@ -1,0 +1,344 @@
+"""The motion streaming server and client (uniact_core.streaming), on loopback only.
+
+Real servers on ephemeral 127.0.0.1 ports and real ``websockets`` clients. Everything is bounded
+in count and time for a shared 2-core machine: the concurrency test runs 20 clients for a few
+seconds (not the 30 s of a soak test), the switching test 3 s at 10 instructions per second.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import socket
+import threading
+import time
+
+import numpy as np
+import pytest
+from websockets.sync.client import connect
+
+from uniact_core.streaming.client import MotionCache, Player, StreamClient
+from uniact_core.streaming.protocol import FRAME_HEADER, pack_frame, unpack_frame
+from uniact_core.streaming.server import ServerConfig, StreamServer
+
+JUMP_BOUND = 0.5  # rad, largest joint change between consecutive 30 fps frames while switching
+
+
+@pytest.fixture(scope="module")
+def generator(trained):
+    import torch
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # the server serializes inference; one thread avoids oversubscription
+    yield trained[2]
+    torch.set_num_threads(threads)
+
+
+@pytest.fixture
+def make_server(generator):
+    servers: list[StreamServer] = []
+
+    def make(**options) -> StreamServer:
+        options.setdefault("port", 0)
+        server = StreamServer(generator, ServerConfig(**options))
+        server.start_in_thread()
+        servers.append(server)
+        return server
+
+    yield make
+    for server in servers:
+        server.shutdown()
+
+
+@pytest.fixture(scope="module")
+def shared_server(generator):
+    server = StreamServer(generator, ServerConfig(port=0, lead=float("inf"), queue_size=16, max_message_bytes=64 * 1024))
+    server.start_in_thread()
+    yield server
+    server.shutdown()
+
+
+def collect(ws, until_done: int = 1, timeout: float = 20.0):
+    """Receive until ``until_done`` done/error events: (frames, events)."""
+    frames, events = [], []
+    deadline = time.monotonic() + timeout
+    finished = 0
+    while finished < until_done:
+        left = deadline - time.monotonic()
+        assert left > 0, f"timed out; events so far: {events}"
+        message = ws.recv(timeout=left)
+        if isinstance(message, bytes):
+            frames.append(unpack_frame(message))
+        else:
+            event = json.loads(message)
+            events.append(event)
+            if event["type"] in ("done", "error"):
+                finished += 1
+    return frames, events
+
+
+def test_frame_roundtrip():
+    q = np.linspace(-1, 1, 29).astype(np.float32)
+    data = pack_frame(7, 7 / 30, q, 1)
+    assert len(data) == FRAME_HEADER.size + 29 * 4
+    frame = unpack_frame(data)
+    assert frame.seq == 7 and frame.time == pytest.approx(7 / 30) and frame.starts_instruction
+    np.testing.assert_array_equal(frame.dof_pos, q)
+    with pytest.raises(ValueError):
+        unpack_frame(b"XX" + data[2:])
+
+
+def test_instruct_streams_contiguous_frames(shared_server):
+    with connect(shared_server.url, open_timeout=5) as ws:
+        ws.send(json.dumps({"type": "ping", "t": 1}))
+        assert json.loads(ws.recv(timeout=5)) ["type"] == "pong"
+        ws.send(json.dumps({"type": "instruct", "text": "wave the left hand", "seconds": 2, "min_seconds": 2}))
+        frames, events = collect(ws)
+    kinds = [e["type"] for e in events]
+    assert kinds == ["started", "done"], events
+    assert events[0]["id"] == events[1]["id"] and events[0]["first_seq"] == 0
+    assert len(frames) == 60  # 2 s at 30 fps (min_seconds forbids an early <EOM>)
+    assert [f.seq for f in frames] == list(range(len(frames)))
+    assert frames[0].starts_instruction and not any(f.starts_instruction for f in frames[1:])
+    assert all(f.dof_pos.shape == (29,) and np.isfinite(f.dof_pos).all() for f in frames)
+    np.testing.assert_allclose([f.time for f in frames], np.arange(len(frames)) / 30)
+    assert events[1]["timing"]["first_token_ms"] > 0
+
+
+def test_twenty_concurrent_clients(make_server):
+    """20 clients stream 5 s of motion at once (~6 s wall, paced at real time; a bounded stand-in
+    for a 30 s soak): each gets its own contiguous,
+    in-order sequence and the per-session queues never exceed their bound."""
+    server = make_server(lead=0.5, queue_size=8)
+    results: dict[int, list] = {}
+    errors: list[BaseException] = []
+
+    def client(i: int) -> None:
+        try:
+            with connect(server.url, open_timeout=10) as ws:
+                ws.send(json.dumps({"type": "instruct", "text": "wave the right hand", "seconds": 5, "min_seconds": 5, "seed": i}))
+                frames, events = collect(ws, timeout=40)
+                results[i] = [frames, events]
+        except BaseException as exc:  # reported below
+            errors.append(exc)
+
+    threads = [threading.Thread(target=client, args=(i,)) for i in range(20)]
+    for t in threads:
+        t.start()
+    peak_sessions = 0
+    deadline = time.monotonic() + 45
+    while any(t.is_alive() for t in threads) and time.monotonic() < deadline:
+        peak_sessions = max(peak_sessions, len(server.sessions))
+        for s in list(server.sessions.values()):
+            assert s.queue.qsize() <= 8
+        time.sleep(0.05)
+    for t in threads:
+        t.join(1)
+    assert not errors, errors
+    assert len(results) == 20 and peak_sessions >= 2
+    for frames, events in results.values():
+        assert events[-1]["type"] == "done", events
+        assert [f.seq for f in frames] == list(range(150))
+    assert server.stats["max_queue"] <= 8
+    time.sleep(0.5)
+    assert not server.sessions  # every session freed
+
+
+def test_switching_ten_per_second_is_continuous(make_server):
+    """10 new instructions per second for 3 s: no crash, every switch continues from the last
+    motion tokens through the same decoder, so consecutive frames differ by < JUMP_BOUND rad."""
+    server = make_server(lead=0.3)
+    texts = ["wave the left hand", "raise the right arm and wave", "wave the right hand"]
+    frames, events = [], []
+    with connect(server.url, open_timeout=5) as ws:
+        start = time.monotonic()
+        for i in range(30):
+            ws.send(json.dumps({"type": "instruct", "text": texts[i % 3], "seconds": 3, "min_seconds": 1, "seed": i}))
+            tick = start + 0.1 * (i + 1)
+            while (left := tick - time.monotonic()) > 0:
+                try:
+                    message = ws.recv(timeout=left)
+                except TimeoutError:
+                    break
+                (frames.append(unpack_frame(message)) if isinstance(message, bytes) else events.append(json.loads(message)))
+        ws.send(json.dumps({"type": "stop"}))
+        ws.send(json.dumps({"type": "ping"}))
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            message = ws.recv(timeout=5)
+            if isinstance(message, bytes):
+                frames.append(unpack_frame(message))
+            elif (event := json.loads(message))["type"] == "pong":
+                break
+            else:
+                events.append(event)
+    assert not [e for e in events if e["type"] == "error"], events
+    assert sum(e["type"] == "started" for e in events) >= 5
+    assert any(e.get("reason") == "preempted" for e in events)
+    assert len(frames) > 10
+    assert [f.seq for f in frames] == list(range(len(frames)))
+    q = np.stack([f.dof_pos for f in frames])
+    jump = float(np.abs(np.diff(q, axis=0)).max())
+    assert jump < JUMP_BOUND, jump
+
+
+def test_killed_client_frees_session_others_unaffected(make_server):
+    server = make_server(lead=0.3)
+    with connect(server.url, open_timeout=5) as other:
+        other.send(json.dumps({"type": "instruct", "text": "wave the left hand", "seconds": 3, "min_seconds": 3}))
+        victim = connect(server.url, open_timeout=5).__enter__()
+        victim.send(json.dumps({"type": "instruct", "text": "wave the right hand", "seconds": 3, "min_seconds": 3}))
+        while not isinstance(victim.recv(timeout=10), bytes):
+            pass
+        assert len(server.sessions) == 2
+        victim_session = max(server.sessions.values(), key=lambda s: s.id)
+        victim.socket.shutdown(socket.SHUT_RDWR)  # abrupt: no closing handshake
+        victim.socket.close()
+        killed = time.monotonic()
+        while (len(server.sessions) > 1 or victim_session.thread.is_alive()) and time.monotonic() - killed < 1.0:
+            time.sleep(0.02)
+        assert len(server.sessions) == 1 and not victim_session.thread.is_alive(), "session not freed within 1 s"
+        frames, events = collect(other, timeout=20)
+    assert events[-1]["type"] == "done"
+    assert [f.seq for f in frames] == list(range(90))
+
+
+def _error_after(ws, payload) -> dict:
+    ws.send(payload)
+    while True:
+        message = ws.recv(timeout=15)
+        if isinstance(message, str) and (event := json.loads(message))["type"] in ("error", "done"):
+            return event
+
+
+def test_violations_answered_with_error_and_server_keeps_serving(shared_server, tmp_path):
+    import io
+
+    import soundfile as sf
+
+    with connect(shared_server.url, open_timeout=5, max_size=2**22) as ws:
+        cases = {
+            "malformed": "{not json",
+            "unknown": json.dumps({"type": "dance"}),
+            "oversized": json.dumps({"type": "instruct", "text": "x" * (70 * 1024)}),
+            "long text": json.dumps({"type": "instruct", "text": "wave " * 300}),
+            "corrupt audio": json.dumps({"type": "instruct", "music": {"base64": base64.b64encode(b"RIFF....WAVEgarbage" * 50).decode()}}),
+            "nan trajectory": '{"type": "instruct", "trajectory": {"positions": [[0, 0], [NaN, 1], [2, 2]], "fps": 5}}',
+            "outside root": json.dumps({"type": "instruct", "motion": {"path": "../../etc/passwd"}}),
+            "bad seconds": json.dumps({"type": "instruct", "text": "wave", "seconds": -1}),
+            "binary": b"\x00\x01",
+        }
+        buffer = io.BytesIO()
+        sf.write(buffer, np.zeros(15360 * 130, dtype=np.float32), 15360, format="WAV")
+        cases["too long audio"] = json.dumps({"type": "instruct", "music": {"base64": base64.b64encode(buffer.getvalue()).decode()}})
+        answers = {}
+        for name, payload in cases.items():
+            if name == "too long audio":
+                continue  # exceeds the 64 KiB test limit: covered by its own server below
+            event = _error_after(ws, payload)
+            assert event["type"] == "error", (name, event)
+            assert event["message"], name
+            answers[name] = event["message"]
+        assert "malformed JSON" in answers["malformed"]
+        assert "unknown message type" in answers["unknown"]
+        assert "exceeds the limit" in answers["oversized"]
+        assert "characters" in answers["long text"]
+        assert "decode" in answers["corrupt audio"]
+        assert "NaN" in answers["nan trajectory"]
+        assert "file paths are disabled" in answers["outside root"] or "outside" in answers["outside root"]
+        # still serving on the same connection
+        ws.send(json.dumps({"type": "instruct", "text": "wave the left hand", "seconds": 0.5}))
+        frames, events = collect(ws)
+        assert events[-1]["type"] == "done" and frames
+
+
+def test_paths_confined_to_allowed_root_and_audio_limit(make_server, tmp_path):
+    import io
+
+    import soundfile as sf
+
+    root = tmp_path / "root"
+    root.mkdir()
+    (tmp_path / "secret.json").write_text(json.dumps({"positions": [[0, 0], [1, 0]], "fps": 5}))
+    (root / "walk.json").write_text(json.dumps({"waypoints": [[0, 0], [2, 0], [2, 2]], "speed": 1.0}))
+    server = make_server(allowed_root=root, max_audio_seconds=5, lead=float("inf"))
+    buffer = io.BytesIO()
+    sf.write(buffer, 0.1 * np.sin(np.arange(15360 * 6) / 10).astype(np.float32), 15360, format="WAV")
+    with connect(server.url, open_timeout=5) as ws:
+        event = _error_after(ws, json.dumps({"type": "instruct", "trajectory": {"path": "../secret.json"}}))
+        assert event["type"] == "error" and "outside the allowed root" in event["message"]
+        event = _error_after(ws, json.dumps({"type": "instruct", "music": {"base64": base64.b64encode(buffer.getvalue()).decode()}}))
+        assert event["type"] == "error" and "limit is 5 s" in event["message"]
+        ws.send(json.dumps({"type": "instruct", "trajectory": {"path": "walk.json"}, "seconds": 1}))
+        frames, events = collect(ws)
+        assert [e["type"] for e in events] == ["started", "done"] and frames
+
+
+def test_token_required_and_checked(make_server):
+    with pytest.raises(Exception):
+        ServerConfig(host="0.0.0.0").check()
+    server = make_server(token="s3cret", lead=float("inf"))
+    with connect(server.url, open_timeout=5) as ws:  # wrong first-message token
+        ws.send(json.dumps({"type": "auth", "token": "wrong"}))
+        event = json.loads(ws.recv(timeout=5))
+        assert event["type"] == "error" and "wrong token" in event["message"]
+    with connect(server.url, open_timeout=5, additional_headers={"Authorization": "Bearer nope"}) as ws:
+        event = json.loads(ws.recv(timeout=5))
+        assert event["type"] == "error" and "wrong token" in event["message"]
+    with connect(server.url, open_timeout=5) as ws:  # no auth at all: instruct refused
+        ws.send(json.dumps({"type": "instruct", "text": "wave"}))
+        event = json.loads(ws.recv(timeout=5))
+        assert event["type"] == "error" and "authentication required" in event["message"]
+    with connect(server.url, open_timeout=5) as ws:  # first-message auth
+        ws.send(json.dumps({"type": "auth", "token": "s3cret"}))
+        assert json.loads(ws.recv(timeout=5))["ok"] is True
+        ws.send(json.dumps({"type": "ping"}))
+        assert json.loads(ws.recv(timeout=5))["type"] == "pong"
+    with StreamClient(server.url, token="s3cret") as client:  # header auth, library client
+        client.instruct(text="wave the left hand", seconds=0.5)
+        client.wait_event(lambda e: e["type"] == "done", 20)
+        assert client.cache.received > 0
+
+
+# -- the client's 50 Hz motion cache --------------------------------------------------------------
+
+
+def test_cache_interpolates_by_frame_time():
+    cache = MotionCache()
+    for seq in range(4):
+        cache.push(seq, seq / 30, np.full(29, float(seq), dtype=np.float32))
+    expected = [0.0, 0.6, 1.2, 1.8, 2.4, 3.0]  # 20 ms ticks over 30 fps frames: value = 30 * t
+    got = [cache.read(0.02)[0][0] for _ in expected]
+    np.testing.assert_allclose(got, expected, atol=1e-5)
+    assert cache.underruns == 0
+    q, seq, underrun = cache.read(0.02)  # past the newest frame: hold it, count it
+    assert underrun and seq == 3 and q[0] == pytest.approx(3.0) and cache.underruns == 1
+    cache.push(4, 4 / 30, np.full(29, 4.0, dtype=np.float32))  # a late frame is played, not lost
+    q, seq, underrun = cache.read(0.02)
+    assert not underrun and seq == 4 and q[0] == pytest.approx(3.6, abs=1e-5)
+    cache.push(6, 6 / 30, np.zeros(29, dtype=np.float32))
+    assert cache.gaps == 1
+
+
+def test_player_ticks_are_drift_free_and_count_underruns():
+    cache = MotionCache()
+    cache.push(0, 0.0, np.zeros(29, dtype=np.float32))
+    feeder_stop = threading.Event()
+
+    def feed() -> None:  # 30 fps for the first second, then nothing: underruns
+        for seq in range(1, 31):
+            if feeder_stop.wait(1 / 30):
+                return
+            cache.push(seq, seq / 30, np.full(29, seq / 30, dtype=np.float32))
+
+    feeder = threading.Thread(target=feed)
+    feeder.start()
+    executed = []
+    player = Player(cache, lambda q, info: executed.append(q))
+    player.run(seconds=2.0)
+    feeder_stop.set()
+    feeder.join()
+    assert 98 <= len(player.tick_times) <= 101
+    assert abs(player.mean_period() - 0.02) < 0.001, player.mean_period()
+    assert cache.underruns > 30  # the second half had no new frames
+    assert executed[-1][0] == pytest.approx(1.0)  # held the last frame

@@ -1,0 +1,466 @@
+"""``uniact client``: stream motion from ``uniact serve`` into a 50 Hz control loop.
+
+* :class:`MotionCache` — thread-safe buffer of the 30 fps frames received from the socket. The
+  consumer reads it once per control tick; a stream cursor advances 20 ms per tick and the joint
+  positions are linearly interpolated between the two frames around it. When the cursor reaches
+  the newest frame (underrun) the last frame is held, the underrun is counted and the cursor does
+  not move on: frames that arrive late are played when they come, never skipped.
+* :class:`Player` — drift-free ticks against ``time.monotonic`` (``next_tick += period``).
+* :class:`StreamClient` — the WebSocket side: a background asyncio thread that sends control
+  messages, fills the cache and keeps events; reconnects with exponential backoff.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import base64
+import json
+import logging
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from uniact_core.errors import UniactError, UniactInputError
+from uniact_core.streaming.protocol import FPS, unpack_frame
+
+log = logging.getLogger("uniact.streaming.client")
+
+CONTROL_PERIOD = 0.02  # 50 Hz
+
+
+@dataclass
+class TickInfo:
+    tick: int
+    time: float  # monotonic time of the tick
+    cursor: float | None  # stream time executed (s)
+    seq: int | None  # newest frame contributing to this tick
+    underrun: bool
+
+
+class MotionCache:
+    """Frames by stream time; ``read`` is called once per control tick."""
+
+    def __init__(self, fps: float = FPS, keep_seconds: float = 2.0):
+        self.fps = fps
+        self._lock = threading.Lock()
+        self._t: deque[float] = deque()
+        self._q: deque[np.ndarray] = deque()
+        self._seq: deque[int] = deque()
+        self.cursor: float | None = None
+        self.keep = keep_seconds  # already-played frames kept (for interpolation, inspection)
+        self.received = 0
+        self.underruns = 0
+        self.ticks = 0
+        self.gaps = 0  # sequence numbers skipped or repeated
+        self.last_seq: int | None = None
+        self.instruction_starts: deque[int] = deque(maxlen=1024)  # seqs flagged as an instruction's first frame
+        self._offset = 0.0  # shifts a new stream (after a reconnect) behind the old one
+        self.max_frames = 0
+
+    def push(self, seq: int, t: float, q: np.ndarray, starts_instruction: bool = False) -> None:
+        with self._lock:
+            if self.last_seq is not None and seq == 0 and self.last_seq > 0:  # new session after reconnect
+                self._offset = (self._t[-1] if self._t else 0.0) + 1.0 / self.fps
+            elif self.last_seq is not None and seq != self.last_seq + 1:
+                self.gaps += 1
+            t = t + self._offset
+            if self._t and t <= self._t[-1]:  # duplicate/out of order: keep times increasing
+                self.gaps += 1
+                return
+            self.last_seq = seq
+            self._t.append(t)
+            self._q.append(np.asarray(q, dtype=np.float32))
+            self._seq.append(seq)
+            self.received += 1
+            self.max_frames = max(self.max_frames, len(self._t))
+            if starts_instruction:
+                self.instruction_starts.append(seq)
+
+    def __len__(self) -> int:
+        with self._lock:
+            return len(self._t)
+
+    @property
+    def newest_time(self) -> float | None:
+        with self._lock:
+            return self._t[-1] if self._t else None
+
+    def pending_seconds(self) -> float:
+        """Motion received but not yet played."""
+        with self._lock:
+            if not self._t:
+                return 0.0
+            return self._t[-1] - (self.cursor if self.cursor is not None else self._t[0])
+
+    def drained(self) -> bool:
+        with self._lock:
+            return self.cursor is not None and bool(self._t) and self.cursor >= self._t[-1] - 1e-9
+
+    def read(self, dt: float = CONTROL_PERIOD) -> tuple[np.ndarray | None, int | None, bool]:
+        """Advance the cursor by ``dt``: ``(joints or None before the first frame, newest seq used, underrun)``."""
+        with self._lock:
+            self.ticks += 1
+            if not self._t:
+                return None, None, False
+            if self.cursor is None:
+                self.cursor = self._t[0]
+            else:
+                self.cursor += dt
+            underrun = False
+            if self.cursor >= self._t[-1]:
+                if self.cursor > self._t[-1] + 1e-9:
+                    underrun = True
+                    self.underruns += 1
+                self.cursor = self._t[-1]
+                q, seq = self._q[-1].copy(), self._seq[-1]
+            else:
+                q, seq = self._interpolate(self.cursor)
+            while len(self._t) > 2 and self._t[1] < self.cursor - self.keep:
+                self._t.popleft(), self._q.popleft(), self._seq.popleft()
+            return q, seq, underrun
+
+    def _interpolate(self, c: float) -> tuple[np.ndarray, int]:
+        t = self._t
+        # the cursor is close to the front after trimming: a short scan from the left
+        i = 0
+        n = len(t)
+        while i + 1 < n and t[i + 1] <= c:
+            i += 1
+        if i + 1 >= n:
+            return self._q[i].copy(), self._seq[i]
+        w = (c - t[i]) / (t[i + 1] - t[i])
+        q = (1.0 - w) * self._q[i] + w * self._q[i + 1]
+        return q.astype(np.float32), (self._seq[i + 1] if w > 1e-9 else self._seq[i])
+
+    def stats(self) -> dict[str, Any]:
+        return {"received": self.received, "ticks": self.ticks, "underruns": self.underruns, "gaps": self.gaps,
+                "max_frames": self.max_frames}  # fmt: skip
+
+
+class Player:
+    """Read a cache every ``period`` seconds, scheduled against ``time.monotonic`` without drift."""
+
+    def __init__(self, cache: MotionCache, on_tick: Callable[[np.ndarray | None, TickInfo], None] | None = None,
+                 period: float = CONTROL_PERIOD, keep_tick_times: int = 100_000):  # fmt: skip
+        self.cache, self.on_tick, self.period = cache, on_tick, period
+        self.tick_times: deque[float] = deque(maxlen=keep_tick_times)
+        self.late_ticks = 0  # ticks that started more than one period late
+        self.skipped = 0  # ticks dropped after a stall of > 5 periods (schedule re-anchored)
+        self._stop = threading.Event()
+        self.thread: threading.Thread | None = None
+
+    def stop(self) -> None:
+        self._stop.set()
+
+    def run(self, seconds: float | None = None, until: Callable[[], bool] | None = None, max_ticks: int | None = None) -> None:
+        start = time.monotonic()
+        next_tick = start
+        n = 0
+        while not self._stop.is_set():
+            now = time.monotonic()
+            if next_tick > now:
+                if self._stop.wait(next_tick - now):
+                    break
+            elif now - next_tick > self.period:
+                self.late_ticks += 1
+                if now - next_tick > 5 * self.period:
+                    missed = int((now - next_tick) / self.period)
+                    self.skipped += missed
+                    next_tick += missed * self.period
+            tick_time = time.monotonic()
+            self.tick_times.append(tick_time)
+            q, seq, underrun = self.cache.read(self.period)
+            if self.on_tick is not None:
+                self.on_tick(q, TickInfo(n, tick_time, self.cache.cursor, seq, underrun))
+            n += 1
+            next_tick += self.period
+            if max_ticks is not None and n >= max_ticks:
+                break
+            if seconds is not None and next_tick - start > seconds:
+                break
+            if until is not None and until():
+                break
+
+    def start(self, **kwargs: Any) -> threading.Thread:
+        self.thread = threading.Thread(target=self.run, kwargs=kwargs, name="uniact-player", daemon=True)
+        self.thread.start()
+        return self.thread
+
+    def mean_period(self) -> float:
+        times = list(self.tick_times)
+        return (times[-1] - times[0]) / (len(times) - 1) if len(times) > 1 else float("nan")
+
+
+class StreamClient:
+    """WebSocket client of ``uniact serve``; frames go into ``cache``, events into ``events``.
+
+    Runs its own event loop in a background thread; every public method is thread-safe.
+    """
+
+    def __init__(self, url: str = "ws://127.0.0.1:8765", token: str | None = None, cache: MotionCache | None = None,
+                 reconnect: bool = True, max_retries: int = 5, connect_timeout: float = 5.0,
+                 on_event: Callable[[dict[str, Any]], None] | None = None):  # fmt: skip
+        self.url, self.token = url, token
+        self.cache = cache or MotionCache()
+        self.reconnect, self.max_retries, self.connect_timeout = reconnect, max_retries, connect_timeout
+        self.on_event = on_event
+        self.events: deque[dict[str, Any]] = deque(maxlen=10_000)
+        self._cond = threading.Condition()
+        self.connected = threading.Event()
+        self.finished = threading.Event()  # the loop thread ended (closed or gave up)
+        self.error: str | None = None
+        self.reconnects = 0
+        self._last_instruction: dict[str, Any] | None = None
+        self._active_done = True
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._ws = None
+        self._closing = False
+        self._thread: threading.Thread | None = None
+
+    # -- lifecycle --------------------------------------------------------------------------------
+    def start(self, wait: bool = True) -> "StreamClient":
+        self._thread = threading.Thread(target=lambda: asyncio.run(self._main()), name="uniact-client", daemon=True)
+        self._thread.start()
+        if wait:
+            deadline = time.monotonic() + self.connect_timeout * (self.max_retries + 1)
+            while not self.connected.is_set() and not self.finished.is_set() and time.monotonic() < deadline:
+                self.connected.wait(0.05)
+            if not self.connected.is_set():
+                raise UniactError(f"cannot connect to {self.url}: {self.error or 'timeout'}")
+        return self
+
+    def close(self, timeout: float = 3.0) -> None:
+        self._closing = True
+        loop, ws = self._loop, self._ws
+        if loop is not None and ws is not None:
+            try:
+                asyncio.run_coroutine_threadsafe(ws.close(), loop).result(timeout)
+            except Exception:
+                pass
+        if self._thread is not None:
+            self._thread.join(timeout)
+
+    def __enter__(self) -> "StreamClient":
+        return self.start()
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    async def _main(self) -> None:
+        from websockets.asyncio.client import connect
+        import websockets
+
+        self._loop = asyncio.get_running_loop()
+        attempt, delay = 0, 0.2
+        try:
+            while not self._closing:
+                headers = {"Authorization": f"Bearer {self.token}"} if self.token else None
+                try:
+                    async with connect(self.url, additional_headers=headers, open_timeout=self.connect_timeout,
+                                       max_size=2**26, compression=None, close_timeout=1) as ws:  # fmt: skip
+                        self._ws = ws
+                        attempt, delay = 0, 0.2
+                        if self.connected.is_set():
+                            self.reconnects += 1
+                            if self._last_instruction is not None and not self._active_done:
+                                await ws.send(json.dumps(self._last_instruction))  # resume after a reconnect
+                        self.connected.set()
+                        async for message in ws:
+                            self._receive(message)
+                    if self._closing or not self.reconnect:
+                        return
+                except (OSError, asyncio.TimeoutError, websockets.InvalidHandshake, websockets.ConnectionClosed) as exc:
+                    self.error = f"{type(exc).__name__}: {exc}"
+                    if self._closing or not self.reconnect:
+                        return
+                finally:
+                    self._ws = None
+                attempt += 1
+                if attempt > self.max_retries:
+                    log.warning("giving up on %s after %d attempts (%s)", self.url, attempt, self.error)
+                    return
+                await asyncio.sleep(delay)
+                delay = min(delay * 2, 5.0)
+        finally:
+            self.finished.set()
+            with self._cond:
+                self._cond.notify_all()
+
+    def _receive(self, message: str | bytes) -> None:
+        now = time.monotonic()
+        if isinstance(message, bytes):
+            try:
+                frame = unpack_frame(message)
+            except ValueError as exc:
+                log.warning("bad frame: %s", exc)
+                return
+            self.cache.push(frame.seq, frame.time, frame.dof_pos, frame.starts_instruction)
+            return
+        try:
+            event = json.loads(message)
+        except ValueError:
+            return
+        event["_recv"] = now
+        if event.get("type") == "done" and self._last_instruction is not None:
+            self._active_done = True
+        if event.get("type") == "error" and event.get("message", "").startswith("authentication"):
+            self.error = event["message"]
+            self.reconnect = False
+        with self._cond:
+            self.events.append(event)
+            self._cond.notify_all()
+        if self.on_event is not None:
+            self.on_event(event)
+
+    # -- control ----------------------------------------------------------------------------------
+    def send(self, message: dict[str, Any], timeout: float = 5.0) -> float:
+        """Send one control message; returns the monotonic time it was handed to the socket."""
+        loop, ws = self._loop, self._ws
+        if loop is None or ws is None:
+            raise UniactError(f"not connected to {self.url}")
+        sent = time.monotonic()
+        asyncio.run_coroutine_threadsafe(ws.send(json.dumps(message)), loop).result(timeout)
+        return sent
+
+    def instruct(self, text: str | None = None, music: Any = None, trajectory: Any = None, motion: Any = None,
+                 seconds: float | None = None, seed: int = 0, **extra: Any) -> float:  # fmt: skip
+        message: dict[str, Any] = {"type": "instruct", "seed": seed, **extra}
+        for key, value in (("text", text), ("music", music), ("trajectory", trajectory), ("motion", motion), ("seconds", seconds)):
+            if value is not None:
+                message[key] = value
+        self._last_instruction, self._active_done = message, False
+        return self.send(message)
+
+    def stop_motion(self) -> float:
+        return self.send({"type": "stop"})
+
+    def ping(self, timeout: float = 2.0) -> float:
+        """Round-trip time of a ping (s)."""
+        t = time.monotonic()
+        self.send({"type": "ping", "t": t})
+        self.wait_event(lambda e: e.get("type") == "pong" and e.get("t") == t, timeout)
+        return time.monotonic() - t
+
+    def wait_event(self, predicate: Callable[[dict[str, Any]], bool], timeout: float = 10.0) -> dict[str, Any]:
+        deadline = time.monotonic() + timeout
+        with self._cond:
+            while True:
+                for event in list(self.events):
+                    if predicate(event):
+                        return event
+                left = deadline - time.monotonic()
+                if left <= 0 or self.finished.is_set():
+                    raise UniactError(f"timed out waiting for an event from {self.url}" + (f" ({self.error})" if self.error else ""))
+                self._cond.wait(min(left, 0.1))
+
+
+# -- CLI helpers --------------------------------------------------------------------------------
+
+
+def music_message(path: Path) -> dict[str, str]:
+    """A local audio file as a base64 ``music`` field (the server never reads client paths)."""
+    path = Path(path)
+    if not path.is_file():
+        raise UniactInputError(f"{path}: audio file not found")
+    return {"base64": base64.b64encode(path.read_bytes()).decode("ascii")}
+
+
+def trajectory_message(path: Path) -> dict[str, Any]:
+    from uniact_core.plugins import get_registry
+
+    traj = get_registry().modality("trajectory").load(path)
+    message: dict[str, Any] = {"positions": np.asarray(traj.positions).tolist(), "fps": float(traj.fps)}
+    if traj.heading is not None:
+        message["heading"] = float(traj.heading)
+    return message
+
+
+def client_command(
+    text: str | None = None,
+    music: Path | None = None,
+    trajectory: Path | None = None,
+    record: Path | None = None,
+    track: str | None = None,
+    seconds: float = 10.0,
+    url: str = "ws://127.0.0.1:8765",
+    token: str | None = None,
+    seed: int = 0,
+) -> None:
+    import os
+
+    import typer
+
+    from uniact_core.motion import MotionClip
+
+    if text is None and music is None and trajectory is None:
+        raise UniactInputError("give at least one instruction: --text, --music or --trajectory")
+    if not (seconds > 0):
+        raise UniactInputError("--seconds must be positive")
+    token = token or os.environ.get("UNIACT_SERVE_TOKEN") or None
+    fields = {"text": text, "seconds": min(seconds, 60.0), "seed": seed,
+              "music": music_message(music) if music else None,
+              "trajectory": trajectory_message(trajectory) if trajectory else None}  # fmt: skip
+    tracker = None
+    if track:
+        from uniact_core.plugins import get_registry
+
+        tracker = get_registry().tracker(track)
+    executed: list[np.ndarray] = []
+    robot: list[Any] = []
+    state = {"reset": False, "fell": False}
+
+    def on_tick(q: np.ndarray | None, info: TickInfo) -> None:
+        if q is None:
+            return
+        executed.append(q)
+        if tracker is not None:
+            if not state["reset"]:
+                tracker.reset(q)
+                state["reset"] = True
+            result = tracker.step(q)
+            robot.append(result)
+            state["fell"] = state["fell"] or result.fell
+
+    client = StreamClient(url, token)
+    client.start()
+    player = Player(client.cache, on_tick)
+    done = {"flag": False}
+
+    def finished() -> bool:
+        if not done["flag"]:
+            done["flag"] = any(e.get("type") in ("done", "error") for e in list(client.events))
+        return (done["flag"] and client.cache.drained()) or (client.finished.is_set() and client.cache.drained())
+
+    interrupted = False
+    try:
+        client.instruct(**fields)
+        player.run(seconds=seconds, until=finished)
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        player.stop()
+        client.close()
+    for event in client.events:
+        if event.get("type") == "error":
+            typer.echo(f"server error: {event.get('message')}", err=True)
+    stats = client.cache.stats()
+    typer.echo(f"executed {len(executed)} ticks ({len(executed) * CONTROL_PERIOD:.2f} s), received {stats['received']} frames, "
+               f"underruns {stats['underruns']}, gaps {stats['gaps']}, mean tick {1000 * player.mean_period():.2f} ms"
+               + (", interrupted" if interrupted else "") + (f", robot fell" if state["fell"] else ""))  # fmt: skip
+    if record is not None and executed:
+        meta = {"source": url, "text": text, "tracker": track, **stats}
+        MotionClip(np.stack(executed), 1.0 / CONTROL_PERIOD, meta=meta).save(record)
+        typer.echo(f"recorded {record}")
+        if robot:
+            robot_path = record.with_name(record.stem + "_robot" + record.suffix)
+            MotionClip(np.stack([r.dof_pos for r in robot]), 1.0 / CONTROL_PERIOD,
+                       root_pos=np.stack([r.root_pos for r in robot]), root_quat=np.stack([r.root_quat for r in robot]),
+                       meta={"tracker": track, "fell": state["fell"]}).save(robot_path)  # fmt: skip
+            typer.echo(f"recorded robot joints {robot_path}")
+    if interrupted:
+        raise KeyboardInterrupt

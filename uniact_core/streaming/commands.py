@@ -1,0 +1,66 @@
+"""Typer wrappers of ``uniact serve``, ``uniact client`` and ``uniact bench latency`` (imports are lazy)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+
+def serve_command(
+    host: str = typer.Option("127.0.0.1", "--host", help="Bind address; anything but loopback needs --token."),
+    port: int = typer.Option(8765, "--port"),
+    model: Optional[Path] = typer.Option(None, "--model", help="Generator directory (default: models/generator)."),
+    token: Optional[str] = typer.Option(None, "--token", help="Shared secret clients must present (env UNIACT_SERVE_TOKEN)."),
+    allowed_root: Optional[Path] = typer.Option(None, "--allowed-root", help="Folder file paths in instructions may point into (default: none allowed)."),
+    chunk: int = typer.Option(2, "--chunk", help="Motion tokens per decoder push."),
+    lead: float = typer.Option(0.25, "--lead", help="Seconds of motion the server may run ahead of the client (inf: no pacing)."),
+) -> None:
+    """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md)."""
+    from uniact_core.streaming.server import serve_command as run
+
+    run(host, port, model, token, allowed_root, chunk, lead)
+
+
+def client_command(
+    text: Optional[str] = typer.Option(None, "--text", help="A text instruction."),
+    music: Optional[Path] = typer.Option(None, "--music", help="Local audio file, sent as bytes."),
+    trajectory: Optional[Path] = typer.Option(None, "--trajectory", help="Local trajectory .json/.csv, sent as points."),
+    record: Optional[Path] = typer.Option(None, "--record", help="Write the executed 50 Hz reference (.npz MotionClip)."),
+    track: Optional[str] = typer.Option(None, "--track", help="Feed every tick to this tracker (e.g. pd, beyondmimic)."),
+    seconds: float = typer.Option(10.0, "--seconds", help="Motion length to ask for and the longest the client runs."),
+    url: str = typer.Option("ws://127.0.0.1:8765", "--url"),
+    token: Optional[str] = typer.Option(None, "--token", help="Server token (env UNIACT_SERVE_TOKEN)."),
+    seed: int = typer.Option(0, "--seed"),
+) -> None:
+    """Stream an instruction's motion from `uniact serve` through a 50 Hz cache (optionally into a tracker)."""
+    from uniact_core.streaming.client import client_command as run
+
+    run(text, music, trajectory, record, track, seconds, url, token, seed)
+
+
+def bench_latency_command(
+    model: Optional[Path] = typer.Option(None, "--model", help="Generator directory (default: models/generator)."),
+    instructions: int = typer.Option(50, "--instructions", help="Preempting instructions per chunk size."),
+    chunk: str = typer.Option("1,2,4", "--chunk", help="Decoder chunk sizes to compare."),
+    json_out: Optional[Path] = typer.Option(None, "--json-out", help="Also write the results as JSON."),
+    lead: float = typer.Option(0.25, "--lead", help="Server lead over the client playhead (s)."),
+) -> None:
+    """Table 3 latency breakdown: generation, decode, track, transmission, model latency, total delay."""
+    from uniact_core.streaming.latency import bench_latency_command as run
+
+    run(model, instructions, chunk, json_out, lead)
+
+
+def register_streaming_commands(app: typer.Typer) -> None:
+    from uniact_core.cli import group
+
+    app.command("serve")(serve_command)
+    app.command("client")(client_command)
+    try:
+        bench = group(app, "bench")
+    except Exception:
+        bench = typer.Typer(help="Benchmarks: latency, trackers.", no_args_is_help=True)
+        app.add_typer(bench, name="bench")
+    bench.command("latency")(bench_latency_command)

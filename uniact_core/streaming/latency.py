@@ -1,0 +1,198 @@
+"""``uniact bench latency``: the timing breakdown of paper Table 3, measured end to end.
+
+The server runs in this process (its own event-loop thread) on a loopback port; a real
+:class:`StreamClient` plays the stream through a 50 Hz :class:`Player` that feeds a tracker.
+The motion streams continuously; every ~0.4 s a new instruction preempts the current one.
+Per instruction:
+
+* motion generation — server: instruction received → first motion token (prompt + 1 step)
+* token decode — server: one ``ChunkedDecoder.push`` of ``chunk`` tokens
+* motion track — client: one ``tracker.step`` (``beyondmimic`` if installed, else ``pd``)
+* transmission — server hands the ``started`` event to the socket → client receives it
+  (same process, same monotonic clock; loopback)
+* model latency — generation + decode + track (the paper's definition)
+* total delay — client sends the instruction → first 50 Hz tick that executes a frame of it
+  (includes the ≤ ``lead`` s of old motion still ahead in the cache)
+"""
+
+from __future__ import annotations
+
+import json
+import random
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+TEXTS = ["wave the left hand", "raise the right arm and wave", "wave the right hand", "raise the left arm and wave"]
+COLUMNS = [
+    ("generation_ms", "Motion generation"),
+    ("decode_ms", "Token decode"),
+    ("track_ms", "Motion track"),
+    ("transmission_ms", "Data transmission"),
+    ("model_latency_ms", "Model latency"),
+    ("total_delay_ms", "Total delay"),
+]
+PAPER_H100 = {"generation_ms": 14.1, "decode_ms": 0.98, "track_ms": 3.49, "transmission_ms": 33.5,
+              "model_latency_ms": 52.1, "total_delay_ms": 264.0}  # fmt: skip
+
+
+def make_tracker(registry, name: str | None = None):
+    """``(name, tracker)``: the one asked for, else ``beyondmimic`` if it loads (needs its policy), else ``pd``."""
+    from uniact_core.errors import UniactError
+
+    if name:
+        return name, registry.tracker(name)
+    for candidate in ("beyondmimic", "pd"):
+        if candidate in registry.trackers:
+            try:
+                tracker = registry.tracker(candidate)
+                tracker.reset()
+                return candidate, tracker
+            except (UniactError, OSError):
+                continue
+    raise UniactError("no tracker available for the latency benchmark (need beyondmimic or pd)")
+
+
+def measure_chunk(generator, chunk: int, instructions: int, registry=None, tracker: str | None = None,
+                  lead: float = 0.25, interval: float = 0.4, seed: int = 0) -> dict[str, Any]:  # fmt: skip
+    """One server with ``chunk``; ``instructions`` preempting instructions; raw samples in ms."""
+    from uniact_core.plugins import get_registry
+    from uniact_core.streaming.client import Player, StreamClient
+    from uniact_core.streaming.server import ServerConfig, StreamServer
+
+    registry = registry or get_registry()
+    tracker, robot = make_tracker(registry, tracker)
+    rng = random.Random(seed)
+    server = StreamServer(generator, ServerConfig(port=0, chunk=chunk, lead=lead))
+    server.start_in_thread()
+    lock = threading.Lock()
+    track_s: list[float] = []
+    executed: dict[int, float] = {}  # first seq of an instruction -> monotonic time of the tick executing it
+    starts: set[int] = set()
+    state = {"reset": False}
+
+    def on_tick(q, info) -> None:
+        if q is None:
+            return
+        if not state["reset"]:
+            robot.reset(q)
+            state["reset"] = True
+        t = time.perf_counter()
+        result = robot.step(q)
+        track_s.append(time.perf_counter() - t)
+        if result.fell:
+            robot.reset(q)
+        with lock:
+            for s in [s for s in starts if info.seq is not None and info.seq >= s]:
+                executed[s] = info.time
+                starts.discard(s)
+
+    client = StreamClient(server.url).start()
+    player = Player(client.cache, on_tick)
+    samples: dict[str, list[float]] = {k: [] for k, _ in COLUMNS}
+    try:
+        player.start(seconds=instructions * (interval + 2.0) + 30)
+        client.instruct(text=TEXTS[0], seconds=60, min_seconds=60, seed=seed)  # warm-up stream
+        client.wait_event(lambda e: e.get("type") == "started", 30)
+        time.sleep(1.0)
+        sent_at: dict[int, float] = {}
+        for i in range(instructions):
+            sent = client.instruct(text=TEXTS[(i + 1) % len(TEXTS)], seconds=60, min_seconds=60, seed=seed + i + 1)
+            started = client.wait_event(lambda e, n=i: e.get("type") == "started" and e.get("id") not in sent_at.values() and e["_recv"] >= sent, 30)
+            sent_at[i] = started["id"]
+            samples["transmission_ms"].append(1000 * (started["_recv"] - started["server_time"]))
+            with lock:
+                starts.add(started["first_seq"])
+            deadline = time.monotonic() + 10
+            while time.monotonic() < deadline:
+                with lock:
+                    if started["first_seq"] in executed:
+                        samples["total_delay_ms"].append(1000 * (executed[started["first_seq"]] - sent))
+                        break
+                time.sleep(0.002)
+            time.sleep(interval * rng.uniform(0.75, 1.25))
+        client.stop_motion()
+        ids = set(sent_at.values())
+        done = {e["id"]: e for e in list(client.events) if e.get("type") == "done" and e.get("id") in ids}
+        deadline = time.monotonic() + 10
+        while len(done) < len(ids) and time.monotonic() < deadline:
+            time.sleep(0.05)
+            done = {e["id"]: e for e in list(client.events) if e.get("type") == "done" and e.get("id") in ids}
+    finally:
+        player.stop()
+        client.close()
+        server.shutdown()
+    track_ms = float(np.median(track_s)) * 1000 if track_s else float("nan")
+    for event in done.values():
+        timing = event["timing"]
+        if timing["first_token_ms"] is None or timing["decode_ms_per_chunk"] is None:
+            continue
+        samples["generation_ms"].append(timing["first_token_ms"])
+        samples["decode_ms"].append(timing["decode_ms_per_chunk"])
+        samples["model_latency_ms"].append(timing["first_token_ms"] + timing["decode_ms_per_chunk"] + track_ms)
+    samples["track_ms"] = [1000 * s for s in track_s]
+    return {"chunk": chunk, "tracker": tracker, "lead_s": lead, "instructions": instructions,
+            "underruns": client.cache.underruns, "ticks": client.cache.ticks, "samples": samples}  # fmt: skip
+
+
+def summarize(result: dict[str, Any]) -> dict[str, Any]:
+    out = {k: v for k, v in result.items() if k != "samples"}
+    for key, _ in COLUMNS:
+        values = np.asarray(result["samples"][key], dtype=np.float64)
+        out[key] = {"median": float(np.median(values)) if len(values) else None,
+                    "p95": float(np.percentile(values, 95)) if len(values) else None, "n": int(len(values))}  # fmt: skip
+    return out
+
+
+def markdown_table(summaries: list[dict[str, Any]], title: str) -> str:
+    head = "| chunk | " + " | ".join(name for _, name in COLUMNS) + " |"
+    lines = [f"**{title}** — ms, median / p95", "", head, "|" + "---|" * (len(COLUMNS) + 1)]
+    fmt = lambda s: "-" if s["median"] is None else f"{s['median']:.2f} / {s['p95']:.2f}"  # noqa: E731
+    for s in summaries:
+        lines.append(f"| {s['chunk']} | " + " | ".join(fmt(s[k]) for k, _ in COLUMNS) + " |")
+    lines.append("| paper (H100) | " + " | ".join(f"{PAPER_H100[k]:g}" for k, _ in COLUMNS) + " |")
+    return "\n".join(lines)
+
+
+def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple[int, ...] = (1, 2, 4),
+                json_out: Path | None = None, lead: float = 0.25, generator=None, registry=None) -> dict[str, Any]:  # fmt: skip
+    import platform
+
+    import torch
+
+    from uniact_core.generator.commands import default_generator_dir
+    from uniact_core.generator.model import MotionGenerator
+    from uniact_core.vocabulary import build_vocabulary
+
+    torch.set_num_threads(1)
+    model = Path(model) if model else default_generator_dir()
+    if generator is None:
+        generator = MotionGenerator.load(model, build_vocabulary("substitute", registry) if registry else build_vocabulary("substitute"))
+    summaries = [summarize(measure_chunk(generator, c, instructions, registry, lead=lead)) for c in chunks]
+    report = {"model": str(model), "machine": f"{platform.processor() or platform.machine()}, torch {torch.__version__}, "
+              f"{torch.get_num_threads()} thread(s)", "results": summaries}  # fmt: skip
+    report["markdown"] = markdown_table(summaries, f"Latency, {model.name} on {report['machine']}")
+    if json_out:
+        Path(json_out).write_text(json.dumps(report, indent=2))
+    return report
+
+
+def bench_latency_command(model: Path | None = None, instructions: int = 50, chunk: str = "1,2,4",
+                          json_out: Path | None = None, lead: float = 0.25) -> None:  # fmt: skip
+    import typer
+
+    from uniact_core.errors import UniactInputError
+
+    try:
+        chunks = tuple(int(c) for c in chunk.split(",") if c.strip())
+    except ValueError:
+        raise UniactInputError(f"--chunk must be a comma-separated list of integers, got {chunk!r}") from None
+    if not chunks or min(chunks) < 1 or not 1 <= instructions <= 10_000:
+        raise UniactInputError("--chunk values must be >= 1 and --instructions in 1..10000")
+    report = run_latency(model, instructions, chunks, json_out, lead)
+    typer.echo(report["markdown"])
+    if json_out:
+        typer.echo(f"wrote {json_out}")

@@ -1,0 +1,56 @@
+"""Wire format of the motion stream.
+
+Control messages and events are JSON text messages with a ``"type"`` field. Motion frames are
+binary messages: an 18-byte little-endian header followed by ``n_dof`` float32 joint positions.
+
+    offset size  field
+    0      2     magic  b"UA"
+    2      1     version (1)
+    3      1     flags: bit 0 = first frame of an instruction
+    4      4     uint32 sequence number (per session, contiguous from 0)
+    8      8     float64 frame time in s (stream time = seq / 30)
+    16     2     uint16 n_dof (29)
+    18     4·n   float32 joint positions (rad, G1 joint order)
+"""
+
+from __future__ import annotations
+
+import struct
+from dataclasses import dataclass
+
+import numpy as np
+
+MAGIC = b"UA"
+VERSION = 1
+FRAME_HEADER = struct.Struct("<2sBBIdH")
+FLAG_INSTRUCTION_START = 1
+FPS = 30.0
+
+
+@dataclass
+class Frame:
+    seq: int
+    time: float
+    dof_pos: np.ndarray  # [n_dof] float32
+    flags: int = 0
+
+    @property
+    def starts_instruction(self) -> bool:
+        return bool(self.flags & FLAG_INSTRUCTION_START)
+
+
+def pack_frame(seq: int, time: float, dof_pos: np.ndarray, flags: int = 0) -> bytes:
+    q = np.ascontiguousarray(dof_pos, dtype="<f4").reshape(-1)
+    return FRAME_HEADER.pack(MAGIC, VERSION, flags, seq & 0xFFFFFFFF, float(time), q.size) + q.tobytes()
+
+
+def unpack_frame(data: bytes) -> Frame:
+    if len(data) < FRAME_HEADER.size:
+        raise ValueError(f"frame too short ({len(data)} bytes)")
+    magic, version, flags, seq, time, n = FRAME_HEADER.unpack_from(data)
+    if magic != MAGIC or version != VERSION:
+        raise ValueError(f"not a UniAct frame (magic {magic!r}, version {version})")
+    if len(data) != FRAME_HEADER.size + 4 * n:
+        raise ValueError(f"frame of {n} DoF must be {FRAME_HEADER.size + 4 * n} bytes, got {len(data)}")
+    q = np.frombuffer(data, dtype="<f4", count=n, offset=FRAME_HEADER.size).astype(np.float32)
+    return Frame(seq, time, q, flags)
