@@ -17,7 +17,7 @@ from uniact_core.errors import UniactError, UniactInputError
 from uniact_core.motion import MotionClip
 
 
-def _frames(clip: MotionClip, fps: float, width: int, height: int) -> list[np.ndarray]:
+def _frames(clip: MotionClip, fps: float, width: int, height: int, path: np.ndarray | None = None) -> list[np.ndarray]:
     os.environ.setdefault("MUJOCO_GL", "egl")
     import mujoco
 
@@ -40,7 +40,8 @@ def _frames(clip: MotionClip, fps: float, width: int, height: int) -> list[np.nd
         ) from exc
     camera = mujoco.MjvCamera()
     camera.distance, camera.elevation, camera.azimuth = 2.4, -12.0, 150.0
-    path = None if clip.root_pos is None else clip.root_pos[:: max(1, int(fps // 5))]
+    if path is None and clip.root_pos is not None:
+        path = clip.root_pos[:: max(1, int(round(clip.fps / 5)))]
     images = []
     for t in range(clip.num_frames):
         data.qpos[:3] = root_pos[t]
@@ -78,7 +79,8 @@ def render_clip(clip: MotionClip, out: str | os.PathLike, fps: float = 15.0, wid
         picks = np.linspace(0, clip.num_frames - 1, 5).round().astype(int)
         strip = MotionClip(clip.dof_pos[picks], clip.fps, None if clip.root_pos is None else clip.root_pos[picks],
                            None if clip.root_quat is None else clip.root_quat[picks])  # fmt: skip
-        images = _frames(strip, strip.fps, width, height)
+        path = None if clip.root_pos is None else clip.root_pos[:: max(1, int(round(clip.fps / 5)))]
+        images = _frames(strip, strip.fps, width, height, path)
         with atomic_path(out) as tmp:
             Image.fromarray(np.concatenate(images, axis=1)).save(tmp, format="PNG")
         return out
