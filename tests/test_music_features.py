@@ -64,3 +64,22 @@ def test_encode_without_checkpoint_names_the_training_command(tmp_path):
     assert tok.codebook_size == 6144 and tok.token_rate == 15.0
     with pytest.raises(MissingCheckpointError, match="uniact train tokenizer music"):
         tok.encode(click_track(seconds=2.0))
+
+
+def test_feature_cache_is_keyed_by_content(tmp_path, monkeypatch):
+    from uniact_music import tokenizer as music_tokenizer
+
+    monkeypatch.setenv("UNIACT_CACHE", str(tmp_path / "cache"))
+    audio, sr = click_track(seconds=2.0)
+    soundfile.write(tmp_path / "a.wav", audio, sr)
+    tok = MusicTokenizer(checkpoint=tmp_path / "none")
+    first = tok.features(tmp_path / "a.wav")
+    entries = list((tmp_path / "cache" / "music_features").iterdir())
+    assert len(entries) == 1
+    np.testing.assert_array_equal(tok.features(tmp_path / "a.wav"), first)  # served from the cache
+    entries[0].write_bytes(b"garbage")  # a damaged entry is recomputed
+    np.testing.assert_array_equal(tok.features(tmp_path / "a.wav"), first)
+    soundfile.write(tmp_path / "a.wav", audio[::-1].copy(), sr)  # new content, new key
+    tok.features(tmp_path / "a.wav")
+    assert len(list((tmp_path / "cache" / "music_features").iterdir())) == 2
+    assert music_tokenizer.FEATURE_VERSION >= 1

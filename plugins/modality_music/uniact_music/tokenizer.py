@@ -5,14 +5,43 @@ Music is a condition only: the decoder exists to train the autoencoder, not for 
 
 from __future__ import annotations
 
+import hashlib
 import os
-from typing import Any
+from pathlib import Path
+from typing import Any, Callable
 
 import numpy as np
 
+from uniact_core.atomic import atomic_path
 from uniact_core.errors import UniactInputError
 from uniact_core.fsq_tokenizer import FSQTokenizer
 from uniact_music.features import FEATURE_DIM, FPS, load_audio, music_features, SAMPLE_RATE
+
+
+FEATURE_VERSION = 1  # bump when the feature recipe changes: old cache entries are then ignored
+
+
+def cache_dir() -> Path:
+    return Path(os.environ.get("UNIACT_CACHE", Path.home() / ".cache" / "uniact")) / "music_features"
+
+
+def cached_features(path: Path, compute: Callable[[], np.ndarray]) -> np.ndarray:
+    """Features of an audio file, cached by the file's content hash (librosa's beat tracking
+    costs ~0.5 s per clip, and training reads every clip several times)."""
+    if not path.is_file():
+        raise UniactInputError(f"{path}: audio file not found")
+    key = hashlib.sha256(path.read_bytes()).hexdigest()[:32]
+    entry = cache_dir() / f"v{FEATURE_VERSION}-{key}.npy"
+    if entry.is_file():
+        try:
+            return np.load(entry)
+        except (OSError, ValueError):
+            entry.unlink(missing_ok=True)  # a damaged entry is recomputed, never trusted
+    features = compute()
+    with atomic_path(entry) as tmp:
+        with open(tmp, "wb") as handle:
+            np.save(handle, features)
+    return features
 
 
 class MusicTokenizer(FSQTokenizer):
@@ -27,7 +56,7 @@ class MusicTokenizer(FSQTokenizer):
 
     def features(self, raw: Any) -> np.ndarray:
         if isinstance(raw, (str, os.PathLike)):
-            raw = self.load(raw)
+            return cached_features(Path(raw), lambda: music_features(*self.load(raw)))
         if isinstance(raw, tuple) and len(raw) == 2:
             return music_features(raw[0], int(raw[1]))
         raise UniactInputError(f"music input must be an audio path or a (waveform, sample_rate) pair, got {type(raw).__name__}")
