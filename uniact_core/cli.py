@@ -291,13 +291,23 @@ def build_app() -> typer.Typer:
     from uniact_core.generator.commands import generate_command, train_generator_command
 
     train.command("generator")(train_generator_command)
+    from uniact_core.evaluation.commands import train_evaluator_command
+
+    train.command("evaluator")(train_evaluator_command)
     app.command("generate")(generate_command)
     app.command("render")(render_command)
     app.add_typer(train, name="train")
     data = typer.Typer(help="Build, inspect, import and export datasets.", no_args_is_help=True)
     data.command("synth")(data_synth_command)
     data.command("show")(data_show_command)
+    from uniact_core.dataset.formats import export_command, import_command
+
+    data.command("import")(import_command)
+    data.command("export")(export_command)
     app.add_typer(data, name="data")
+    from uniact_core.streaming.commands import register_streaming_commands
+
+    register_streaming_commands(app)
     return app
 
 

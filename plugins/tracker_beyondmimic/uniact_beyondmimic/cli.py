@@ -1,4 +1,4 @@
-"""CLI commands: ``uniact track`` and ``uniact train tracker``."""
+"""CLI commands: ``uniact track``, ``uniact train tracker`` and ``uniact bench trackers``."""
 
 from __future__ import annotations
 
@@ -68,3 +68,6 @@ def register(app: typer.Typer) -> None:
 
     app.command("track")(track_command)
     group(app, "train").command("tracker")(train_tracker_command)
+    from uniact_beyondmimic.benchmark import bench_trackers_command
+
+    group(app, "bench").command("trackers")(bench_trackers_command)

@@ -65,10 +65,21 @@ def random_reference(rng: np.random.Generator, seconds: float = 8.0, fps: float 
     return MotionClip(spec.clip(q), fps, meta={"kind": kind})
 
 
+def _motion_files(folder: Path) -> list[Path]:
+    """A UniAct dataset's *training* motions (never its test split), else every ``*.npz``."""
+    if (folder / "index.json").is_file():
+        from uniact_core.dataset import Dataset
+
+        dataset = Dataset(folder)
+        return [folder / record.motion for record in dataset.select(split="train")]
+    return sorted(folder.rglob("*.npz"))
+
+
 def dataset_clips(folder: str | Path, seconds: float = 8.0, fps: float = 50.0) -> list[MotionClip]:
-    """Every ``*.npz`` MotionClip under ``folder`` resampled to ``fps`` and cut into ``seconds`` pieces."""
+    """Motions under ``folder`` resampled to ``fps`` and cut into ``seconds`` pieces; for a UniAct
+    dataset directory only its train split, so tracker benchmarks on the test split stay unseen."""
     clips = []
-    for path in sorted(Path(folder).rglob("*.npz")):
+    for path in _motion_files(Path(folder)):
         try:
             clip = MotionClip.load(path).resample(fps)
         except Exception:  # not a MotionClip file: skip it

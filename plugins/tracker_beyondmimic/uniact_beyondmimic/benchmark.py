@@ -1,0 +1,531 @@
+"""Tracker benchmark and the paper's Table 2 analog ("Motion tracking evaluation with discrete
+motion representation"): trackers fed raw references vs. references routed through the motion
+tokenizer first (``tok.decode(tok.encode(clip))``, the "+FSQ" route).
+
+Settings, each run with every tracker and both routes:
+
+* ``low_quality`` — test clips of each category (text, music, trajectory) corrupted by the paper's
+  noise model (``NoiseModel(scale=s)``, supplement "Robustness analysis"), for every scale of the
+  sweep; scale 0 is the clean reference (reported in the sweep, not in Table 2 (a)).
+* ``unseen`` — motion the tokenizer never saw: holosoma's embedded 131.5 s dance cut into
+  ``seconds``-long pieces, plus every MotionClip ``.npz`` under ``unseen_dir`` (cut the same way).
+* ``reconstruction`` — clean training clips of each category.
+
+All metrics are measured against the **clean** reference (the noisy or decoded clip is only what
+the tracker is fed), at the 50 Hz control rate, over the frames tracked before a fall:
+
+* MPJPE (cm): FK of all 30 bodies, root-relative, each in its own pelvis frame
+  (``uniact_beyondmimic.evaluation.metrics``, BeyondMimic's convention);
+* joint velocity error (rad/s): mean |q̇ − q̇_ref| over joints and frames;
+* body velocity error (cm/s): mean ‖v − v_ref‖ of the root-relative body positions above (the
+  unit of the paper's "Error vel.");
+* success: no fall, and for text clips MPJPE < 80 cm.
+
+Every (clip, noise scale) gets its own seeded noise, shared by both routes and all trackers, so
+results are paired and do not depend on the number of workers.
+
+    result = tracking_table("data/ua-net-mini-demo", ["pd", "beyondmimic"], fsq=True)
+    print(markdown(result))
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import zlib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Iterable, Optional, Sequence
+
+import numpy as np
+import typer
+
+from uniact_core.motion import MotionClip
+
+CATEGORIES = ("text", "music", "trajectory")
+SETTINGS = ("low_quality", "unseen", "reconstruction")
+SETTING_TITLES = {
+    "low_quality": "Low-quality reference motions",
+    "unseen": "Unseen motions",
+    "reconstruction": "Reconstruction",
+}
+ROUTES = ("raw", "fsq")
+#: A text clip also fails when the robot's pose is this far off (MPJPE, cm).
+TEXT_MPJPE_LIMIT_CM = 80.0
+REF_FPS = 30.0  # dataset and tokenizer rate; noise bursts are counted in these frames
+METRICS = ("mpjpe_cm", "joint_vel_err_rad_s", "body_vel_err_cm_s")
+
+
+@dataclass
+class Reference:
+    """One clean reference: what a run is measured against."""
+
+    setting: str  # "low_quality" | "unseen" | "reconstruction"
+    category: str  # text / music / trajectory, or the unseen source ("holosoma-dance", "imported")
+    clip_id: str
+    clean: MotionClip  # 30 fps, cropped
+
+
+# -- references ----------------------------------------------------------------------------------
+
+
+def _seq(seed: int, *parts: Any) -> np.random.SeedSequence:
+    return np.random.SeedSequence([seed, *(zlib.crc32(str(p).encode()) for p in parts)])
+
+
+def _crop(clip: MotionClip, seconds: float, start_s: float = 0.0) -> MotionClip:
+    clip = clip.resample(REF_FPS)
+    a = int(round(start_s * REF_FPS))
+    b = a + max(2, int(round(seconds * REF_FPS)))
+    return MotionClip(clip.dof_pos[a:b], REF_FPS, meta=dict(clip.meta))
+
+
+def _pieces(clip: MotionClip, seconds: float) -> list[MotionClip]:
+    """``seconds``-long pieces (a clip shorter than that is one piece; a remainder is dropped)."""
+    count = max(1, int(clip.duration // seconds))
+    return [_crop(clip, seconds, i * seconds) for i in range(count)]
+
+
+def select_clips(dataset, modality: str, split: str, n: int, seed: int = 0) -> list:
+    """``n`` seeded clips of one modality and split, one per group (base motion) first."""
+    records = sorted(dataset.select(modality, split), key=lambda r: r.id)
+    order = np.random.default_rng(_seq(seed, "select", modality, split)).permutation(len(records))
+    picked, rest, groups = [], [], set()
+    for i in order:
+        record = records[i]
+        (rest if record.group in groups else picked).append(record)
+        groups.add(record.group)
+    return (picked + rest)[:n]
+
+
+def dataset_references(
+    data: str | os.PathLike, setting: str, split: str, clips: int, seconds: float, seed: int = 0,
+    categories: Sequence[str] = CATEGORIES,
+) -> list[Reference]:
+    from uniact_core.dataset.format import Dataset
+
+    dataset = Dataset(data)
+    refs = []
+    for category in categories:
+        for record in select_clips(dataset, category, split, clips, seed):
+            refs.append(Reference(setting, category, record.id, _crop(dataset.motion(record), seconds)))
+    return refs
+
+
+def unseen_references(
+    seconds: float, unseen_dir: str | os.PathLike | None = None, dance: bool = True, limit: int | None = None,
+) -> list[Reference]:
+    """The holosoma dance cut into pieces (needs the holosoma wheel) + imported clips."""
+    refs: list[Reference] = []
+    if dance:
+        from uniact_beyondmimic.trackers import holosoma_dance_clip
+
+        pieces = _pieces(holosoma_dance_clip(), seconds)[:limit]
+        refs += [Reference("unseen", "holosoma-dance", f"dance-{i:02d}", p) for i, p in enumerate(pieces)]
+    if unseen_dir is not None:
+        files = sorted(Path(unseen_dir).rglob("*.npz"))
+        if not files:
+            from uniact_core.errors import UniactInputError
+
+            raise UniactInputError(f"{unseen_dir}: no MotionClip .npz files")
+        imported = []
+        for file in files:
+            for i, piece in enumerate(_pieces(MotionClip.load(file), seconds)):
+                imported.append(Reference("unseen", "imported", f"{file.stem}-{i:02d}", piece))
+        refs += imported[:limit]
+    return refs
+
+
+def corrupt(clip: MotionClip, scale: float, seed: int, key: str) -> MotionClip:
+    """The paper's noise at ``scale`` (0: the clip itself), seeded by (seed, clip, scale)."""
+    if scale == 0:
+        return clip
+    from uniact_core.dataset.noise import NoiseModel
+
+    rng = np.random.default_rng(_seq(seed, "noise", key, f"{float(scale):g}"))
+    return NoiseModel(scale=float(scale)).apply(clip, rng)
+
+
+def through_fsq(tokenizer, clip: MotionClip) -> MotionClip:
+    """``tok.decode(tok.encode(clip))``, cut back to the clip's length (encoding pads to whole tokens)."""
+    decoded = tokenizer.decode(tokenizer.encode(clip)).resample(REF_FPS)
+    n = min(clip.num_frames, decoded.num_frames)
+    return MotionClip(decoded.dof_pos[:n], REF_FPS, meta={"source": "fsq"})
+
+
+# -- one run ---------------------------------------------------------------------------------------
+
+_TRACKERS: dict[str, Any] = {}
+
+
+def _tracker(name: str, options: dict | None):
+    key = json.dumps([name, options or {}], sort_keys=True)
+    if key not in _TRACKERS:
+        from uniact_core.plugins import get_registry
+
+        _TRACKERS[key] = get_registry().tracker(name, **(options or {}))
+    return _TRACKERS[key]
+
+
+def _worker_init() -> None:
+    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+        os.environ[var] = "1"
+
+
+def measure(result, clean: MotionClip, category: str) -> dict[str, Any]:
+    """Metrics of one tracked run against the clean reference (both at the control rate)."""
+    from uniact_core.kinematics import G1Kinematics
+    from uniact_core.tracker import TrackResult
+
+    from uniact_beyondmimic.evaluation import metrics
+    from uniact_beyondmimic.rotations import quat_to_mat
+
+    n = min(len(result.dof_pos), clean.num_frames)
+    result = TrackResult(result.dof_pos[:n], result.root_pos[:n], result.root_quat[:n], result.joint_error[:n],
+                         result.fell, result.fall_step, result.info)  # fmt: skip
+    ref = MotionClip(clean.dof_pos[:n], clean.fps)
+    m = metrics(result, ref)
+    # body velocities: root-relative positions in the pelvis frame, finite differences
+    kin = G1Kinematics()
+    pos, _ = kin.forward(result.dof_pos, result.root_pos, result.root_quat)
+    rot = np.stack([quat_to_mat(q) for q in result.root_quat])
+    rel = np.einsum("nji,nbj->nbi", rot, pos - pos[:, :1])
+    ref_pos, _ = kin.forward(ref.dof_pos.astype(np.float64), on_floor=True)
+    ref_rel = ref_pos - ref_pos[:, :1]
+    if n > 1:
+        dt = 1.0 / clean.fps
+        body_vel = np.linalg.norm(np.gradient(rel, dt, axis=0) - np.gradient(ref_rel, dt, axis=0), axis=-1).mean()
+    else:
+        body_vel = 0.0
+    mpjpe_cm = float(m["mpjpe_cm"])
+    success = (not result.fell) and (category != "text" or mpjpe_cm < TEXT_MPJPE_LIMIT_CM)
+    return {
+        "frames": int(n),
+        "fell": bool(result.fell),
+        "fall_time_s": float((result.fall_step + 1) / clean.fps) if result.fell else -1.0,
+        "success": bool(success),
+        "mpjpe_cm": mpjpe_cm,
+        "joint_vel_err_rad_s": float(m["joint_vel_error"].mean()),
+        "body_vel_err_cm_s": float(body_vel * 100),
+        "joint_error_rad": float(m["joint_error"].mean()),
+    }
+
+
+def _run_task(task: tuple) -> dict[str, Any]:
+    name, options, fed, clean, category, seed = task
+    tracker = _tracker(name, options)
+    hz = tracker.control_hz
+    fed_clip = MotionClip(fed, REF_FPS).resample(hz)
+    clean_clip = MotionClip(clean, REF_FPS).resample(hz)
+    result = tracker.run(fed_clip, seed=seed)
+    return measure(result, clean_clip, category)
+
+
+# -- the benchmark -------------------------------------------------------------------------------
+
+
+def _mean(values: Iterable[float]) -> float | None:
+    values = list(values)
+    return float(np.mean(values)) if values else None
+
+
+def summarize(runs: list[dict]) -> dict[str, Any]:
+    n = len(runs)
+    return {
+        "n": n,
+        "success_rate": 100.0 * sum(r["success"] for r in runs) / n if n else None,
+        "falls": sum(r["fell"] for r in runs),
+        **{k: _mean(r[k] for r in runs) for k in METRICS},
+    }
+
+
+def _group(runs: list[dict], keys: Sequence[str]) -> list[dict]:
+    cells: dict[tuple, list[dict]] = {}
+    for r in runs:
+        cells.setdefault(tuple(r[k] for k in keys), []).append(r)
+    return [{**dict(zip(keys, key)), **summarize(group)} for key, group in cells.items()]
+
+
+def tracking_table(
+    data: str | os.PathLike,
+    trackers: Sequence[str],
+    *,
+    noise_scales: Sequence[float] = (0, 1, 2, 4, 8),
+    fsq: bool = True,
+    tokenizer=None,
+    split: str = "test",
+    train_split: str = "train",
+    clips: int = 20,
+    seconds: float = 10.0,
+    unseen_dir: str | os.PathLike | None = None,
+    unseen_dance: bool = True,
+    unseen_clips: int | None = None,
+    settings: Sequence[str] = SETTINGS,
+    categories: Sequence[str] = CATEGORIES,
+    workers: int = 2,
+    seed: int = 0,
+    tracker_options: dict[str, dict] | None = None,
+    progress: bool | Callable[[int, int], None] = False,
+) -> dict[str, Any]:
+    """Run every tracker on every reference of the chosen settings, raw and (with ``fsq``)
+    through the motion tokenizer; returns ``{"config", "units", "table", "by_scale", "sweep",
+    "runs"}`` (JSON-serialisable; render with :func:`markdown`).
+
+    ``tokenizer``: a ``MotionTokenizer``, a checkpoint folder, or None for the default checkpoint.
+    ``progress``: True for a rich progress bar, or a callback ``(done, total)``.
+    """
+    from uniact_core.errors import UniactInputError
+
+    unknown = set(settings) - set(SETTINGS)
+    if unknown:
+        raise UniactInputError(f"unknown settings {sorted(unknown)}; choose from {', '.join(SETTINGS)}")
+    trackers = list(trackers)
+    if not trackers:
+        raise UniactInputError("no trackers given")
+    tracker_options = tracker_options or {}
+    for name in trackers:  # fail fast (unknown name, missing policy or wheel) before any work
+        _tracker(name, tracker_options.get(name))
+    tok = None
+    routes = ["raw"]
+    if fsq:
+        from uniact_motion import MotionTokenizer
+
+        tok = tokenizer if isinstance(tokenizer, MotionTokenizer) else MotionTokenizer(checkpoint=tokenizer)
+        tok.loaded  # noqa: B018  (raises MissingCheckpointError with the training command)
+        routes.append("fsq")
+
+    # (reference, noise scale) pairs, then what each route feeds the trackers
+    refs: list[tuple[Reference, float]] = []
+    if "low_quality" in settings:
+        for ref in dataset_references(data, "low_quality", split, clips, seconds, seed, categories):
+            refs += [(ref, float(s)) for s in noise_scales]
+    if "unseen" in settings:
+        refs += [(r, 0.0) for r in unseen_references(seconds, unseen_dir, unseen_dance, unseen_clips)]
+    if "reconstruction" in settings:
+        train = dataset_references(data, "reconstruction", train_split, clips, seconds, seed, categories)
+        refs += [(r, 0.0) for r in train]
+
+    tasks, meta = [], []
+    for ref, scale in refs:
+        noisy = corrupt(ref.clean, scale, seed, ref.clip_id)
+        fed = {"raw": noisy}
+        if tok is not None:
+            fed["fsq"] = through_fsq(tok, noisy)
+        run_seed = int(_seq(seed, "run", ref.clip_id).generate_state(1)[0] % (2**31))
+        for name in trackers:
+            for route in routes:
+                options = tracker_options.get(name)
+                tasks.append((name, options, fed[route].dof_pos, ref.clean.dof_pos, ref.category, run_seed))
+                meta.append({"tracker": name, "route": route, "setting": ref.setting, "category": ref.category,
+                             "noise_scale": scale, "clip": ref.clip_id})  # fmt: skip
+
+    runs = [dict(m, **r) for m, r in zip(meta, _execute(tasks, workers, progress))]
+    lq = [r for r in runs if r["setting"] == "low_quality"]
+    table = []
+    for name in trackers:
+        for route in routes:
+            row: dict[str, Any] = {"tracker": name, "route": route,
+                                   "method": name + (" + FSQ" if route == "fsq" else "")}  # fmt: skip
+            for setting in settings:
+                mine = [r for r in runs if r["tracker"] == name and r["route"] == route and r["setting"] == setting]
+                if setting == "low_quality":
+                    mine = [r for r in mine if r["noise_scale"] > 0]
+                row[setting] = summarize(mine)
+            table.append(row)
+    config = {
+        "data": str(data), "trackers": trackers, "noise_scales": [float(s) for s in noise_scales], "fsq": fsq,
+        "tokenizer": str(tok.checkpoint) if tok is not None else None,
+        "codebook_size": tok.codebook_size if tok is not None else None,
+        "downsample": tok.downsample if tok is not None else None,
+        "split": split, "train_split": train_split, "clips": clips, "seconds": seconds,
+        "unseen_dir": str(unseen_dir) if unseen_dir else None, "unseen_dance": unseen_dance,
+        "unseen_clips": unseen_clips, "settings": list(settings), "categories": list(categories), "seed": seed,
+        "text_mpjpe_limit_cm": TEXT_MPJPE_LIMIT_CM,
+    }  # fmt: skip
+    return {
+        "config": config,
+        "units": {"mpjpe_cm": "cm", "joint_vel_err_rad_s": "rad/s", "body_vel_err_cm_s": "cm/s", "success_rate": "%"},
+        "table": table,
+        "by_scale": _group(lq, ("tracker", "route", "noise_scale")),
+        "sweep": _group(lq, ("tracker", "route", "category", "noise_scale")),
+        "runs": runs,
+    }
+
+
+def _is_terminal() -> bool:
+    from rich.console import Console
+
+    return Console().is_terminal
+
+
+def _execute(tasks: list[tuple], workers: int, progress) -> list[dict]:
+    total = len(tasks)
+    bar = None
+    if progress is True and not _is_terminal():
+        step = max(1, total // 20)  # a log file: one line per 5 %
+
+        def tick(done: int) -> None:
+            if done % step == 0 or done == total:
+                print(f"tracking {done}/{total}", file=sys.stderr, flush=True)
+
+    elif progress is True:
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+        from rich.progress import TimeElapsedColumn, TimeRemainingColumn
+
+        bar = Progress(
+            TextColumn("tracking"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn()
+        )
+        bar.start()
+        job = bar.add_task("tracking", total=total)
+        tick = lambda done: bar.update(job, completed=done)  # noqa: E731
+    elif callable(progress):
+        tick = lambda done: progress(done, total)  # noqa: E731
+    else:
+        tick = lambda done: None  # noqa: E731
+    results = []
+    try:
+        if workers <= 1 or total <= 1:
+            for task in tasks:
+                results.append(_run_task(task))
+                tick(len(results))
+        else:
+            import multiprocessing as mp
+
+            # spawn: the parent may hold torch / OpenMP threads (tokenizer), which fork does not survive
+            with mp.get_context("spawn").Pool(min(workers, total), initializer=_worker_init) as pool:
+                for r in pool.imap(_run_task, tasks, chunksize=1):
+                    results.append(r)
+                    tick(len(results))
+    finally:
+        if bar is not None:
+            bar.stop()
+    return results
+
+
+# -- markdown ------------------------------------------------------------------------------------
+
+
+def _f(value, digits: int = 2) -> str:
+    return "–" if value is None else f"{value:.{digits}f}"
+
+
+def _cells(s: dict) -> list[str]:
+    if not s or not s.get("n"):
+        return ["–"] * 4
+    return [_f(s["mpjpe_cm"]), _f(s["joint_vel_err_rad_s"]), _f(s["body_vel_err_cm_s"], 1), _f(s["success_rate"], 1)]
+
+
+def _name(row: dict) -> str:
+    return row["tracker"] + (" + FSQ" if row["route"] == "fsq" else "")
+
+
+def _table(header: list[str], rows: list[list[str]]) -> list[str]:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    return lines + ["| " + " | ".join(row) + " |" for row in rows] + [""]
+
+
+METRIC_HEADER = ["MPJPE cm ↓", "vel. rad/s ↓", "vel. cm/s ↓", "Suc. % ↑"]
+
+
+def markdown(result: dict[str, Any]) -> str:
+    """The Table 2 analog, the noise-scale breakdown and the per-category sweep as markdown."""
+    cfg = result["config"]
+    settings = [s for s in SETTINGS if s in cfg["settings"]]
+    if cfg["fsq"]:
+        tok = f"tokenizer `{cfg['tokenizer']}` ({cfg['codebook_size']} codes, {cfg['downsample']}× downsampled)"
+    else:
+        tok = "no tokenizer (raw references only)"
+    out = ["## Motion tracking with discrete motion representation (Table 2 analog)", ""]
+    out += [
+        f"Data `{cfg['data']}`, {cfg['clips']} clips per category, {cfg['seconds']:g} s each, seed {cfg['seed']}; "
+        f"{tok}. MPJPE (cm; FK of 30 bodies, root-relative, each in its pelvis frame), joint velocity error "
+        "(rad/s), body velocity error (cm/s; the same root-relative bodies), all against the clean reference "
+        "over the frames before a fall; success = no fall "
+        f"(text clips: also MPJPE < {cfg['text_mpjpe_limit_cm']:g} cm).",
+        "",
+    ]  # fmt: skip
+    scales = [s for s in cfg["noise_scales"] if s > 0]
+    sources = (("holosoma dance pieces", cfg["unseen_dance"]), ("imported clips", cfg["unseen_dir"]))
+    unseen = [name for name, used in sources if used]
+    notes = {
+        "low_quality": f"{cfg['split']} clips + noise ×" + ", ×".join(f"{s:g}" for s in scales) if scales else "none",
+        "unseen": " + ".join(unseen) or "none",
+        "reconstruction": f"{cfg['train_split']} clips, clean",
+    }
+    letters = dict(zip(settings, "abc"))
+    for s in settings:
+        n = max((row[s]["n"] for row in result["table"]), default=0)
+        out.append(f"- ({letters[s]}) {SETTING_TITLES[s]}: {notes[s]}; {n} runs per row")
+    out.append("")
+    header = ["Method"] + [f"({letters[s]}) {m}" for s in settings for m in METRIC_HEADER]
+    out += _table(header, [[row["method"], *sum((_cells(row[s]) for s in settings), [])] for row in result["table"]])
+    if result["by_scale"]:
+        out += ["### By noise scale (all categories)", ""]
+        rank = {t: i for i, t in enumerate(cfg["trackers"])}
+        route = {r: i for i, r in enumerate(ROUTES)}
+        rows = sorted(result["by_scale"], key=lambda r: (rank[r["tracker"]], route[r["route"]], r["noise_scale"]))
+        out += _table(
+            ["Method", "noise", "n", *METRIC_HEADER, "falls"],
+            [[_name(s), f"×{s['noise_scale']:g}", str(s["n"]), *_cells(s), str(s["falls"])] for s in rows],
+        )
+        out += ["### Sweep: tracker × category × noise × route", ""]
+        order = {c: i for i, c in enumerate(CATEGORIES)}
+        rows = sorted(
+            result["sweep"],
+            key=lambda r: (rank[r["tracker"]], order.get(r["category"], 9), r["noise_scale"], route[r["route"]]),
+        )
+        out += _table(
+            ["Tracker", "route", "category", "noise", "n", *METRIC_HEADER, "falls"],
+            [[s["tracker"], s["route"], s["category"], f"×{s['noise_scale']:g}", str(s["n"]), *_cells(s),
+              str(s["falls"])] for s in rows],
+        )  # fmt: skip
+    return "\n".join(out)
+
+
+# -- CLI -----------------------------------------------------------------------------------------
+
+
+def _floats(text: str) -> list[float]:
+    return [float(x) for x in text.split(",") if x.strip()]
+
+
+def bench_trackers_command(
+    data: Path = typer.Option(..., "--data", help="UniAct dataset folder (e.g. data/ua-net-mini-demo)."),
+    split: str = typer.Option("test", "--split", help="Split of the low-quality (noise sweep) references."),
+    trackers: str = typer.Option("pd,holosoma-wbt,beyondmimic", "--trackers", help="Comma-separated tracker names."),
+    noise_scale: str = typer.Option("0,1,2,4,8", "--noise-scale", help="Noise-model scales; 0 = clean."),
+    fsq: bool = typer.Option(False, "--fsq", help="Also route every reference through the motion tokenizer."),
+    tokenizer: Optional[Path] = typer.Option(
+        None, "--tokenizer", help="Motion tokenizer checkpoint (default: models/tokenizers/motion)."
+    ),
+    clips: int = typer.Option(20, "--clips", help="Clips per category (and per setting)."),
+    seconds: float = typer.Option(10.0, "--seconds", help="Clip length (s); unseen motion is cut to pieces this long."),
+    unseen: Optional[Path] = typer.Option(None, "--unseen", help="Folder of MotionClip .npz files (unseen set)."),
+    no_dance: bool = typer.Option(False, "--no-dance", help="Leave holosoma's dance out of the unseen set."),
+    unseen_clips: Optional[int] = typer.Option(
+        None, "--unseen-clips", help="At most this many pieces per unseen source (default all)."
+    ),
+    settings: str = typer.Option(",".join(SETTINGS), "--settings", help="Any of low_quality,unseen,reconstruction."),
+    workers: int = typer.Option(2, "--workers", help="Tracking processes."),
+    seed: int = typer.Option(0, "--seed"),
+    json_out: Optional[Path] = typer.Option(None, "--json-out", help="Write the full result (every run) as JSON."),
+    md_out: Optional[Path] = typer.Option(None, "--md-out", help="Write the markdown tables."),
+) -> None:
+    """Trackers on clean / noisy / FSQ-routed references; the paper's Table 2 analog."""
+    from uniact_core.atomic import write_text_atomic
+
+    result = tracking_table(
+        data, [t.strip() for t in trackers.split(",") if t.strip()], noise_scales=_floats(noise_scale), fsq=fsq,
+        tokenizer=tokenizer, split=split, clips=clips, seconds=seconds, unseen_dir=unseen, unseen_dance=not no_dance,
+        unseen_clips=unseen_clips, settings=[s.strip() for s in settings.split(",") if s.strip()], workers=workers,
+        seed=seed, progress=True,
+    )  # fmt: skip
+    text = markdown(result)
+    if json_out is not None:
+        json_out.parent.mkdir(parents=True, exist_ok=True)
+        write_text_atomic(json_out, json.dumps(result, indent=1))
+    if md_out is not None:
+        md_out.parent.mkdir(parents=True, exist_ok=True)
+        write_text_atomic(md_out, text + "\n")
+    typer.echo(text)
