@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 PLUGINS := plugins/modality_text plugins/modality_motion plugins/modality_music plugins/modality_trajectory plugins/tracker_beyondmimic
 
-.PHONY: install system-deps demo test bench clean models ablations
+.PHONY: install system-deps demo test bench clean models ablations results
 
 $(PY):
 	python3 -m venv $(VENV)
@@ -41,12 +41,20 @@ clean:
 DATA ?= data/ua-net-mini-demo
 models: install
 	$(VENV)/bin/uniact data synth --out $(DATA) --scale demo --seed 0
-	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out models/tokenizers/motion --hidden 128 --steps 3000 --seed 0
+	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out models/tokenizers/motion --hidden 128 --steps 2000 --seed 0
 	$(VENV)/bin/uniact train tokenizer music --data $(DATA) --out models/tokenizers/music --hidden 128 --steps 1500 --seed 0
 	$(VENV)/bin/uniact train generator --data $(DATA) --out models/generator --steps 3000 --seed 0
 	$(VENV)/bin/uniact train tracker --out runs/tracker_distill_s0 --iterations 6 --seed 0
 
 # Tokenizer ablations of the paper's Table 1 (0.25x codes, downsample 4), same data and steps.
 ablations: install
-	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_c3840 --levels 8,6,5,4,4 --hidden 128 --steps 3000 --seed 0
-	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_ds4 --downsample 4 --hidden 128 --steps 3000 --seed 0
+	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_c3840 --levels 8,6,5,4,4 --hidden 128 --steps 2000 --seed 0
+	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_ds4 --downsample 4 --hidden 128 --steps 2000 --seed 0
+
+# The paper's three tables on UA-Net-mini (demo) → docs/RESULTS.md, with machine and commit.
+results: install
+	mkdir -p runs/results
+	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --json-out runs/results/generation.json --md-out runs/results/generation.md
+	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,beyondmimic --noise-scale 0,1,8 --fsq --clips 10 --json-out runs/results/tracking.json --md-out runs/results/tracking.md
+	$(VENV)/bin/uniact eval latency --instructions 50 --json-out runs/results/latency.json
+	$(VENV)/bin/uniact eval report --results runs/results --out docs/RESULTS.md

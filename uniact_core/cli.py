@@ -275,7 +275,12 @@ def group(app: typer.Typer, name: str) -> typer.Typer:
 
 
 def build_app() -> typer.Typer:
-    """The core commands, without plugin commands."""
+    """The core commands, without plugin commands (plugins add theirs in ``main``)."""
+    from uniact_core.dataset.formats import export_command, import_command
+    from uniact_core.evaluation.commands import eval_generation_command, eval_report_command, train_evaluator_command
+    from uniact_core.generator.commands import generate_command, train_generator_command
+    from uniact_core.streaming.commands import bench_latency_command, client_command, serve_command
+
     app = typer.Typer(
         name="uniact",
         help="UniAct: multimodal instructions to streamed whole-body motion for the Unitree G1.",
@@ -284,30 +289,33 @@ def build_app() -> typer.Typer:
         pretty_exceptions_enable=False,
     )
     app.callback()(_root_callback)
+
+    def sub(name: str, help: str) -> typer.Typer:
+        group_app = typer.Typer(help=help, no_args_is_help=True)
+        app.add_typer(group_app, name=name)
+        return group_app
+
     app.command("plugins")(plugins_command)
     app.command("vocab")(vocab_command)
-    train = typer.Typer(help="Train tokenizers, generators and trackers.", no_args_is_help=True)
-    train.command("tokenizer")(train_tokenizer_command)
-    from uniact_core.generator.commands import generate_command, train_generator_command
-
-    train.command("generator")(train_generator_command)
-    from uniact_core.evaluation.commands import train_evaluator_command
-
-    train.command("evaluator")(train_evaluator_command)
     app.command("generate")(generate_command)
     app.command("render")(render_command)
-    app.add_typer(train, name="train")
-    data = typer.Typer(help="Build, inspect, import and export datasets.", no_args_is_help=True)
+    app.command("serve")(serve_command)
+    app.command("client")(client_command)
+    data = sub("data", "Build, inspect, import and export datasets.")
     data.command("synth")(data_synth_command)
     data.command("show")(data_show_command)
-    from uniact_core.dataset.formats import export_command, import_command
-
     data.command("import")(import_command)
     data.command("export")(export_command)
-    app.add_typer(data, name="data")
-    from uniact_core.streaming.commands import register_streaming_commands
-
-    register_streaming_commands(app)
+    train = sub("train", "Train tokenizers, generators, evaluators and trackers.")
+    train.command("tokenizer")(train_tokenizer_command)
+    train.command("generator")(train_generator_command)
+    train.command("evaluator")(train_evaluator_command)
+    bench = sub("bench", "Benchmarks: latency, trackers.")
+    bench.command("latency")(bench_latency_command)
+    evaluate = sub("eval", "Reproduce the paper's tables on a UniAct dataset.")
+    evaluate.command("generation")(eval_generation_command)
+    evaluate.command("latency")(bench_latency_command)
+    evaluate.command("report")(eval_report_command)
     return app
 
 

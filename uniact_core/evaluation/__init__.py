@@ -1,7 +1,17 @@
 """Evaluation: HumanML3D-protocol metrics (:mod:`.metrics`) and the TMR-style feature extractor
-(:mod:`.evaluator`). See ``docs/EVALUATION.md``."""
+(:mod:`.evaluator`). See ``docs/EVALUATION.md``.
 
-from uniact_core.evaluation import metrics
-from uniact_core.evaluation.evaluator import Evaluator, EvaluatorConfig, train_evaluator
+Names resolve lazily so that the CLI, which imports the command modules, does not pay for torch.
+"""
+
+from importlib import import_module
 
 __all__ = ["Evaluator", "EvaluatorConfig", "metrics", "train_evaluator"]
+
+
+def __getattr__(name: str):
+    if name == "metrics":
+        return import_module("uniact_core.evaluation.metrics")
+    if name in ("Evaluator", "EvaluatorConfig", "train_evaluator"):
+        return getattr(import_module("uniact_core.evaluation.evaluator"), name)
+    raise AttributeError(name)

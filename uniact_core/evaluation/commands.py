@@ -36,3 +36,46 @@ def train_evaluator_command(
     test = info.get("test", {})
     shown = ", ".join(f"{k} {v:.4g}" for k, v in test.items() if k != "n")
     typer.echo(f"evaluator → {out} ({info['train_seconds']:.0f}s)" + (f": test {shown}" if shown else ""))
+
+
+def eval_generation_command(
+    data: Path = typer.Option(..., "--data", help="Dataset directory (its test split is evaluated)."),
+    model: list[str] = typer.Option(
+        [], "--model", help="NAME=DIR of a generator (repeatable) [default: ours=models/generator]."
+    ),
+    evaluator: Optional[Path] = typer.Option(None, "--evaluator", help="Evaluator directory [default: models/evaluator]."),
+    tracker: Optional[str] = typer.Option(None, "--tracker", help="Also run every motion through this tracker (success rate)."),
+    clips: int = typer.Option(64, "--clips", help="Test clips per modality."),
+    seconds: float = typer.Option(10.0, "--seconds", help="Music / trajectory condition length."),
+    replications: int = typer.Option(20, "--replications"),
+    seed: int = typer.Option(0, "--seed"),
+    modalities: str = typer.Option("text,trajectory,music", "--modalities"),
+    json_out: Optional[Path] = typer.Option(None, "--json-out"),
+    md_out: Optional[Path] = typer.Option(None, "--md-out"),
+) -> None:
+    """The Table 1 analog: ground truth, a retrieval baseline and each generator, per modality."""
+    from uniact_core.errors import UniactInputError
+    from uniact_core.evaluation.generation import evaluate_generation, markdown, write_outputs
+    from uniact_core.generator.commands import default_generator_dir
+
+    models = {}
+    for item in model or [f"ours={default_generator_dir()}"]:
+        name, sep, path = item.partition("=")
+        if not sep:
+            raise UniactInputError(f"--model takes NAME=DIR, got {item!r}")
+        models[name] = Path(path)
+    result = evaluate_generation(data, models, evaluator, clips, seconds, replications, seed, tracker,
+                                 tuple(m for m in modalities.split(",") if m), progress=typer.echo)  # fmt: skip
+    write_outputs(result, json_out, md_out)
+    typer.echo(markdown(result))
+
+
+def eval_report_command(
+    results: Path = typer.Option(Path("runs/results"), "--results", help="Folder with generation.md, tracking.md, latency.json."),
+    out: Path = typer.Option(Path("docs/RESULTS.md"), "--out"),
+) -> None:
+    """Assemble docs/RESULTS.md from the three tables, with the machine and commit that made them."""
+    from uniact_core.evaluation.report import write_report
+
+    write_report(results, out)
+    typer.echo(f"wrote {out}")

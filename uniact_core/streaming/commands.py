@@ -51,16 +51,3 @@ def bench_latency_command(
     from uniact_core.streaming.latency import bench_latency_command as run
 
     run(model, instructions, chunk, json_out, lead)
-
-
-def register_streaming_commands(app: typer.Typer) -> None:
-    from uniact_core.cli import group
-
-    app.command("serve")(serve_command)
-    app.command("client")(client_command)
-    try:
-        bench = group(app, "bench")
-    except Exception:
-        bench = typer.Typer(help="Benchmarks: latency, trackers.", no_args_is_help=True)
-        app.add_typer(bench, name="bench")
-    bench.command("latency")(bench_latency_command)

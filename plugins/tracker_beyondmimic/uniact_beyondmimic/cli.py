@@ -71,3 +71,4 @@ def register(app: typer.Typer) -> None:
     from uniact_beyondmimic.benchmark import bench_trackers_command
 
     group(app, "bench").command("trackers")(bench_trackers_command)
+    group(app, "eval").command("tracking")(bench_trackers_command)  # the Table 2 analog

@@ -1,0 +1,247 @@
+"""``uniact eval generation``: the Table 1 analog on a UniAct dataset's test split.
+
+Rows per modality (text, trajectory, music):
+
+* **ground truth** — the test motions themselves (the ceiling of every metric);
+* **retrieval** — the nearest *training* clip by the instruction (text: sentence embedding; music:
+  mean librosa features; trajectory: heading-code histogram) — the simplest honest baseline;
+* one row per generator given with ``--model NAME=DIR`` (ours, and ablations trained the same way).
+
+Metrics: FID (generated vs ground-truth test features), Diversity, R-precision top-1/2/3 and
+MM-Dist (text features for text; for music and trajectory the ground-truth motion's features
+stand in for the instruction, as in the paper), root error for trajectories (the root path implied
+by the stance feet, :mod:`uniact_core.odometry`, against the target path, both started at the same
+pose), Genre for music, and, with ``--tracker``, the success rate in MuJoCo. Random batches are
+replicated ``--replications`` times: mean ± 95% interval.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from uniact_core.dataset import Dataset
+from uniact_core.evaluation import metrics
+from uniact_core.motion import MotionClip
+
+MODALITIES = ("text", "trajectory", "music")
+
+
+@dataclass
+class Case:
+    """One test instruction and its ground truth."""
+
+    record: Any
+    motion: MotionClip
+    text: str | None = None
+    target_path: np.ndarray | None = None  # [N, 2] root path at 30 fps (trajectory clips)
+    start_yaw: float = 0.0
+    genre: str | None = None
+
+
+@dataclass
+class Row:
+    name: str
+    motions: dict[str, list[MotionClip]] = field(default_factory=dict)
+
+
+def _yaw(quat) -> float:
+    w, x, y, z = quat
+    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+
+def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed: int) -> list[Case]:
+    records = dataset.select(modality, "test")
+    picks = sorted(np.random.default_rng(seed).permutation(len(records))[:limit].tolist())
+    cases = []
+    for i in picks:
+        record = records[i]
+        clip = dataset.motion(record)
+        n = int(seconds * clip.fps) if modality != "text" else clip.num_frames
+        clip = MotionClip(clip.dof_pos[:n], clip.fps, None if clip.root_pos is None else clip.root_pos[:n],
+                          None if clip.root_quat is None else clip.root_quat[:n], meta={"id": record.id})  # fmt: skip
+        case = Case(record, clip, text=record.texts[0] if record.texts else None, genre=record.labels.get("genre"))
+        if modality == "trajectory":
+            case.target_path = clip.root_pos[:, :2]
+            case.start_yaw = _yaw(clip.root_quat[0])
+        cases.append(case)
+    return cases
+
+
+# -- generation ------------------------------------------------------------------------------------
+
+
+def generate_for(generator, vocab, modality: str, case: Case, dataset: Dataset, seed: int, seconds: float) -> MotionClip:
+    from uniact_core.generator.sampling import Sampling, generate_conditioned, stream_frames
+
+    target = vocab.tokenizer(generator.spec.target_modality)
+    rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
+    tokenizer = vocab.tokenizer(modality)
+    if modality == "text":
+        conditions = {"text": vocab.tokenizer("text").encode(case.text)}
+    else:
+        raw = tokenizer.dataset_inputs(dataset, case.record)[0]
+        conditions = {modality: tokenizer.encode(raw)}
+    tokens = generate_conditioned(generator, conditions, rates, float(target.token_rate), None, seconds, Sampling(seed=seed))
+    frames = list(stream_frames(tokens, target.stream_decoder(), chunk=4))
+    if not frames:  # the model ended at once: an empty motion is scored as the default stance
+        from uniact_core.robot import g1
+
+        return MotionClip(np.tile(g1().default_pos, (target.downsample, 1)), target.feature_fps)
+    return MotionClip(np.concatenate(frames), target.feature_fps)
+
+
+def retrieval_baseline(dataset: Dataset, modality: str, cases: list[Case], evaluator, vocab) -> list[MotionClip]:
+    """The nearest training clip by instruction, cut to the test clip's length."""
+    train = dataset.select(modality, "train")
+    if modality == "text":
+        keys = evaluator.text_features([r.texts[0] for r in train])
+        queries = evaluator.text_features([c.text for c in cases])
+    elif modality == "music":
+        music = vocab.tokenizer("music")
+        describe = lambda r: music.features(dataset.audio_path(r)).mean(axis=0)  # noqa: E731
+        keys = np.stack([describe(r) for r in train])
+        queries = np.stack([describe(c.record) for c in cases])
+        scale = keys.std(axis=0) + 1e-6
+        keys, queries = keys / scale, queries / scale
+    else:
+        trajectory = vocab.tokenizer("trajectory")
+
+        def describe(record) -> np.ndarray:
+            codes = trajectory.encode(trajectory.dataset_inputs(dataset, record)[0])
+            return np.bincount(codes, minlength=trajectory.codebook_size) / max(1, len(codes))
+
+        keys = np.stack([describe(r) for r in train])
+        queries = np.stack([describe(c.record) for c in cases])
+    nearest = metrics.euclidean_distance_matrix(queries, keys).argmin(axis=1)
+    out = []
+    for case, j in zip(cases, nearest):
+        clip = dataset.motion(train[int(j)])
+        out.append(MotionClip(clip.dof_pos[: max(case.motion.num_frames, 2)], clip.fps))
+    return out
+
+
+# -- scoring ---------------------------------------------------------------------------------------
+
+
+def root_error(clip: MotionClip, case: Case) -> float:
+    from uniact_core.odometry import kinematic_root
+
+    root, _ = kinematic_root(clip.resample(30.0).dof_pos, start_xy=case.target_path[0], start_yaw=case.start_yaw)
+    n = min(len(root), len(case.target_path))
+    return metrics.root_rmse(root[:n], case.target_path[:n])
+
+
+def score(modality: str, cases: list[Case], motions: list[MotionClip], gt_features: np.ndarray, evaluator,
+          replications: int, seed: int, tracker_factory: Callable | None) -> dict[str, Any]:  # fmt: skip
+    features = evaluator.motion_features(motions)
+    query = evaluator.text_features([c.text for c in cases]) if modality == "text" else gt_features
+    batch = min(32, len(cases))
+
+    def random_metrics(s: int) -> dict[str, Any]:
+        r = metrics.r_precision(query, features, batch_size=batch, seed=s)
+        return {"diversity": metrics.diversity(features, n_pairs=300, seed=s), "r1": r[0], "r2": r[1], "r3": r[2]}
+
+    rep = metrics.replicate(random_metrics, n=replications, seed=seed)
+    row: dict[str, Any] = {k: [float(v.mean), float(v.interval)] for k, v in rep.items()}
+    row["fid"] = metrics.fid(features, gt_features)
+    row["mm_dist"] = metrics.mm_dist(query, features)
+    if modality == "trajectory":
+        row["root_error_m"] = float(np.mean([root_error(m, c) for m, c in zip(motions, cases)]))
+    if modality == "music":
+        row["genre"] = metrics.genre_score(features, [c.genre for c in cases])
+    if tracker_factory is not None:
+        successes = []
+        for motion, case in zip(motions, cases):
+            result = tracker_factory().run(motion)
+            mpjpe = metrics.mpjpe_clips(result.as_clip(50.0), motion) if modality == "text" else None
+            rmse = None
+            if modality == "trajectory":
+                n = min(len(result.root_pos), len(case.target_path) * 50 // 30)
+                path = MotionClip(np.zeros((len(case.target_path), 29)), 30.0, root_pos=np.c_[case.target_path, np.zeros(len(case.target_path))]).resample(50.0).root_pos
+                rel = result.root_pos[:n, :2] - result.root_pos[0, :2] + path[0, :2]
+                rmse = metrics.root_rmse(rel, path[:n, :2])
+            successes.append(metrics.is_success(modality, result.fell, mpjpe=mpjpe, rmse=rmse))
+        row["success_pct"] = 100 * metrics.success_rate(successes)
+    return row
+
+
+def evaluate_generation(
+    data: str | Path,
+    models: dict[str, str | Path],
+    evaluator_dir: str | Path | None = None,
+    clips: int = 64,
+    seconds: float = 10.0,
+    replications: int = 20,
+    seed: int = 0,
+    tracker: str | None = None,
+    modalities: tuple[str, ...] = MODALITIES,
+    progress: Callable[[str], None] = print,
+) -> dict[str, Any]:
+    from uniact_core.evaluation.commands import default_evaluator_dir
+    from uniact_core.evaluation.evaluator import Evaluator
+    from uniact_core.generator.model import MotionGenerator
+    from uniact_core.plugins import get_registry
+    from uniact_core.vocabulary import build_vocabulary
+
+    dataset = Dataset(data)
+    evaluator = Evaluator.load(evaluator_dir or default_evaluator_dir())
+    vocab = build_vocabulary("substitute")
+    generators = {name: MotionGenerator.load(path, build_vocabulary("substitute")) for name, path in models.items()}
+    tracker_factory = (lambda: get_registry().tracker(tracker)) if tracker else None
+    result: dict[str, Any] = {"config": {"data": str(data), "models": {k: str(v) for k, v in models.items()}, "clips": clips,
+                                         "seconds": seconds, "replications": replications, "seed": seed, "tracker": tracker},
+                              "tables": {}}  # fmt: skip
+    for modality in modalities:
+        cases = test_cases(dataset, modality, clips, seconds, seed)
+        if len(cases) < 4:
+            progress(f"{modality}: only {len(cases)} test clips, skipped")
+            continue
+        gt = [c.motion for c in cases]
+        gt_features = evaluator.motion_features(gt)
+        rows = {"ground truth": gt, "retrieval": retrieval_baseline(dataset, modality, cases, evaluator, vocab)}
+        for name, generator in generators.items():
+            made = []
+            for i, case in enumerate(cases):
+                made.append(generate_for(generator, generator.vocab, modality, case, dataset, seed + i, seconds))
+            progress(f"{modality}: generated {len(made)} clips with {name}")
+            rows[name] = made
+        result["tables"][modality] = {
+            name: score(modality, cases, motions, gt_features, evaluator, replications, seed, tracker_factory)
+            for name, motions in rows.items()
+        }
+        progress(f"{modality}: scored {len(rows)} rows on {len(cases)} test clips")
+    return result
+
+
+def markdown(result: dict[str, Any]) -> str:
+    lines = ["| modality | method | FID ↓ | Diversity → | MM-Dist ↓ | R@1 ↑ | R@2 ↑ | R@3 ↑ | root error (m) ↓ | Genre ↑ | success % ↑ |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+
+    def pm(v) -> str:
+        return f"{v[0]:.3f} ± {v[1]:.3f}"
+
+    def opt(row, key) -> str:
+        return f"{row[key]:.3f}" if key in row else "-"
+
+    for modality, table in result["tables"].items():
+        for name, row in table.items():
+            cells = [modality, name, f"{row['fid']:.3f}", pm(row["diversity"]), f"{row['mm_dist']:.3f}",
+                     pm(row["r1"]), pm(row["r2"]), pm(row["r3"]), opt(row, "root_error_m"), opt(row, "genre"),
+                     f"{row['success_pct']:.1f}" if "success_pct" in row else "-"]  # fmt: skip
+            lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def write_outputs(result: dict[str, Any], json_out: Path | None, md_out: Path | None) -> None:
+    from uniact_core.atomic import write_text_atomic
+
+    if json_out:
+        write_text_atomic(json_out, json.dumps(result, indent=2))
+    if md_out:
+        write_text_atomic(md_out, markdown(result) + "\n")
