@@ -18,7 +18,6 @@ from uniact_core.motion import MotionClip
 
 
 def _frames(clip: MotionClip, fps: float, width: int, height: int, path: np.ndarray | None = None) -> list[np.ndarray]:
-    os.environ.setdefault("MUJOCO_GL", "egl")
     import mujoco
 
     from uniact_core.g1_model import JOINT_QPOS, build_model

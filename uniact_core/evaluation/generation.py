@@ -182,6 +182,7 @@ def evaluate_generation(
     tracker: str | None = None,
     modalities: tuple[str, ...] = MODALITIES,
     progress: Callable[[str], None] = print,
+    registry=None,
 ) -> dict[str, Any]:
     from uniact_core.evaluation.commands import default_evaluator_dir
     from uniact_core.evaluation.evaluator import Evaluator
@@ -191,9 +192,11 @@ def evaluate_generation(
 
     dataset = Dataset(data)
     evaluator = Evaluator.load(evaluator_dir or default_evaluator_dir())
-    vocab = build_vocabulary("substitute")
-    generators = {name: MotionGenerator.load(path, build_vocabulary("substitute")) for name, path in models.items()}
-    tracker_factory = (lambda: get_registry().tracker(tracker)) if tracker else None
+    registry = registry or get_registry()
+    vocab = build_vocabulary("substitute", registry)
+    # one vocabulary per generator: a compact model restricts its own text tokenizer
+    generators = {name: MotionGenerator.load(path, build_vocabulary("substitute", registry)) for name, path in models.items()}
+    tracker_factory = (lambda: registry.tracker(tracker)) if tracker else None
     result: dict[str, Any] = {"config": {"data": str(data), "models": {k: str(v) for k, v in models.items()}, "clips": clips,
                                          "seconds": seconds, "replications": replications, "seed": seed, "tracker": tracker},
                               "tables": {}}  # fmt: skip
