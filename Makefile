@@ -58,3 +58,4 @@ results: install
 	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,beyondmimic --noise-scale 0,1,8 --fsq --clips 10 --json-out runs/results/tracking.json --md-out runs/results/tracking.md
 	$(VENV)/bin/uniact eval latency --instructions 50 --json-out runs/results/latency.json
 	$(VENV)/bin/uniact eval report --results runs/results --out docs/RESULTS.md
+	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_denoise --denoise 0.5 --hidden 128 --steps 2000 --seed 0

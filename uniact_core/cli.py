@@ -146,6 +146,7 @@ def train_tokenizer_command(
     batch_size: int = typer.Option(32, "--batch-size"),
     window: int = typer.Option(64, "--window", help="Training window in frames."),
     causal_encoder: bool = typer.Option(False, "--causal-encoder", help="Left-padded encoder, for live reference motion."),
+    denoise: float = typer.Option(0.0, "--denoise", help="Share of windows corrupted by the paper's noise model (motion)."),
 ) -> None:
     """Train an FSQ tokenizer on a dataset; resumable (run the same command again)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -164,7 +165,7 @@ def train_tokenizer_command(
     level_list = tuple(int(x) for x in levels.split(",")) if levels else tuple(tokenizer.default_levels)
     config = training_config(
         levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
-        seed=seed, batch_size=batch_size, window=window, causal_encoder=causal_encoder,
+        seed=seed, batch_size=batch_size, window=window, causal_encoder=causal_encoder, denoise=denoise,
         extra={"data": str(data), "dataset_scale": dataset.info.get("scale"), "dataset_seed": dataset.info.get("seed")},
     )  # fmt: skip
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),

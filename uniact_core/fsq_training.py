@@ -45,6 +45,11 @@ class TokenizerTraining:
     eval_every: int = 250
     checkpoint_every: int = 250
     half_precision_weights: bool = True  # shipped checkpoints stay small; loaded back as float32
+    # Denoising: with probability ``denoise``, the encoder sees the window corrupted by the paper's
+    # noise model (scale uniform in [0, denoise_max_scale]) and the loss compares with the clean
+    # window, so quantization learns to map noisy references back to clean ones.
+    denoise: float = 0.0
+    denoise_max_scale: float = 4.0
     extra: dict = field(default_factory=dict)
 
 
@@ -111,7 +116,8 @@ def train_tokenizer(
     rng = np.random.default_rng(config.seed)
     mean, std = _stats(train)
     norm = lambda clips: [((c - mean) / std).astype(np.float32) for c in clips]  # noqa: E731
-    train_n, val_n = norm(train), norm(val or train[:8])
+    val_n = norm(val or train[:8])
+    train_raw = [np.asarray(c, dtype=np.float32) for c in train]
     fsq = FSQConfig(
         input_dim=train[0].shape[1], levels=tuple(config.levels), hidden=config.hidden,
         downsample=config.downsample, causal_encoder=config.causal_encoder,
@@ -147,9 +153,17 @@ def train_tokenizer(
     metrics: dict = {}
     model.train()
     while step < config.steps:
-        batch = torch.from_numpy(_windows(train_n, config.window, config.batch_size, rng))
-        x_hat, _ = model(batch)
-        loss = torch.nn.functional.mse_loss(x_hat, batch)
+        clean = _windows(train_raw, config.window, config.batch_size, rng)
+        inputs = clean.copy()
+        if config.denoise > 0:
+            from uniact_core.dataset.noise import NoiseModel
+
+            for row in np.flatnonzero(rng.random(len(inputs)) < config.denoise):
+                noise = NoiseModel(scale=float(rng.uniform(0.0, config.denoise_max_scale)))
+                inputs[row] += noise.sample(inputs[row].shape, rng).astype(np.float32)
+        target = torch.from_numpy((clean - mean) / std)
+        x_hat, _ = model(torch.from_numpy((inputs - mean) / std))
+        loss = torch.nn.functional.mse_loss(x_hat, target)
         optimiser.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)

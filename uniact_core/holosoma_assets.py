@@ -28,10 +28,6 @@ WBT_ONNX = "holosoma_inference/models/wbt/ppo_g1_29dof_dancing.onnx"
 #: Velocity-command locomotion policy.
 LOCO_ONNX = "holosoma_inference/models/loco/g1_29dof/ppo_g1_29dof.onnx"
 
-# A shared, pre-seeded cache used by this project's machines; checked after the user's own.
-_SHARED_CACHE = Path("/work/cache/holosoma")
-
-
 class AssetUnavailableError(UniactError):
     """The holosoma wheel is in no cache and could not be downloaded."""
 
@@ -42,7 +38,6 @@ def _candidate_dirs(cache_dir: str | os.PathLike[str] | None) -> list[Path]:
         roots.append(Path(cache_dir))
     if os.environ.get("UNIACT_CACHE"):
         roots.append(Path(os.environ["UNIACT_CACHE"]))
-    roots.append(_SHARED_CACHE)
     roots.append(Path.home() / ".cache" / "uniact")
     # The wheel may sit in a cache root or in its "holosoma" sub-folder.
     dirs: list[Path] = []
