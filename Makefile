@@ -46,10 +46,11 @@ models: install
 	$(VENV)/bin/uniact train generator --data $(DATA) --out models/generator --steps 1600 --batch-size 8 --lr 1e-3 --hidden 192 --layers 4 --window-seconds 8 --seed 0
 	$(VENV)/bin/uniact train tracker --out runs/tracker_distill_s0 --iterations 6 --seed 0
 
-# Tokenizer ablations of the paper's Table 1 (0.25x codes, downsample 4), same data and steps.
+# Tokenizer ablations of the paper's Table 1 (0.25x codes, downsample 4) and a denoising variant, same data and steps.
 ablations: install
 	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_c3840 --levels 8,6,5,4,4 --hidden 128 --steps 2000 --seed 0
 	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_ds4 --downsample 4 --hidden 128 --steps 2000 --seed 0
+	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_denoise --denoise 0.5 --hidden 128 --steps 2000 --seed 0
 
 # The paper's three tables on UA-Net-mini (demo) → docs/RESULTS.md, with machine and commit.
 results: install
@@ -58,4 +59,3 @@ results: install
 	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,beyondmimic --noise-scale 0,1,8 --fsq --clips 10 --json-out runs/results/tracking.json --md-out runs/results/tracking.md
 	$(VENV)/bin/uniact eval latency --instructions 50 --json-out runs/results/latency.json
 	$(VENV)/bin/uniact eval report --results runs/results --out docs/RESULTS.md
-	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_denoise --denoise 0.5 --hidden 128 --steps 2000 --seed 0
