@@ -1,0 +1,71 @@
+"""`uniact train tokenizer`'s loop: checkpoints are atomic and complete, runs resume, denoising works."""
+
+import json
+
+import numpy as np
+import pytest
+
+from uniact_core.errors import MissingCheckpointError, UniactInputError
+from uniact_core.fsq_training import train_tokenizer, training_config
+from uniact_core.motion import MotionClip
+from uniact_core.robot import g1
+from uniact_motion import MotionTokenizer
+
+
+def clips(n=12, seed=0):
+    rng = np.random.default_rng(seed)
+    spec = g1()
+    out = []
+    for _ in range(n):
+        t = np.arange(90) / 30
+        dof = spec.default_pos + 0.3 * np.sin(2 * np.pi * rng.uniform(0.3, 1.5) * t[:, None] + rng.uniform(0, 6, 29))
+        out.append(spec.clip(dof).astype(np.float32))
+    return out
+
+
+def config(**kw):
+    base = dict(levels=(4, 4, 3), hidden=16, batch_size=4, window=32, lr=1e-3, seed=0, eval_every=20, checkpoint_every=20)
+    return training_config(**{**base, **kw})
+
+
+def test_checkpoint_loads_into_the_plugin(tmp_path):
+    data = clips()
+    metrics = train_tokenizer("motion", data, data[:2], 30.0, config(steps=40), tmp_path / "tok")
+    assert set(metrics) == {"mse", "codes_used", "perplexity"}
+    saved = json.loads((tmp_path / "tok" / "config.json").read_text())
+    assert saved["trained"]["steps"] == 40 and saved["fsq"]["levels"] == [4, 4, 3]
+    tok = MotionTokenizer(checkpoint=tmp_path / "tok")
+    assert tok.codebook_size == 48
+    codes = tok.encode(MotionClip(data[0], 30.0))
+    assert len(codes) == 45 and codes.max() < 48
+    assert tok.decode(codes).num_frames == 90
+    assert not list((tmp_path / "tok").glob(".ckpt.*"))  # no half-written checkpoint left
+
+
+def test_rerun_resumes_and_matches_an_uninterrupted_run(tmp_path):
+    data = clips()
+    train_tokenizer("motion", data, data[:2], 30.0, config(steps=40), tmp_path / "a")
+
+    def interrupt(step, _metrics):
+        if step == 27:  # killed between two checkpoints (the last one was at step 20)
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        train_tokenizer("motion", data, data[:2], 30.0, config(steps=40), tmp_path / "b", progress=interrupt)
+    assert not (tmp_path / "b" / "config.json").exists()
+    with pytest.raises(UniactInputError, match="another configuration"):
+        train_tokenizer("motion", data, data[:2], 30.0, config(steps=40, hidden=8), tmp_path / "b")
+    resumed = train_tokenizer("motion", data, data[:2], 30.0, config(steps=40), tmp_path / "b")
+    full = json.loads((tmp_path / "a" / "config.json").read_text())["trained"]["val"]
+    assert resumed["mse"] == pytest.approx(full["mse"], rel=1e-4)
+
+
+def test_denoising_training_runs(tmp_path):
+    data = clips()
+    metrics = train_tokenizer("motion", data, data[:2], 30.0, config(steps=20, denoise=1.0), tmp_path / "d")
+    assert np.isfinite(metrics["mse"])
+
+
+def test_untrained_plugin_names_the_command(tmp_path):
+    with pytest.raises(MissingCheckpointError, match="uniact train tokenizer motion"):
+        MotionTokenizer(checkpoint=tmp_path / "nothing").encode(MotionClip(clips(1)[0], 30.0))
