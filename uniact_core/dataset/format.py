@@ -12,15 +12,13 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
-import tempfile
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Iterator, Literal
 
 import numpy as np
 
-from uniact_core.atomic import write_text_atomic
+from uniact_core.atomic import atomic_dir, write_text_atomic
 from uniact_core.errors import UniactInputError
 from uniact_core.motion import MotionClip
 
@@ -104,9 +102,7 @@ def write_dataset(out: str | os.PathLike, samples: Iterable[Sample], info: dict[
     import soundfile
 
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
-    try:
+    with atomic_dir(out) as tmp:
         (tmp / "motions").mkdir()
         (tmp / "audio").mkdir()
         samples = list(samples)
@@ -140,16 +136,4 @@ def write_dataset(out: str | os.PathLike, samples: Iterable[Sample], info: dict[
             )
         index = {"format": FORMAT, **info, "seed": seed, "fps": FPS, "clips": [asdict(r) for r in records]}
         write_text_atomic(tmp / "index.json", json.dumps(index, indent=1, sort_keys=True))
-        # Swap: the old dataset stays intact until the new one is complete.
-        if out.exists():
-            old = out.with_name(f".{out.name}.old")
-            shutil.rmtree(old, ignore_errors=True)
-            os.replace(out, old)
-            os.replace(tmp, out)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.replace(tmp, out)
-        return out
-    finally:
-        if tmp.exists():
-            shutil.rmtree(tmp, ignore_errors=True)
+    return out

@@ -20,8 +20,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
-import tempfile
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -29,6 +27,7 @@ from typing import Any
 import numpy as np
 import torch
 
+from uniact_core.atomic import atomic_dir
 from uniact_core.errors import MissingCheckpointError, UniactInputError, VocabularyError
 from uniact_core.vocabulary import EOM, SOM, UnifiedVocabulary
 
@@ -159,9 +158,7 @@ class MotionGenerator:
     def save(self, out: str | os.PathLike) -> Path:
         """Write the checkpoint directory atomically (built aside, then swapped in)."""
         out = Path(out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
-        try:
+        with atomic_dir(out) as tmp:
             meta = {"spec": asdict(self.spec), "layout": self.vocab.layout()}
             np.save(tmp / "id_map.npy", self.id_map.global_ids)
             if self.spec.lora:
@@ -172,17 +169,7 @@ class MotionGenerator:
                 model.save_pretrained(tmp / "model", safe_serialization=True)
                 self.model.to(torch.float32)
             (tmp / "generator.json").write_text(json.dumps(meta, indent=2))
-            if out.exists():
-                old = out.with_name(f".{out.name}.old")
-                shutil.rmtree(old, ignore_errors=True)
-                os.replace(out, old)
-                os.replace(tmp, out)
-                shutil.rmtree(old, ignore_errors=True)
-            else:
-                os.replace(tmp, out)
-            return out
-        finally:
-            shutil.rmtree(tmp, ignore_errors=True)
+        return out
 
     @classmethod
     def load(cls, path: str | os.PathLike, vocab: UnifiedVocabulary) -> "MotionGenerator":
