@@ -30,6 +30,7 @@ def train_generator_command(
     hidden: int = typer.Option(256, "--hidden", help="Demo model width."),
     layers: int = typer.Option(4, "--layers", help="Demo model depth."),
     window_seconds: float = typer.Option(10.0, "--window-seconds", help="Sliding window over music/trajectory."),
+    boost: list[str] = typer.Option([], "--boost", help="MODALITY=N: N times the windows for clips with that condition."),
 ) -> None:
     """Train the motion generator (demo model from scratch, or LoRA on a real Qwen2.5)."""
     import os
@@ -46,7 +47,11 @@ def train_generator_command(
     vocab = build_vocabulary("substitute")
     spec = GeneratorSpec(hidden_size=hidden, layers=layers, window_seconds=window_seconds,
                          intermediate_size=3 * hidden, heads=max(1, hidden // 64), kv_heads=max(1, hidden // 128))  # fmt: skip
-    config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed)
+    try:
+        condition_boost = {m: int(n) for m, _, n in (item.partition("=") for item in boost)}
+    except ValueError:
+        raise UniactInputError(f"--boost takes MODALITY=N, got {boost}") from None
+    config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=condition_boost)
     train_generator(vocab, data, out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
 
 

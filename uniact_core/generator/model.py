@@ -128,7 +128,7 @@ class MotionGenerator:
             raise UniactInputError(f"{path}: not a Hugging Face model directory (no config.json)")
         if vocab.mode != "substitute":
             raise VocabularyError("a pretrained text model needs the substitute layout (paper Table A1)")
-        model = AutoModelForCausalLM.from_pretrained(path, torch_dtype=torch.float32)
+        model = AutoModelForCausalLM.from_pretrained(path, dtype=torch.float32)
         rows = model.get_input_embeddings().weight.shape[0]
         if rows < vocab.size:
             model.resize_token_embeddings(vocab.size)
@@ -174,6 +174,9 @@ class MotionGenerator:
     @classmethod
     def load(cls, path: str | os.PathLike, vocab: UnifiedVocabulary) -> "MotionGenerator":
         from transformers import AutoModelForCausalLM
+        from transformers.utils import logging as hf_logging
+
+        hf_logging.disable_progress_bar()  # a progress bar per load clutters `uniact generate`
 
         path = Path(path)
         meta_file = path / "generator.json"
@@ -188,12 +191,12 @@ class MotionGenerator:
         if spec.lora:
             from peft import PeftModel
 
-            base = AutoModelForCausalLM.from_pretrained(spec.base_model, torch_dtype=torch.float32)
+            base = AutoModelForCausalLM.from_pretrained(spec.base_model, dtype=torch.float32)
             if base.get_input_embeddings().weight.shape[0] < vocab.size:
                 base.resize_token_embeddings(vocab.size)
             model = PeftModel.from_pretrained(base, path / "adapter")
         else:
-            model = AutoModelForCausalLM.from_pretrained(path / "model", torch_dtype=torch.float32)
+            model = AutoModelForCausalLM.from_pretrained(path / "model", dtype=torch.float32)
         return cls(vocab, model.eval(), id_map, spec)
 
     # -- helpers -------------------------------------------------------------------------------

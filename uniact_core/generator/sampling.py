@@ -50,6 +50,13 @@ def prompt_ids(generator: MotionGenerator, conditions: dict[str, np.ndarray], hi
     return np.concatenate(parts).astype(np.int64)
 
 
+def _cache_argument(lm) -> str:
+    """transformers renamed ``past_key_values`` to ``cache`` (5.x); support both."""
+    import inspect
+
+    return "cache" if "cache" in inspect.signature(lm.model.forward).parameters else "past_key_values"
+
+
 def _sample(logits: torch.Tensor, cfg: Sampling, rng: torch.Generator) -> int:
     if cfg.temperature <= 0:
         return int(torch.argmax(logits))
@@ -87,9 +94,10 @@ def generate_tokens(
     ids = torch.from_numpy(generator.id_map.to_rows(prompt_ids(generator, conditions, history)))[None]
     started = time.perf_counter()
     past = None
+    cache_arg = _cache_argument(lm)
     for step in range(max_tokens):
-        out = lm.model(input_ids=ids, past_key_values=past, use_cache=True)
-        past = out.past_key_values
+        out = lm.model(input_ids=ids, use_cache=True, **{cache_arg: past})
+        past = out.cache if hasattr(out, "cache") else out.past_key_values
         logits = out.last_hidden_state[0, -1] @ head.T
         if step < min_tokens:
             logits[eom_index] = -torch.inf

@@ -8,7 +8,7 @@ Resumable: Trainer checkpoints go to ``OUT/checkpoints`` and a rerun continues f
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +32,8 @@ class GeneratorTraining:
     text_dropout: float = 0.3  # share of music/trajectory examples trained without their text
     reference_share: float = 0.15  # share of clips that also give a noisy-reference → motion example
     epochs_of_windows: int = 8  # window draws per clip (fresh random windows each draw)
+    # extra draws for clips with a given condition, e.g. {"trajectory": 4} when it has few clips
+    condition_boost: dict[str, int] = field(default_factory=dict)
     eval_steps: int = 250
     save_steps: int = 250
 
@@ -80,9 +82,10 @@ def build_examples(vocab, clips, pairs, spec: GeneratorSpec, config: GeneratorTr
     from uniact_core.generator.sequences import build_example
 
     examples = []
-    for _ in range(config.epochs_of_windows):
-        for clip in clips:
-            dropout = config.text_dropout if clip.conditions else 0.0
+    for clip in clips:
+        boost = max([config.condition_boost.get(m, 1) for m in clip.conditions] or [1])
+        dropout = config.text_dropout if clip.conditions else 0.0
+        for _ in range(config.epochs_of_windows * boost):
             examples += window_examples(vocab, spec.target_modality, clip, spec.window_seconds, rng, dropout)
     window = int(spec.window_seconds * 15)
     for noisy, clean in pairs:
