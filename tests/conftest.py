@@ -1,6 +1,7 @@
 import os
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -12,9 +13,10 @@ from uniact_core.robot import g1
 
 ROOT = Path(__file__).resolve().parent.parent
 
-# The suite never downloads anything.
+# The suite never downloads anything, and keeps its caches out of the user's home.
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
+os.environ.setdefault("UNIACT_CACHE", tempfile.mkdtemp(prefix="uniact-test-cache-"))
 
 
 @pytest.fixture
