@@ -9,7 +9,7 @@ KV cache on) as the peer.
 
 Checks (the issue's instruction-following probes), each over several seeds:
 * "wave the right/left hand": the named arm's shoulder moves more than the other one;
-* a trajectory that turns left / right: the heading integrated from the stance feet turns that way;
+* a trajectory that turns left / right (0.6 rad/s): the heading integrated from the stance feet turns that way;
 * music at a fast vs a slow tempo: the dominant frequency of joint motion is higher for the fast one.
 """
 
@@ -89,7 +89,8 @@ def turn_check(generator, seeds) -> dict:
     results = {}
     for name, sign in (("left", 1), ("right", -1)):
         t = np.arange(0, 8.0, 1 / 30)
-        heading = sign * 0.25 * t  # 0.25 rad/s turn, 0.6 m/s
+        # 0.6 rad/s at 0.6 m/s: 6.9 degrees per 5 FPS step, one 6-degree bin (slower turns round to straight)
+        heading = sign * 0.6 * t
         path = np.cumsum(0.6 / 30 * np.stack([np.cos(heading), np.sin(heading)], 1), axis=0)
         codes = tok.encode(Trajectory(path, 30.0, heading=0.0))
         correct = 0
