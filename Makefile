@@ -43,7 +43,7 @@ models: install
 	$(VENV)/bin/uniact data synth --out $(DATA) --scale demo --seed 0
 	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out models/tokenizers/motion --hidden 128 --steps 2000 --seed 0
 	$(VENV)/bin/uniact train tokenizer music --data $(DATA) --out models/tokenizers/music --hidden 128 --steps 1500 --seed 0
-	$(VENV)/bin/uniact train generator --data $(DATA) --out models/generator --steps 1600 --batch-size 8 --lr 1e-3 --hidden 192 --layers 4 --window-seconds 8 --seed 0
+	$(VENV)/bin/uniact train generator --data $(DATA) --out models/generator --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 --layers 4 --window-seconds 8 --boost trajectory=4 --seed 0
 	$(VENV)/bin/uniact train tracker --out runs/tracker_distill_s0 --iterations 6 --seed 0
 
 # Tokenizer ablations of the paper's Table 1 (0.25x codes, downsample 4) and a denoising variant, same data and steps.
