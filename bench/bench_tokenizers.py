@@ -97,20 +97,20 @@ def markdown(results: list[dict]) -> str:
              "|---|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
     for r in results:
         m = r["reconstruction"]
-        lines.append(f"| {r['levels']} | {r['codes']} | {r['downsample']} | {m['joint_rmse_rad']:.4f} | {m['mpjpe_cm']:.2f} | "
+        lines.append(f"| {Path(r['checkpoint']).name} {r['levels']} | {r['codes']} | {r['downsample']} | {m['joint_rmse_rad']:.4f} | {m['mpjpe_cm']:.2f} | "
                      f"{m['vel_err_rad_s']:.3f} | {m['codes_used_pct']:.1f}% | {m['perplexity']:.0f} |")  # fmt: skip
     lines += ["", "### Robustness: MPJPE (cm) vs the clean reference", "",
               "| tokenizer | noise | noisy input | FSQ(noisy) | joint RMSE noisy → FSQ (rad) |", "|---|---:|---:|---:|---:|"]  # fmt: skip
     for r in results:
         for scale, row in r["robustness"].items():
-            lines.append(f"| {r['levels']}/ds{r['downsample']} | ×{float(scale):g} | {row['noisy']['mpjpe_cm']:.2f} | "
+            lines.append(f"| {Path(r['checkpoint']).name} | ×{float(scale):g} | {row['noisy']['mpjpe_cm']:.2f} | "
                          f"{row['fsq']['mpjpe_cm']:.2f} | {row['noisy']['joint_rmse_rad']:.4f} → {row['fsq']['joint_rmse_rad']:.4f} |")  # fmt: skip
     lines += ["", "### Speed (one CPU thread)", "",
               "| tokenizer | encode (× real time) | decode (× real time) | 1-token chunk median / p95 (ms) | 4-token chunk median / p95 (ms) |",
               "|---|---:|---:|---:|---:|"]  # fmt: skip
     for r in results:
         s = r["speed"]
-        lines.append(f"| {r['levels']}/ds{r['downsample']} | {s['encode_rtf']:.0f} | {s['decode_rtf']:.0f} | "
+        lines.append(f"| {Path(r['checkpoint']).name} | {s['encode_rtf']:.0f} | {s['decode_rtf']:.0f} | "
                      f"{s['chunk1_ms_median']:.3f} / {s['chunk1_ms_p95']:.3f} | {s['chunk4_ms_median']:.3f} / {s['chunk4_ms_p95']:.3f} |")  # fmt: skip
     return "\n".join(lines)
 
