@@ -167,7 +167,7 @@ def score(modality: str, cases: list[Case], motions: list[MotionClip], gt_featur
                 rel = result.root_pos[:n, :2] - result.root_pos[0, :2] + path[0, :2]
                 rmse = metrics.root_rmse(rel, path[:n, :2])
             successes.append(metrics.is_success(modality, result.fell, mpjpe=mpjpe, rmse=rmse))
-        row["success_pct"] = 100 * metrics.success_rate(successes)
+        row["success_pct"] = metrics.success_rate(successes)
     return row
 
 
