@@ -37,6 +37,17 @@ def loaded_registry():
     return registry
 
 
+def wheel_available() -> bool:
+    """Whether the holosoma wheel (pretrained G1 policies) is cached; `make install` caches it."""
+    from uniact_core.holosoma_assets import AssetUnavailableError, holosoma_wheel
+
+    try:
+        holosoma_wheel(download=False)
+        return True
+    except AssetUnavailableError:
+        return False
+
+
 def run_cli(*args: str, env: dict | None = None, cwd: Path | None = None) -> subprocess.CompletedProcess:
     """Run the installed ``uniact`` console script."""
     exe = Path(sys.executable).parent / "uniact"

@@ -19,19 +19,11 @@ from uniact_beyondmimic.benchmark import (
     tracking_table,
 )
 
-from conftest import run_cli, wave
+from conftest import run_cli, wave, wheel_available as _wheel_available
 
 TRACKERS = ["pd", "beyondmimic"]
 
 
-def _wheel_available() -> bool:
-    from uniact_core.holosoma_assets import AssetUnavailableError, holosoma_wheel
-
-    try:
-        holosoma_wheel(download=False)
-        return True
-    except AssetUnavailableError:
-        return False
 
 
 DANCE = _wheel_available()

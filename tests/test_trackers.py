@@ -11,17 +11,9 @@ from uniact_core.robot import g1
 import uniact_beyondmimic
 from uniact_beyondmimic.sim import G1Sim
 
-from conftest import run_cli
+from conftest import run_cli, wheel_available as _wheel_available
 
 
-def _wheel_available() -> bool:
-    from uniact_core.holosoma_assets import AssetUnavailableError, holosoma_wheel
-
-    try:
-        holosoma_wheel(download=False)
-        return True
-    except AssetUnavailableError:
-        return False
 
 
 needs_holosoma = pytest.mark.skipif(
