@@ -55,7 +55,7 @@ ablations: install
 # The paper's three tables on UA-Net-mini (demo) → docs/RESULTS.md, with machine and commit.
 results: install
 	mkdir -p runs/results
-	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --json-out runs/results/generation.json --md-out runs/results/generation.md
+	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --tracker beyondmimic --json-out runs/results/generation.json --md-out runs/results/generation.md
 	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,beyondmimic --noise-scale 0,1,8 --fsq --clips 10 --json-out runs/results/tracking.json --md-out runs/results/tracking.md
 	$(VENV)/bin/uniact eval latency --instructions 50 --json-out runs/results/latency.json
 	$(VENV)/bin/uniact eval report --results runs/results --out docs/RESULTS.md
