@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import abc
+
 import os
 from functools import lru_cache
 from pathlib import Path
@@ -48,8 +50,9 @@ class SimTracker(Tracker):
         self._prev_ref = ref.copy()
         return out
 
+    @abc.abstractmethod
     def target(self, ref: np.ndarray, vel: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
+        """PD position targets ``[29]`` for one reference frame (the policy, or the frame itself)."""
 
     def step(self, reference_dof_pos: np.ndarray, reference_dof_vel: np.ndarray | None = None) -> StepResult:
         ref = np.asarray(reference_dof_pos, dtype=np.float64)
