@@ -189,7 +189,7 @@ def test_killed_client_frees_session_others_unaffected(make_server):
         victim = connect(server.url, open_timeout=5).__enter__()
         victim.send(json.dumps({"type": "instruct", "text": "wave the right hand", "seconds": 3, "min_seconds": 3}))
         while not isinstance(victim.recv(timeout=10), bytes):
-            pass
+            continue  # skip JSON events until the first binary motion frame
         assert len(server.sessions) == 2
         victim_session = max(server.sessions.values(), key=lambda s: s.id)
         victim.socket.shutdown(socket.SHUT_RDWR)  # abrupt: no closing handshake

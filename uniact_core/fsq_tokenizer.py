@@ -100,8 +100,11 @@ class FSQTokenizer(ModalityTokenizer):
         return dataset.select(split=split)
 
     def clip_features(self, dataset, record) -> np.ndarray:
-        """Features of one dataset clip, for training."""
-        raise UniactInputError(f"{self.name}: cannot read training features from a dataset")
+        """Features of one dataset clip, for training: of the raw input ``dataset_inputs`` gives."""
+        inputs = self.dataset_inputs(dataset, record)
+        if not inputs:
+            raise UniactInputError(f"{self.name}: clip {record.id} has no {self.name} input")
+        return self.features(inputs[0])
 
     # -- encode / decode -----------------------------------------------------------------------
     def encode_features(self, features: np.ndarray) -> np.ndarray:

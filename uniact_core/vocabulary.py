@@ -123,6 +123,11 @@ class UnifiedVocabulary:
             raise VocabularyError(f"no tokenizer for modality {modality!r} in this vocabulary")
         return self.tokenizers[modality]
 
+    def with_tokenizer(self, modality: str, tokenizer: ModalityTokenizer) -> "UnifiedVocabulary":
+        """The same id layout with one modality's tokenizer swapped (e.g. a model's restricted text)."""
+        self.tokenizer(modality)
+        return UnifiedVocabulary(self.mode, self.ranges, {**self.tokenizers, modality: tokenizer})
+
     def encode(self, modality: str, raw: Any) -> np.ndarray:
         """Raw input → global ids (without delimiters)."""
         return self.to_global(modality, self.tokenizer(modality).encode(raw))

@@ -129,6 +129,12 @@ def retrieval_baseline(dataset: Dataset, modality: str, cases: list[Case], evalu
 # -- scoring ---------------------------------------------------------------------------------------
 
 
+def _resample_path(path: np.ndarray, fps: float, new_fps: float) -> np.ndarray:
+    t = np.arange(len(path)) / fps
+    new_t = np.arange(int(round(t[-1] * new_fps)) + 1) / new_fps
+    return np.stack([np.interp(new_t, t, path[:, k]) for k in range(path.shape[1])], axis=1)
+
+
 def root_error(clip: MotionClip, case: Case) -> float:
     from uniact_core.odometry import kinematic_root
 
@@ -161,11 +167,11 @@ def score(modality: str, cases: list[Case], motions: list[MotionClip], gt_featur
             result = tracker_factory().run(motion)
             mpjpe = metrics.mpjpe_clips(result.as_clip(50.0), motion) if modality == "text" else None
             rmse = None
-            if modality == "trajectory":
-                n = min(len(result.root_pos), len(case.target_path) * 50 // 30)
-                path = MotionClip(np.zeros((len(case.target_path), 29)), 30.0, root_pos=np.c_[case.target_path, np.zeros(len(case.target_path))]).resample(50.0).root_pos
-                rel = result.root_pos[:n, :2] - result.root_pos[0, :2] + path[0, :2]
-                rmse = metrics.root_rmse(rel, path[:n, :2])
+            if modality == "trajectory":  # the robot's path, started where the target starts
+                robot = result.root_pos[:, :2] - result.root_pos[0, :2] + case.target_path[0]
+                target = _resample_path(case.target_path, 30.0, 50.0)
+                n = min(len(robot), len(target))
+                rmse = metrics.root_rmse(robot[:n], target[:n])
             successes.append(metrics.is_success(modality, result.fell, mpjpe=mpjpe, rmse=rmse))
         row["success_pct"] = metrics.success_rate(successes)
     return row
@@ -194,8 +200,7 @@ def evaluate_generation(
     evaluator = Evaluator.load(evaluator_dir or default_evaluator_dir())
     registry = registry or get_registry()
     vocab = build_vocabulary("substitute", registry)
-    # one vocabulary per generator: a compact model restricts its own text tokenizer
-    generators = {name: MotionGenerator.load(path, build_vocabulary("substitute", registry)) for name, path in models.items()}
+    generators = {name: MotionGenerator.load(path, vocab) for name, path in models.items()}
     tracker_factory = (lambda: registry.tracker(tracker)) if tracker else None
     result: dict[str, Any] = {"config": {"data": str(data), "models": {k: str(v) for k, v in models.items()}, "clips": clips,
                                          "seconds": seconds, "replications": replications, "seed": seed, "tracker": tracker},

@@ -71,7 +71,7 @@ def load_conditions(vocab, text, music, trajectory, motion) -> dict[str, np.ndar
 def unseen_share(generator, text: str) -> float:
     """Share of an instruction's characters the demo model only knows as raw bytes."""
     ids = generator.vocab.tokenizer("text").encode(text)
-    return float(np.mean([i < 256 and text.strip() != "" for i in ids]))
+    return float(np.mean(ids < 256))
 
 
 def generate_command(

@@ -91,15 +91,15 @@ class MotionGenerator:
     """A causal LM over the unified vocabulary, with the id map and the spec it was built with."""
 
     def __init__(self, vocab: UnifiedVocabulary, model, id_map: IdMap, spec: GeneratorSpec):
-        self.vocab = vocab
-        self.model = model
-        self.id_map = id_map
-        self.spec = spec
         if spec.mode == "compact":
             # The text ids this model has rows for; BPE over them (plus bytes) never leaves the map.
             text = vocab.range_of("text")
             allowed = frozenset(int(i) for i in id_map.global_ids if text.start <= i < text.stop)
-            vocab.tokenizers["text"] = vocab.tokenizer("text").restricted(len(text), allowed)
+            vocab = vocab.with_tokenizer("text", vocab.tokenizer("text").restricted(len(text), allowed))
+        self.vocab = vocab
+        self.model = model
+        self.id_map = id_map
+        self.spec = spec
 
     # -- construction --------------------------------------------------------------------------
     @classmethod
@@ -187,7 +187,8 @@ class MotionGenerator:
         meta = json.loads(meta_file.read_text())
         vocab.check_layout(meta["layout"], source=f"generator checkpoint {path}")
         spec = GeneratorSpec(**meta["spec"])
-        id_map = IdMap(np.load(path / "id_map.npy"), max(vocab.size, int(np.load(path / "id_map.npy").max()) + 1))
+        rows = np.load(path / "id_map.npy")
+        id_map = IdMap(rows, max(vocab.size, int(rows.max()) + 1))
         if spec.lora:
             from peft import PeftModel
 

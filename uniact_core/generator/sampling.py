@@ -8,6 +8,7 @@ causal :class:`~uniact_core.fsq_autoencoder.ChunkedDecoder` every ``chunk`` toke
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 from typing import Iterator
@@ -151,7 +152,7 @@ def generate_conditioned(
             produced.append(token)
             yield token
         start = stop
-        sampling = Sampling(sampling.temperature, sampling.top_k, sampling.top_p, sampling.seed + 1)
+        sampling = dataclasses.replace(sampling, seed=sampling.seed + 1)
 
 
 def stream_frames(tokens: Iterator[int], decoder, chunk: int = 2) -> Iterator[np.ndarray]:

@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import asyncio
 import base64
 import json
@@ -238,10 +239,9 @@ class StreamClient:
         self._closing = True
         loop, ws = self._loop, self._ws
         if loop is not None and ws is not None:
-            try:
+            # Closing an already broken connection fails in many ways; closing is best effort.
+            with contextlib.suppress(Exception):
                 asyncio.run_coroutine_threadsafe(ws.close(), loop).result(timeout)
-            except Exception:
-                pass
         if self._thread is not None:
             self._thread.join(timeout)
 

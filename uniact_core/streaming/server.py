@@ -17,6 +17,7 @@ Every protocol violation is answered by an ``error`` event and a log line; the s
 
 from __future__ import annotations
 
+import contextlib
 import asyncio
 import base64
 import concurrent.futures
@@ -349,12 +350,13 @@ class StreamServer:
         tokenizer = self.vocab.tokenizer("music")
         if isinstance(spec, dict) and "path" in spec:
             path = self._path(spec["path"], "music")
-            try:
-                info = sf.info(str(path))
-                if info.duration > cfg.max_audio_seconds:
-                    raise Violation(f"music lasts {info.duration:.0f} s; the limit is {cfg.max_audio_seconds:.0f} s")
-            except (RuntimeError, sf.LibsndfileError):
-                pass  # not a libsndfile format (e.g. mp3): the loader reports, the length is checked below
+            # Check the length before decoding; a format libsndfile cannot read (e.g. mp3) is left to
+            # the loader, which reports a broken file, and its length is checked after decoding.
+            duration = None
+            with contextlib.suppress(RuntimeError, sf.LibsndfileError):
+                duration = sf.info(str(path)).duration
+            if duration is not None and duration > cfg.max_audio_seconds:
+                raise Violation(f"music lasts {duration:.0f} s; the limit is {cfg.max_audio_seconds:.0f} s")
             audio, sr = tokenizer.load(path)
         else:
             data = spec.get("base64") if isinstance(spec, dict) else spec
@@ -463,11 +465,10 @@ class StreamServer:
     async def _refuse(self, websocket, message: str, code: int = 1008) -> None:
         self.stats["errors"] += 1
         log.warning("%s: %s", websocket.remote_address, message)
-        try:
+        # The peer may already be gone; the refusal is logged above either way.
+        with contextlib.suppress(Exception):
             await websocket.send(json.dumps({"type": "error", "message": message}))
             await websocket.close(code, message[:100])
-        except Exception:
-            pass
 
     async def _authenticate(self, websocket) -> bool:
         if not self.config.token:
@@ -515,14 +516,14 @@ class StreamServer:
         sender.add_done_callback(lambda task: task.cancelled() or task.exception())
         log.info("session %s opened (%s)", session.id, session.peer)
         try:
-            async for message in websocket:
-                reply = self._handle(session, message)
-                if reply is not None:
-                    await session.queue.put(json.dumps(reply))
-                if sender.done():
-                    break
-        except websockets.ConnectionClosed:
-            pass
+            # A client that disconnects (cleanly or not) just ends its session.
+            with contextlib.suppress(websockets.ConnectionClosed):
+                async for message in websocket:
+                    reply = self._handle(session, message)
+                    if reply is not None:
+                        await session.queue.put(json.dumps(reply))
+                    if sender.done():
+                        break
         finally:
             session.close()
             sender.cancel()
@@ -597,10 +598,9 @@ class StreamServer:
 
     def shutdown(self, timeout: float = 5.0) -> None:
         if self._loop is not None and self._stop is not None:
-            try:
+            # RuntimeError: the loop has already closed, i.e. the server is already down.
+            with contextlib.suppress(RuntimeError):
                 self._loop.call_soon_threadsafe(self._stop.set)
-            except RuntimeError:
-                pass
         if self._thread is not None:
             self._thread.join(timeout)
 

@@ -30,9 +30,6 @@ class MotionTokenizer(FSQTokenizer):
             raise UniactInputError(f"motion input must be a MotionClip or a .npz path, got {type(raw).__name__}")
         return clip.resample(MOTION_FPS).dof_pos
 
-    def clip_features(self, dataset, record) -> np.ndarray:
-        return self.features(dataset.motion(record))
-
     def postprocess(self, features: np.ndarray) -> np.ndarray:
         return g1().clip(features).astype(np.float32)
 

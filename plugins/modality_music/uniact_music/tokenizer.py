@@ -64,8 +64,5 @@ class MusicTokenizer(FSQTokenizer):
     def training_clips(self, dataset, split: str) -> list:
         return dataset.select(modality="music", split=split)
 
-    def clip_features(self, dataset, record) -> np.ndarray:
-        return self.features(dataset.audio_path(record))
-
     def dataset_inputs(self, dataset, record) -> list:
         return [dataset.audio_path(record)] if record.audio else []
