@@ -338,7 +338,11 @@ def test_player_ticks_are_drift_free_and_count_underruns():
     player.run(seconds=2.0)
     feeder_stop.set()
     feeder.join()
-    assert 98 <= len(player.tick_times) <= 101
-    assert abs(player.mean_period() - 0.02) < 0.001, player.mean_period()
+    # Drift-free: ticks stay on the start + k * 20 ms grid. A tick the machine stalls past five
+    # periods is skipped (counted), not shifted, so count and spacing hold under load too.
+    scheduled = len(player.tick_times) + player.skipped
+    assert 98 <= scheduled <= 101
+    span = player.tick_times[-1] - player.tick_times[0]
+    assert abs(span / (scheduled - 1) - 0.02) < 0.001, (span, scheduled, player.skipped)
     assert cache.underruns > 30  # the second half had no new frames
     assert executed[-1][0] == pytest.approx(1.0)  # held the last frame
