@@ -39,23 +39,32 @@ clean:
 
 # Reproduce every shipped model from scratch (≈ 1 h on 2 CPU cores); see docs/MODELS.md.
 DATA ?= data/ua-net-mini-demo
+GEN_ARGS := --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 --layers 4 --window-seconds 8 --boost trajectory=4 --seed 0
 models: install
 	$(VENV)/bin/uniact data synth --out $(DATA) --scale demo --seed 0
 	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out models/tokenizers/motion --hidden 128 --steps 2000 --seed 0
 	$(VENV)/bin/uniact train tokenizer music --data $(DATA) --out models/tokenizers/music --hidden 128 --steps 1500 --seed 0
-	$(VENV)/bin/uniact train generator --data $(DATA) --out models/generator --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 --layers 4 --window-seconds 8 --boost trajectory=4 --seed 0
+	$(VENV)/bin/uniact train generator --data $(DATA) --out models/generator $(GEN_ARGS)
 	$(VENV)/bin/uniact train tracker --out runs/tracker_distill_s0 --iterations 6 --seed 0
 
-# Tokenizer ablations of the paper's Table 1 (0.25x codes, downsample 4) and a denoising variant, same data and steps.
+# The paper's ablations (Tables 1 and 2): motion tokenizers with 0.25x codes and downsample 4, and a
+# generator on each, trained with the shipped models' commands; plus a denoising tokenizer variant.
 ablations: install
 	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_c3840 --levels 8,6,5,4,4 --hidden 128 --steps 2000 --seed 0
 	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_ds4 --downsample 4 --hidden 128 --steps 2000 --seed 0
 	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_denoise --denoise 0.5 --hidden 128 --steps 2000 --seed 0
+	$(VENV)/bin/uniact train generator --data $(DATA) --tokenizer motion=runs/tok_motion_c3840 --out runs/gen_c3840 $(GEN_ARGS)
+	$(VENV)/bin/uniact train generator --data $(DATA) --tokenizer motion=runs/tok_motion_ds4 --out runs/gen_ds4 $(GEN_ARGS)
 
-# The paper's three tables on UA-Net-mini (demo) → docs/RESULTS.md, with machine and commit.
+# The paper's three tables on UA-Net-mini (demo) → docs/RESULTS.md, with machine and commit
+# (needs `make ablations` first: its models are the ablation rows).
 results: install
 	mkdir -p runs/results
-	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --tracker beyondmimic --json-out runs/results/generation.json --md-out runs/results/generation.md
-	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,beyondmimic --noise-scale 0,1,8 --fsq --clips 10 --json-out runs/results/tracking.json --md-out runs/results/tracking.md
+	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --tracker beyondmimic \
+		--model ours=models/generator --model "0.25x codes=runs/gen_c3840" --model "downsample 4=runs/gen_ds4" \
+		--json-out runs/results/generation.json --md-out runs/results/generation.md
+	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,beyondmimic --noise-scale 0,1,8 --clips 10 \
+		--fsq --variant "0.25x codes=runs/tok_motion_c3840" --variant "downsample 4=runs/tok_motion_ds4" \
+		--json-out runs/results/tracking.json --md-out runs/results/tracking.md
 	$(VENV)/bin/uniact eval latency --instructions 50 --json-out runs/results/latency.json
 	$(VENV)/bin/uniact eval report --results runs/results --out docs/RESULTS.md

@@ -27,7 +27,6 @@ import torch
 from uniact_core.generator.model import MotionGenerator
 from uniact_core.generator.sampling import Sampling, Timing, generate_conditioned, generate_tokens, prompt_ids
 from uniact_core.robot import g1
-from uniact_core.vocabulary import build_vocabulary
 
 
 def speed(generator: MotionGenerator, runs: int) -> dict:
@@ -136,7 +135,7 @@ def main() -> None:
     parser.add_argument("--json-out", type=Path)
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
-    generator = MotionGenerator.load(args.model, build_vocabulary("substitute"))
+    generator = MotionGenerator.load(args.model)
     seeds = list(range(args.seeds))
     report = {"speed": speed(generator, args.runs), **wave_check(generator, seeds), **turn_check(generator, seeds),
               **tempo_check(generator, seeds), "trained": generator.spec.trained}  # fmt: skip

@@ -124,21 +124,52 @@ def test_noise_is_seeded_per_clip_and_fsq_keeps_length(bench_inputs):
 def test_cli_end_to_end_matches_api(bench_inputs, table, tmp_path):
     data, unseen, tokenizer = bench_inputs
     json_out, md_out = tmp_path / "bench.json", tmp_path / "bench.md"
+    key = lambda r: (r["tracker"], r["route"], r["setting"], r["category"], r["clip"], r["noise_scale"])  # noqa: E731
     proc = run_cli(
         "bench", "trackers", "--data", str(data), "--trackers", ",".join(TRACKERS), "--noise-scale", "0,8", "--fsq",
-        "--tokenizer", str(tokenizer), "--clips", "1", "--seconds", "2", "--unseen", str(unseen),
+        "--tokenizer", str(tokenizer), "--variant", f"again={tokenizer}", "--clips", "1", "--seconds", "2", "--unseen", str(unseen),
         "--unseen-clips", "1", *([] if DANCE else ["--no-dance"]), "--workers", "2",
         "--json-out", str(json_out), "--md-out", str(md_out),
     )  # fmt: skip
     assert proc.returncode == 0, proc.stderr[-3000:]
     result = json.loads(json_out.read_text())
-    assert [row["method"] for row in result["table"]] == ["pd", "pd + FSQ", "beyondmimic", "beyondmimic + FSQ"]
-    assert "beyondmimic + FSQ" in md_out.read_text() and "Table 2 analog" in proc.stdout
+    assert [row["method"] for row in result["table"]] == [
+        "pd", "pd + FSQ", "pd + FSQ (again)", "beyondmimic", "beyondmimic + FSQ", "beyondmimic + FSQ (again)"
+    ]  # fmt: skip
+    assert "beyondmimic + FSQ (again)" in md_out.read_text() and "Table 2 analog" in proc.stdout
+    assert result["config"]["variants"]["again"]["codebook_size"] == 48
+    # a variant route through the same checkpoint reproduces the fsq route run for run
+    variant = {key(r): r for r in result["runs"] if r["route"] == "fsq:again"}
+    for r in (r for r in result["runs"] if r["route"] == "fsq"):
+        twin = variant[(r["tracker"], "fsq:again", *key(r)[2:])]
+        assert (twin["fell"], twin["mpjpe_cm"]) == (r["fell"], r["mpjpe_cm"])
     # deterministic: 2 worker processes give the in-process numbers for the same clips
-    key = lambda r: (r["tracker"], r["route"], r["setting"], r["category"], r["clip"], r["noise_scale"])  # noqa: E731
     api = {key(r): r for r in table["runs"]}
     shared = [r for r in result["runs"] if key(r) in api]
     assert len(shared) >= len(result["runs"]) // 2
     for r in shared:
         for metric in ("frames", "fell", "mpjpe_cm", "joint_vel_err_rad_s"):
             assert r[metric] == pytest.approx(api[key(r)][metric], rel=1e-9, abs=1e-9), (key(r), metric)
+
+
+def test_an_interrupted_benchmark_resumes_run_for_run(bench_inputs, table, monkeypatch, tmp_path):
+    from uniact_motion import MotionTokenizer
+
+    monkeypatch.setenv("UNIACT_CACHE", str(tmp_path / "cache"))
+    data, unseen, tokenizer = bench_inputs
+    kwargs = dict(noise_scales=(0, 8), fsq=True, tokenizer=MotionTokenizer(checkpoint=tokenizer), clips=2, seconds=2.0,
+                  unseen_dir=unseen, unseen_dance=DANCE, unseen_clips=1, workers=1, seed=0)  # fmt: skip
+    calls = []
+
+    def stop_at_five(done: int, total: int) -> None:
+        calls.append(done)
+        if done == 5:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        tracking_table(data, TRACKERS, **kwargs, progress=stop_at_five)
+    seen = []
+    resumed = tracking_table(data, TRACKERS, **kwargs, progress=lambda done, total: seen.append(done))
+    assert seen[0] == 5  # the five finished runs were not run again
+    assert resumed["runs"] == table["runs"]
+    assert not any((tmp_path / "cache" / "resume").iterdir())

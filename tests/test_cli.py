@@ -70,3 +70,13 @@ def test_example_plugin_joins_the_vocabulary_with_no_core_change(tmp_path):
     assert ranges["gesture"]["start"] == ranges["trajectory"]["start"] + 60
     assert ranges["gesture"]["start"] + 100 == 151_643
     assert "<gesture>" in ranges and "</gesture>" in ranges
+
+
+def test_name_value_options_are_parsed_or_refused_by_name():
+    from uniact_core.errors import UniactInputError
+    from uniact_core.options import name_values
+
+    assert name_values(["ours=models/generator", "small = runs/x"], "--model") == {"ours": "models/generator", "small": "runs/x"}
+    for bad in (["ours"], ["=dir"], ["ours="], ["a=1", "a=2"]):
+        with pytest.raises(UniactInputError, match="--model"):
+            name_values(bad, "--model")

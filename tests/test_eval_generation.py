@@ -27,9 +27,36 @@ def test_table1_rows_and_metrics(trained, tiny_evaluator, tmp_path):
     for row in table.values():
         assert 0.0 <= row["r1"][0] <= row["r2"][0] <= row["r3"][0] <= 1.0
         assert np.isfinite(row["fid"]) and row["mm_dist"] >= 0
+    # Multimodality: only generators have it, and sampling gives different motions per seed
+    assert "multimodality" not in table["retrieval"] and table["ours"]["multimodality"][0] > 0
     write_outputs(result, tmp_path / "t.json", tmp_path / "t.md")
     text = (tmp_path / "t.md").read_text()
     assert "| text | retrieval |" in text and text == markdown(result) + "\n"
+
+
+def test_an_interrupted_evaluation_resumes_with_the_same_numbers(trained, tiny_evaluator, monkeypatch, tmp_path):
+    from uniact_core.evaluation.generation import evaluate_generation
+
+    monkeypatch.setenv("UNIACT_CACHE", str(tmp_path / "cache"))
+    root, registry, _ = trained
+    args = (root / "data", {"ours": root / "gen"}, tiny_evaluator)
+    kwargs = dict(clips=6, seconds=2.0, replications=2, tracker="pd", modalities=("text",), registry=registry)
+
+    def stop_after_generation(message: str) -> None:
+        if "generated" in message:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        evaluate_generation(*args, **kwargs, progress=stop_after_generation)
+    assert any((tmp_path / "cache" / "resume").iterdir())
+    said: list[str] = []
+    resumed = evaluate_generation(*args, **kwargs, progress=said.append)
+    # the interruption came after the generations, before the repeats and the tracker rollouts
+    assert f"resumed {resumed['cases']['text']} finished pieces of an interrupted run" in said
+    assert not any((tmp_path / "cache" / "resume").iterdir())  # removed once complete
+    fresh = evaluate_generation(*args, **kwargs, progress=lambda *_: None, resume=False)
+    assert resumed["tables"] == fresh["tables"]
+    assert 0.0 <= fresh["tables"]["text"]["ours"]["success_pct"] <= 100.0
 
 
 def test_kinematic_root_follows_the_dataset_walks(tmp_path):

@@ -78,7 +78,7 @@ def test_layout_mismatch_refuses_to_load(trained):
     others = [e.tokenizer for e in registry.modalities.values() if e.tokenizer.name != "motion"]
     # an untrained motion tokenizer has the default 15,360 codes, not the checkpoint's 48
     vocab = VocabularyAllocator("substitute").allocate([*others, MotionTokenizer(checkpoint=root / "none")])
-    with pytest.raises(VocabularyError, match="motion at"):
+    with pytest.raises(VocabularyError, match="trained with the motion tokenizer at .*no trained weights"):
         MotionGenerator.load(root / "gen", vocab)
 
 
@@ -114,3 +114,46 @@ def test_lora_on_a_saved_qwen2_checkpoint(tiny_world, tmp_path):
     torch.testing.assert_close(merged[text_rows], before[text_rows])
     motion = vocab.range_of("motion")
     assert not torch.allclose(merged[motion.start : motion.stop], before[motion.start : motion.stop])
+
+
+def test_a_generator_decodes_with_the_tokenizer_it_was_trained_on(tiny_world, tmp_path):
+    """An ablation's generator (trained on another motion tokenizer with the same layout) loads with
+    that tokenizer; handed the installed one instead, or with its tokenizer gone, it refuses."""
+    import shutil
+
+    import torch
+
+    from uniact_core.generator.model import GeneratorSpec, MotionGenerator
+    from uniact_core.generator.training import GeneratorTraining, train_generator
+    from uniact_core.vocabulary import build_vocabulary
+
+    root, data, registry = tiny_world
+    other = tmp_path / "tok_other"
+    shutil.copytree(root / "models" / "tokenizers" / "motion", other)
+    state = torch.load(other / "model.pt", weights_only=True)
+    torch.save({k: v + 0.01 if v.is_floating_point() else v for k, v in state.items()}, other / "model.pt")
+
+    vocab = build_vocabulary("substitute", registry, checkpoints={"motion": other})
+    spec = GeneratorSpec(hidden_size=32, layers=1, heads=1, kv_heads=1, intermediate_size=64, window_seconds=4.0)
+    train_generator(vocab, data, tmp_path / "gen", spec, GeneratorTraining(steps=2, batch_size=4, eval_steps=2, save_steps=2),
+                    log=lambda *_: None)  # fmt: skip
+    recorded = json.loads((tmp_path / "gen" / "generator.json").read_text())["tokenizers"]
+    assert recorded["motion"]["checkpoint"] == "../tok_other"
+
+    loaded = MotionGenerator.load(tmp_path / "gen", registry=registry)
+    assert loaded.vocab.tokenizer("motion").checkpoint == other.resolve()
+    with pytest.raises(VocabularyError, match="trained with the motion tokenizer at ../tok_other"):
+        MotionGenerator.load(tmp_path / "gen", build_vocabulary("substitute", registry))
+    shutil.rmtree(other)
+    with pytest.raises(VocabularyError, match="restore that tokenizer directory"):
+        MotionGenerator.load(tmp_path / "gen", registry=registry)
+
+
+def test_a_checkpoint_for_an_unknown_modality_is_refused(tiny_world, tmp_path):
+    from uniact_core.vocabulary import build_vocabulary
+
+    _, _, registry = tiny_world
+    with pytest.raises(VocabularyError, match="no loaded modality named 'gesture'"):
+        build_vocabulary("substitute", registry, checkpoints={"gesture": tmp_path})
+    with pytest.raises(Exception, match="no trained weights"):
+        build_vocabulary("substitute", registry, checkpoints={"text": tmp_path})

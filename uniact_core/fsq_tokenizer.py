@@ -12,6 +12,7 @@ so listing plugins stays cheap and a missing checkpoint is reported where it mat
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import os
@@ -69,6 +70,18 @@ class FSQTokenizer(ModalityTokenizer):
             "checkpoint": str(self.checkpoint) if config else None,
             "trained": (config or {}).get("trained"),
         }
+
+    def weights(self) -> dict[str, str] | None:
+        if self.saved_config is None:
+            return None
+        return {"checkpoint": str(self.checkpoint.resolve()), "sha256": self._weights_digest}
+
+    @cached_property
+    def _weights_digest(self) -> str:
+        return hashlib.sha256((self.checkpoint / "model.pt").read_bytes()).hexdigest()
+
+    def at(self, checkpoint: str | os.PathLike) -> "FSQTokenizer":
+        return type(self)(checkpoint)
 
     # -- model ---------------------------------------------------------------------------------
     @cached_property

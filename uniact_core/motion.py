@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import zipfile
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -111,7 +112,7 @@ class MotionClip:
                     root_quat=data["root_quat"] if "root_quat" in data.files else None,
                     meta=json.loads(str(data["meta"])) if "meta" in data.files else {},
                 )
-        except (OSError, ValueError) as exc:
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
             if isinstance(exc, UniactInputError):
                 raise
             raise UniactInputError(f"{path}: cannot read motion file ({exc})") from exc

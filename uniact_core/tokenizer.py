@@ -60,6 +60,16 @@ class ModalityTokenizer(abc.ABC):
         """Extra facts for ``uniact plugins`` (checkpoint path, levels, ...)."""
         return {}
 
+    def weights(self) -> dict[str, str] | None:
+        """``{"checkpoint": path, "sha256": digest}`` of the trained weights behind the codes, or
+        ``None`` when the codes are fixed by code alone. Generators record it, so a model is never
+        decoded with a tokenizer other than the one it was trained on."""
+        return None
+
+    def at(self, checkpoint: str | os.PathLike) -> "ModalityTokenizer":
+        """This tokenizer with its weights read from ``checkpoint`` (trained tokenizers only)."""
+        raise UniactInputError(f"modality {self.name!r} has no trained weights to load from {checkpoint}")
+
     def check_codes(self, codes: np.ndarray) -> np.ndarray:
         """Validate local codes before decoding."""
         codes = np.asarray(codes)

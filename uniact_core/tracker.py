@@ -50,6 +50,11 @@ class Tracker(abc.ABC):
     def step(self, reference_dof_pos: np.ndarray, reference_dof_vel: np.ndarray | None = None) -> StepResult:
         """Advance one control step towards one reference frame ``[29]``."""
 
+    def weights(self) -> dict[str, str] | None:
+        """``{"sha256": ...}`` of the trained policy behind this tracker, or ``None`` for a fixed
+        controller; evaluations key their resumable results on it."""
+        return None
+
     def run(self, reference: MotionClip, seed: int | None = None) -> TrackResult:
         """Track a whole clip, resampled to ``control_hz``; stops at the first fall."""
         ref = reference.resample(self.control_hz)

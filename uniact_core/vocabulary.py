@@ -238,11 +238,17 @@ class VocabularyAllocator:
         return UnifiedVocabulary(self.mode, ranges, tokenizers_by_name)
 
 
-def build_vocabulary(mode: Mode = "substitute", registry=None) -> UnifiedVocabulary:
-    """The unified vocabulary of every loaded plugin."""
+def build_vocabulary(mode: Mode = "substitute", registry=None, checkpoints: dict[str, Any] | None = None) -> UnifiedVocabulary:
+    """The unified vocabulary of every loaded plugin; ``checkpoints`` (modality → directory) swaps
+    in other trained weights, e.g. a tokenizer ablation's."""
     from uniact_core.plugins import get_registry
 
     registry = registry or get_registry()
     entries = list(registry.modalities.values())
+    unknown = sorted(set(checkpoints or {}) - {e.tokenizer.name for e in entries})
+    if unknown:
+        raise VocabularyError(f"no loaded modality named {', '.join(map(repr, unknown))} to take a checkpoint")
+    tokenizers = [e.tokenizer.at(checkpoints[e.tokenizer.name]) if e.tokenizer.name in (checkpoints or {}) else e.tokenizer
+                  for e in entries]  # fmt: skip
     provenance = {e.tokenizer.name: (e.plugin.distribution, e.plugin.version) for e in entries}
-    return VocabularyAllocator(mode).allocate([e.tokenizer for e in entries], provenance)
+    return VocabularyAllocator(mode).allocate(tokenizers, provenance)

@@ -7,6 +7,7 @@ from typing import Optional
 
 import typer
 
+from uniact_core.options import name_values
 from uniact_core.paths import models_dir
 
 
@@ -52,20 +53,18 @@ def eval_generation_command(
     modalities: str = typer.Option("text,trajectory,music", "--modalities"),
     json_out: Optional[Path] = typer.Option(None, "--json-out"),
     md_out: Optional[Path] = typer.Option(None, "--md-out"),
+    resume: bool = typer.Option(True, "--resume/--no-resume", help="Reuse the finished pieces of an interrupted identical command."),
+    mm_instructions: int = typer.Option(10, "--mm-instructions", help="Text instructions generated repeatedly for Multimodality."),
+    mm_repeats: int = typer.Option(5, "--mm-repeats", help="Generations per such instruction (< 2: no Multimodality)."),
 ) -> None:
     """The Table 1 analog: ground truth, a retrieval baseline and each generator, per modality."""
-    from uniact_core.errors import UniactInputError
     from uniact_core.evaluation.generation import evaluate_generation, markdown, write_outputs
     from uniact_core.generator.commands import default_generator_dir
 
-    models = {}
-    for item in model or [f"ours={default_generator_dir()}"]:
-        name, sep, path = item.partition("=")
-        if not sep:
-            raise UniactInputError(f"--model takes NAME=DIR, got {item!r}")
-        models[name] = Path(path)
+    models = {name: Path(path) for name, path in name_values(model or [f"ours={default_generator_dir()}"], "--model").items()}
     result = evaluate_generation(data, models, evaluator, clips, seconds, replications, seed, tracker,
-                                 tuple(m for m in modalities.split(",") if m), progress=typer.echo)  # fmt: skip
+                                 tuple(m for m in modalities.split(",") if m), progress=typer.echo, resume=resume,
+                                 mm_instructions=mm_instructions, mm_repeats=mm_repeats)  # fmt: skip
     write_outputs(result, json_out, md_out)
     typer.echo(markdown(result))
 

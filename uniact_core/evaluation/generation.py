@@ -11,8 +11,10 @@ Metrics: FID (generated vs ground-truth test features), Diversity, R-precision t
 MM-Dist (text features for text; for music and trajectory the ground-truth motion's features
 stand in for the instruction, as in the paper), root error for trajectories (the root path implied
 by the stance feet, :mod:`uniact_core.odometry`, against the target path, both started at the same
-pose), Genre for music, and, with ``--tracker``, the success rate in MuJoCo. Random batches are
-replicated ``--replications`` times: mean ± 95% interval.
+pose), Genre for music, Multimodality for text (the first ``mm_instructions`` instructions generated
+``mm_repeats`` times each; HumanML3D uses 100 × 30, too many for a CPU), and, with ``--tracker``,
+the success rate in MuJoCo. Random batches are replicated ``--replications`` times: mean ± 95%
+interval.
 """
 
 from __future__ import annotations
@@ -143,8 +145,21 @@ def root_error(clip: MotionClip, case: Case) -> float:
     return metrics.root_rmse(root[:n], case.target_path[:n])
 
 
+def tracked_success(modality: str, case: Case, motion: MotionClip, tracker) -> bool:
+    """The paper's success criterion for one motion run through ``tracker`` in MuJoCo."""
+    result = tracker.run(motion)
+    mpjpe = metrics.mpjpe_clips(result.as_clip(50.0), motion) if modality == "text" else None
+    rmse = None
+    if modality == "trajectory":  # the robot's path, started where the target starts
+        robot = result.root_pos[:, :2] - result.root_pos[0, :2] + case.target_path[0]
+        target = _resample_path(case.target_path, 30.0, 50.0)
+        n = min(len(robot), len(target))
+        rmse = metrics.root_rmse(robot[:n], target[:n])
+    return bool(metrics.is_success(modality, result.fell, mpjpe=mpjpe, rmse=rmse))
+
+
 def score(modality: str, cases: list[Case], motions: list[MotionClip], gt_features: np.ndarray, evaluator,
-          replications: int, seed: int, tracker_factory: Callable | None) -> dict[str, Any]:  # fmt: skip
+          replications: int, seed: int, successes: list[bool] | None) -> dict[str, Any]:  # fmt: skip
     features = evaluator.motion_features(motions)
     query = evaluator.text_features([c.text for c in cases]) if modality == "text" else gt_features
     batch = min(32, len(cases))
@@ -161,18 +176,7 @@ def score(modality: str, cases: list[Case], motions: list[MotionClip], gt_featur
         row["root_error_m"] = float(np.mean([root_error(m, c) for m, c in zip(motions, cases)]))
     if modality == "music":
         row["genre"] = metrics.genre_score(features, [c.genre for c in cases])
-    if tracker_factory is not None:
-        successes = []
-        for motion, case in zip(motions, cases):
-            result = tracker_factory().run(motion)
-            mpjpe = metrics.mpjpe_clips(result.as_clip(50.0), motion) if modality == "text" else None
-            rmse = None
-            if modality == "trajectory":  # the robot's path, started where the target starts
-                robot = result.root_pos[:, :2] - result.root_pos[0, :2] + case.target_path[0]
-                target = _resample_path(case.target_path, 30.0, 50.0)
-                n = min(len(robot), len(target))
-                rmse = metrics.root_rmse(robot[:n], target[:n])
-            successes.append(metrics.is_success(modality, result.fell, mpjpe=mpjpe, rmse=rmse))
+    if successes is not None:
         row["success_pct"] = metrics.success_rate(successes)
     return row
 
@@ -189,6 +193,9 @@ def evaluate_generation(
     modalities: tuple[str, ...] = MODALITIES,
     progress: Callable[[str], None] = print,
     registry=None,
+    resume: bool = True,
+    mm_instructions: int = 10,
+    mm_repeats: int = 5,
 ) -> dict[str, Any]:
     from uniact_core.evaluation.commands import default_evaluator_dir
     from uniact_core.evaluation.evaluator import Evaluator
@@ -200,36 +207,71 @@ def evaluate_generation(
     evaluator = Evaluator.load(evaluator_dir or default_evaluator_dir())
     registry = registry or get_registry()
     vocab = build_vocabulary("substitute", registry)
-    generators = {name: MotionGenerator.load(path, vocab) for name, path in models.items()}
-    tracker_factory = (lambda: registry.tracker(tracker)) if tracker else None
+    generators = {name: MotionGenerator.load(path, registry=registry) for name, path in models.items()}
+    robot = registry.tracker(tracker) if tracker else None
     result: dict[str, Any] = {"config": {"data": str(data), "models": {k: str(v) for k, v in models.items()}, "clips": clips,
-                                         "seconds": seconds, "replications": replications, "seed": seed, "tracker": tracker},
-                              "tables": {}}  # fmt: skip
+                                         "seconds": seconds, "replications": replications, "seed": seed, "tracker": tracker,
+                                         "mm_instructions": mm_instructions, "mm_repeats": mm_repeats},
+                              "cases": {}, "tables": {}}  # fmt: skip
+    run = None
+    if resume:
+        from uniact_core.resume import ResumableRun, file_digest
+
+        identity = {**result["config"], "dataset": file_digest(Path(data) / "index.json"),
+                    "weights": {k: file_digest(Path(v) / "generator.json") for k, v in models.items()},
+                    "tracker_weights": robot.weights() if robot else None}  # fmt: skip
+        run = ResumableRun("eval-generation", identity)
     for modality in modalities:
         cases = test_cases(dataset, modality, clips, seconds, seed)
         if len(cases) < 4:
             progress(f"{modality}: only {len(cases)} test clips, skipped")
             continue
+        result["cases"][modality] = len(cases)
         gt = [c.motion for c in cases]
         gt_features = evaluator.motion_features(gt)
         rows = {"ground truth": gt, "retrieval": retrieval_baseline(dataset, modality, cases, evaluator, vocab)}
+        multimodal: dict[str, np.ndarray] = {}  # row → [instructions, repeats, D] features
         for name, generator in generators.items():
             made = []
             for i, case in enumerate(cases):
-                made.append(generate_for(generator, generator.vocab, modality, case, dataset, seed + i, seconds))
+                make = lambda: generate_for(generator, generator.vocab, modality, case, dataset, seed + i, seconds)  # noqa: E731
+                made.append(run.motion(f"{modality}/{name}/{i}", make) if run else make())
             progress(f"{modality}: generated {len(made)} clips with {name}")
             rows[name] = made
-        result["tables"][modality] = {
-            name: score(modality, cases, motions, gt_features, evaluator, replications, seed, tracker_factory)
-            for name, motions in rows.items()
-        }
+            if modality == "text" and mm_repeats >= 2:  # HumanML3D's Multimodality: text only
+                repeats = []
+                for i, case in enumerate(cases[:mm_instructions]):
+                    again = [made[i]]
+                    for r in range(1, mm_repeats):
+                        make = lambda: generate_for(generator, generator.vocab, modality, case, dataset,  # noqa: E731
+                                                    seed + i + 7919 * r, seconds)  # fmt: skip
+                        again.append(run.motion(f"{modality}/{name}/{i}/repeat{r}", make) if run else make())
+                    repeats.append(evaluator.motion_features(again))
+                multimodal[name] = np.stack(repeats)
+        table = {}
+        for name, motions in rows.items():
+            successes = None
+            if robot is not None:
+                successes = []
+                for i, (motion, case) in enumerate(zip(motions, cases)):
+                    track = lambda: tracked_success(modality, case, motion, robot)  # noqa: E731
+                    successes.append(run.json(f"{modality}/{name}/{i}/success", track) if run else track())
+            table[name] = score(modality, cases, motions, gt_features, evaluator, replications, seed, successes)
+            if name in multimodal:
+                mm = metrics.replicate(lambda s: metrics.multimodality(multimodal[name], n_pairs=10, seed=s), replications, seed)  # noqa: B023
+                table[name]["multimodality"] = [float(mm.mean), float(mm.interval)]
+        result["tables"][modality] = table
         progress(f"{modality}: scored {len(rows)} rows on {len(cases)} test clips")
+    if run is not None:
+        if run.resumed:
+            progress(f"resumed {run.resumed} finished pieces of an interrupted run")
+        run.finish()
     return result
 
 
 def markdown(result: dict[str, Any]) -> str:
-    lines = ["| modality | method | FID ↓ | Diversity → | MM-Dist ↓ | R@1 ↑ | R@2 ↑ | R@3 ↑ | root error (m) ↓ | Genre ↑ | success % ↑ |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+    lines = ["| modality | method | FID ↓ | Diversity → | MM-Dist ↓ | R@1 ↑ | R@2 ↑ | R@3 ↑ | MModality ↑ | root error (m) ↓ | Genre ↑ | success % ↑ |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
 
     def pm(v) -> str:
         return f"{v[0]:.3f} ± {v[1]:.3f}"
@@ -240,7 +282,8 @@ def markdown(result: dict[str, Any]) -> str:
     for modality, table in result["tables"].items():
         for name, row in table.items():
             cells = [modality, name, f"{row['fid']:.3f}", pm(row["diversity"]), f"{row['mm_dist']:.3f}",
-                     pm(row["r1"]), pm(row["r2"]), pm(row["r3"]), opt(row, "root_error_m"), opt(row, "genre"),
+                     pm(row["r1"]), pm(row["r2"]), pm(row["r3"]), pm(row["multimodality"]) if "multimodality" in row else "-",
+                     opt(row, "root_error_m"), opt(row, "genre"),
                      f"{row['success_pct']:.1f}" if "success_pct" in row else "-"]  # fmt: skip
             lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)

@@ -1,4 +1,11 @@
-"""``docs/RESULTS.md``: the three tables of ``make results``, stamped with machine and commit."""
+"""``docs/RESULTS.md``: the three tables of ``make results``, stamped with machine and commit, each
+followed by the paper's numbers and whether our rows are ordered as the paper's are.
+
+Absolute values are not comparable — our evaluator's features are unit vectors (distances in
+[0, 2]), the benchmark is procedural, the paper's Table 2 units are not stated — so the comparison
+is of *orderings*: for each metric, does the full model beat its ablation (or the raw tracker its
+FSQ route) in the direction the paper reports?
+"""
 
 from __future__ import annotations
 
@@ -31,6 +38,146 @@ def commit() -> str:
         return "unknown"
 
 
+# Paper Table 1: FID, Diversity, MM-Dist, R@1, R@2, R@3 (%), root error (m), Genre, success (%).
+T1_METRICS = ("fid", "diversity", "mm_dist", "r1", "r2", "r3", "root_error_m", "genre", "success_pct")
+T1_LOWER_BETTER = {"fid", "mm_dist", "root_error_m"}
+PAPER_TABLE1 = {
+    "text": {
+        "Ours": (1.69, 5.21, 2.45, 41.59, 54.28, 60.63, None, None, 83.1),
+        "Ours (0.25× codes)": (1.84, 5.04, 2.67, 33.19, 36.42, 38.75, None, None, 79.6),
+        "Ours (2× downsamp.)": (1.73, 4.92, 2.51, 38.03, 50.90, 58.13, None, None, 80.9),
+        "BeyondMimic+MDM (best baseline)": (2.93, 5.72, 2.93, 24.53, 28.78, 34.68, None, None, 65.3),
+    },
+    "trajectory": {
+        "Ours": (0.77, 3.01, 1.77, 56.15, 65.26, 71.43, 0.151, None, 97.3),
+        "Ours (0.25× codes)": (0.80, 3.02, 1.78, 55.60, 60.32, 65.89, 0.195, None, 94.3),
+        "Ours (2× downsamp.)": (0.79, 3.13, 1.82, 54.18, 63.15, 69.90, 0.163, None, 95.8),
+        "BeyondMimic+MDM (best baseline)": (2.58, 3.53, 2.65, 12.33, 17.23, 27.16, 1.284, None, 35.2),
+    },
+    "music": {
+        "Ours": (1.53, 4.34, 2.61, 53.13, 65.05, 69.82, None, 0.97, 87.4),
+        "Ours (0.25× codes)": (1.74, 4.42, 2.79, 48.10, 61.92, 66.86, None, 0.88, 75.6),
+        "Ours (2× downsamp.)": (1.58, 4.31, 2.84, 45.63, 58.99, 66.91, None, 0.80, 84.4),
+        "BeyondMimic+MDM (best baseline)": (1.97, 4.66, 3.37, 17.91, 21.20, 26.59, None, 0.77, 57.1),
+    },
+}
+#: our ``--model`` / ``--variant`` names (Makefile ``results``) → the paper's row names
+ABLATIONS = {"0.25x codes": "Ours (0.25× codes)", "downsample 4": "Ours (2× downsamp.)"}
+# Paper Table 2 (BeyondMimic): MPJPE, velocity error, success (%) for (a) low quality, (b) unseen, (c) reconstruction.
+PAPER_TABLE2 = {
+    "BeyondMimic+FSQ": (36.10, 52.62, 95.4, 45.61, 31.60, 95.2, 14.48, 22.06, 100.0),
+    "BeyondMimic+FSQ (0.25× codes)": (50.90, 61.99, 90.5, 51.33, 37.49, 91.0, 23.32, 25.02, 100.0),
+    "BeyondMimic+FSQ (2× downsampled)": (46.19, 60.29, 88.4, 57.78, 37.44, 87.2, 20.07, 23.10, 100.0),
+    "BeyondMimic": (68.34, 66.86, 76.2, 48.93, 37.35, 90.5, 12.59, 19.99, 100.0),
+}
+T2_SETTINGS = ("low_quality", "unseen", "reconstruction")
+T2_METRICS = (("mpjpe_cm", False), ("body_vel_err_cm_s", False), ("success_rate", True))  # (key, higher is better)
+
+
+def _fmt(value) -> str:
+    return "–" if value is None else f"{value:.3g}" if abs(value) < 10 else f"{value:.1f}"
+
+
+def _mark(ours_diff: float, paper_diff: float) -> str:
+    """✓ when our difference has the paper's sign, = when either is a tie, ✗ otherwise."""
+    if abs(paper_diff) < 1e-9 or abs(ours_diff) < 1e-9:
+        return "="
+    return "✓" if (ours_diff > 0) == (paper_diff > 0) else "✗"
+
+
+def generation_setup(generation: dict) -> str:
+    cfg = generation["config"]
+    models = ", ".join(f"**{name}** = `{path}`" for name, path in cfg["models"].items())
+    sizes = ", ".join(f"{m} {n}" for m, n in generation.get("cases", {}).items())
+    tracked = f"; success through the `{cfg['tracker']}` tracker in MuJoCo" if cfg.get("tracker") else ""
+    return (f"Generators: {models}. Test clips per modality: {sizes or '?'} (at most {cfg['clips']}); "
+            f"{cfg['seconds']:g} s music/trajectory conditions; {cfg['replications']} replications of the random "
+            f"batches (mean ± 95 % interval); seed {cfg['seed']}{tracked}.")
+
+
+def table1_comparison(generation: dict) -> str:
+    """Paper Table 1 beside ours, and per metric whether the full model vs each ablation is ordered as in the paper."""
+    lines = ["### Against the paper's Table 1", "",
+             "Paper rows as printed (R@k and success in %); ours scaled the same way. Agreement: ✓ our full "
+             "model is better than the ablation in the metric exactly when the paper's is (Diversity: higher "
+             "counted better, as the paper's ↑), ✗ the opposite, = a tie.", ""]  # fmt: skip
+    head = ["modality", "row", "FID ↓", "Div. ↑", "MM-Dist ↓", "R@1 ↑", "R@2 ↑", "R@3 ↑", "root err. ↓", "Genre ↑", "success ↑"]
+    lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    agreement = []
+    for modality, paper_rows in PAPER_TABLE1.items():
+        ours_rows = generation.get("tables", {}).get(modality, {})
+        for name, values in paper_rows.items():
+            lines.append(f"| {modality} | paper: {name} | " + " | ".join(_fmt(v) for v in values) + " |")
+        for name, row in ours_rows.items():
+            values = [_ours_t1(row, m) for m in T1_METRICS]
+            lines.append(f"| {modality} | ours: {name} | " + " | ".join(_fmt(v) for v in values) + " |")
+        if "ours" not in ours_rows:
+            continue
+        for ours_name, paper_name in ABLATIONS.items():
+            if ours_name not in ours_rows:
+                continue
+            marks = []
+            for k, metric in enumerate(T1_METRICS):
+                p_full, p_abl = paper_rows["Ours"][k], paper_rows[paper_name][k]
+                o_full, o_abl = _ours_t1(ours_rows["ours"], metric), _ours_t1(ours_rows[ours_name], metric)
+                if None in (p_full, p_abl, o_full, o_abl):
+                    marks.append("–")
+                    continue
+                sign = -1 if metric in T1_LOWER_BETTER else 1
+                marks.append(_mark(sign * (o_full - o_abl), sign * (p_full - p_abl)))
+            agreement.append(f"| {modality} | ours vs {ours_name} | " + " | ".join(marks) + " |")
+    if agreement:
+        lines += ["", "| modality | comparison | " + " | ".join(head[2:]) + " |", "|" + "---|" * len(head)] + agreement
+    return "\n".join(lines)
+
+
+def _ours_t1(row: dict, metric: str) -> float | None:
+    value = row.get(metric)
+    if value is None:
+        return None
+    value = value[0] if isinstance(value, list) else value
+    return value * 100 if metric in ("r1", "r2", "r3") else value
+
+
+def table2_comparison(tracking: dict) -> str:
+    """Paper Table 2 beside our ``beyondmimic`` rows; agreement of the FSQ vs raw and full vs ablation orderings."""
+    ours = {row["route"]: row for row in tracking.get("table", []) if row["tracker"] == "beyondmimic"}
+    routes = {"fsq": "BeyondMimic+FSQ", "fsq:0.25x codes": "BeyondMimic+FSQ (0.25× codes)",
+              "fsq:downsample 4": "BeyondMimic+FSQ (2× downsampled)", "raw": "BeyondMimic"}  # fmt: skip
+    head = ["row"] + [f"({c}) {m}" for c in "abc" for m in ("MPJPE ↓", "vel. err. ↓", "Suc. % ↑")]
+    lines = ["### Against the paper's Table 2", "",
+             "Paper rows as printed (units not stated there); ours: MPJPE cm, body velocity error cm/s, success %. "
+             "(a) low-quality references, (b) unseen motion, (c) reconstruction. Agreement as for Table 1.", "",
+             "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]  # fmt: skip
+    ours_values = {}
+    for route, row in ours.items():
+        ours_values[route] = [row.get(s, {}).get(m) for s in T2_SETTINGS for m, _ in T2_METRICS]
+    for name, values in PAPER_TABLE2.items():
+        lines.append(f"| paper: {name} | " + " | ".join(_fmt(v) for v in values) + " |")
+    for route, name in routes.items():
+        if route in ours_values:
+            lines.append(f"| ours: {name.replace('BeyondMimic', 'beyondmimic')} | " + " | ".join(_fmt(v) for v in ours_values[route]) + " |")
+    pairs = [("fsq", "raw", "FSQ vs raw")] + [("fsq", r, f"FSQ vs {r[4:]}") for r in ("fsq:0.25x codes", "fsq:downsample 4")]
+    agreement = []
+    higher = [h for _ in T2_SETTINGS for _, h in T2_METRICS]
+    for a, b, label in pairs:
+        if a not in ours_values or b not in ours_values:
+            continue
+        marks = []
+        for k in range(len(higher)):
+            p_a, p_b = PAPER_TABLE2[routes[a]][k], PAPER_TABLE2[routes[b]][k]
+            o_a, o_b = ours_values[a][k], ours_values[b][k]
+            if None in (o_a, o_b):
+                marks.append("–")
+                continue
+            sign = 1 if higher[k] else -1
+            marks.append(_mark(sign * (o_a - o_b), sign * (p_a - p_b)))
+        agreement.append(f"| {label} | " + " | ".join(marks) + " |")
+    if agreement:
+        lines += ["", "| comparison | " + " | ".join(head[1:]) + " |", "|" + "---|" * len(head)] + agreement
+    return "\n".join(lines)
+
+
 def write_report(results: Path, out: Path) -> None:
     parts = [
         "# Results",
@@ -40,17 +187,22 @@ def write_report(results: Path, out: Path) -> None:
         "",
     ]
     sections = (
-        ("Table 1 analog: multimodal generation", "generation.md", None),
-        ("Table 2 analog: tracking with and without FSQ", "tracking.md", None),
-        ("Table 3 analog: latency", None, "latency.json"),
+        ("Table 1 analog: multimodal generation", "generation.md", "generation.json", table1_comparison),
+        ("Table 2 analog: tracking with and without FSQ", "tracking.md", "tracking.json", table2_comparison),
+        ("Table 3 analog: latency", None, "latency.json", None),
     )
-    for title, md, js in sections:
+    for title, md, js, compare in sections:
         parts += [f"## {title}", ""]
+        data = json.loads((results / js).read_text()) if (results / js).is_file() else None
+        if md == "generation.md" and data is not None:
+            parts += [generation_setup(data), ""]
         if md and (results / md).is_file():
             parts.append((results / md).read_text().strip())
-        elif js and (results / js).is_file():
-            parts.append(json.loads((results / js).read_text())["markdown"])
+        elif md is None and data is not None:
+            parts.append(data["markdown"])
         else:
             parts.append(f"_not produced: `{results / (md or js)}` is missing_")
+        if compare is not None and data is not None:
+            parts += ["", compare(data)]
         parts.append("")
     write_text_atomic(out, "\n".join(parts))

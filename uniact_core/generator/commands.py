@@ -10,6 +10,7 @@ import numpy as np
 import typer
 
 from uniact_core.errors import UniactInputError
+from uniact_core.options import name_values
 from uniact_core.paths import models_dir
 
 
@@ -17,10 +18,17 @@ def default_generator_dir() -> Path:
     return models_dir() / "generator"
 
 
+def boosts(items: list[str]) -> dict[str, int]:
+    try:
+        return {m: int(n) for m, n in name_values(items, "--boost").items()}
+    except ValueError:
+        raise UniactInputError(f"--boost takes MODALITY=N with an integer N, got {items}") from None
+
+
 def train_generator_command(
     data: Path = typer.Option(..., "--data", help="Dataset directory (uniact data synth)."),
     out: Optional[Path] = typer.Option(None, "--out", help="Checkpoint directory [default: models/generator]."),
-    tokenizers: Optional[Path] = typer.Option(None, "--tokenizers", help="Folder with tokenizers/<modality> [default: models]."),
+    tokenizer: list[str] = typer.Option([], "--tokenizer", help="MODALITY=DIR: train on this tokenizer checkpoint instead of the installed one (ablations)."),
     base_model: Optional[Path] = typer.Option(None, "--base-model", help="Local Qwen2/2.5 checkpoint to fine-tune."),
     lora: bool = typer.Option(False, "--lora", help="Fine-tune the base model with peft LoRA adapters."),
     steps: int = typer.Option(2000, "--steps"),
@@ -33,25 +41,14 @@ def train_generator_command(
     boost: list[str] = typer.Option([], "--boost", help="MODALITY=N: N times the windows for clips with that condition."),
 ) -> None:
     """Train the motion generator (demo model from scratch, or LoRA on a real Qwen2.5)."""
-    import os
-
     from uniact_core.generator.model import GeneratorSpec
     from uniact_core.generator.training import GeneratorTraining, train_generator
     from uniact_core.vocabulary import build_vocabulary
 
-    if tokenizers:
-        os.environ["UNIACT_MODELS"] = str(tokenizers)
-        from uniact_core.plugins import reset_registry
-
-        reset_registry()
-    vocab = build_vocabulary("substitute")
+    vocab = build_vocabulary("substitute", checkpoints={m: Path(d) for m, d in name_values(tokenizer, "--tokenizer").items()})
     spec = GeneratorSpec(hidden_size=hidden, layers=layers, window_seconds=window_seconds,
                          intermediate_size=3 * hidden, heads=max(1, hidden // 64), kv_heads=max(1, hidden // 128))  # fmt: skip
-    try:
-        condition_boost = {m: int(n) for m, _, n in (item.partition("=") for item in boost)}
-    except ValueError:
-        raise UniactInputError(f"--boost takes MODALITY=N, got {boost}") from None
-    config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=condition_boost)
+    config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost))
     train_generator(vocab, data, out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
 
 
@@ -92,10 +89,9 @@ def generate_command(
     from uniact_core.generator.model import MotionGenerator
     from uniact_core.generator.sampling import Sampling, Timing, generate_conditioned, stream_frames
     from uniact_core.motion import MotionClip
-    from uniact_core.vocabulary import build_vocabulary
 
-    vocab = build_vocabulary("substitute")
-    generator = MotionGenerator.load(model or default_generator_dir(), vocab)
+    generator = MotionGenerator.load(model or default_generator_dir())
+    vocab = generator.vocab
     target = vocab.tokenizer(generator.spec.target_modality)
     rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
     sampling = Sampling(temperature=temperature, seed=seed)

@@ -11,9 +11,11 @@ Two ways to get one:
   (substitute layout); the substituted rows are re-initialised from the mean text embedding
   plus noise and fine-tuned with peft LoRA, modality rows trainable.
 
-A checkpoint directory holds ``generator.json`` (spec + vocabulary layout), ``id_map.npy`` and
-``model/`` (``save_pretrained``; adapters in ``adapter/`` for LoRA). Loading checks the layout
-against the vocabulary of the installed plugins: a mismatch is an error, not silent garbage.
+A checkpoint directory holds ``generator.json`` (spec, vocabulary layout and the trained
+tokenizers it was made with: directory and weights digest), ``id_map.npy`` and ``model/``
+(``save_pretrained``; adapters in ``adapter/`` for LoRA). Loading uses the recorded tokenizers
+wherever the installed ones differ (so an ablation's generator decodes with its own tokenizer) and
+checks layout and digests: a mismatch is an error, not silent garbage.
 """
 
 from __future__ import annotations
@@ -32,6 +34,47 @@ from uniact_core.errors import MissingCheckpointError, UniactInputError, Vocabul
 from uniact_core.vocabulary import EOM, SOM, UnifiedVocabulary
 
 LORA_TARGETS = ["q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj"]
+
+
+def recorded_tokenizers(vocab: UnifiedVocabulary, out: Path) -> dict[str, dict[str, str]]:
+    """Modality → ``{"checkpoint", "sha256"}`` of every trained tokenizer in ``vocab``; the directory
+    relative to the generator's, so a models folder can move as a whole."""
+    recorded = {}
+    for modality in vocab.modalities:
+        if (weights := vocab.tokenizer(modality).weights()) is not None:
+            relative = os.path.relpath(weights["checkpoint"], Path(out).resolve())
+            recorded[modality] = {**weights, "checkpoint": Path(relative).as_posix()}
+    return recorded
+
+
+def vocabulary_for(path: Path, recorded: dict[str, dict[str, str]], mode: str, registry=None) -> UnifiedVocabulary:
+    """The installed plugins' vocabulary, with each recorded tokenizer whose weights differ from the
+    installed one read from its recorded directory (relative to the generator's ``path``)."""
+    from uniact_core.plugins import get_registry
+    from uniact_core.vocabulary import build_vocabulary
+
+    registry = registry or get_registry()
+    swaps = {}
+    for modality, want in recorded.items():
+        entry = registry.modalities.get(modality)
+        have = entry.tokenizer.weights() if entry else None
+        if entry and (have is None or have["sha256"] != want["sha256"]):
+            swaps[modality] = (path / want["checkpoint"]).resolve()
+    return build_vocabulary(mode, registry, checkpoints=swaps)  # type: ignore[arg-type]
+
+
+def check_tokenizers(vocab: UnifiedVocabulary, recorded: dict[str, dict[str, str]], source: str) -> None:
+    """Raise :class:`VocabularyError` unless ``vocab`` decodes with the weights the model was trained on."""
+    for modality, want in recorded.items():
+        if modality not in vocab.modalities:
+            raise VocabularyError(f"{source}: trained with a {modality} tokenizer, but no plugin provides {modality!r}")
+        have = vocab.tokenizer(modality).weights()
+        if have is None or have["sha256"] != want["sha256"]:
+            found = f"{have['checkpoint']} (sha256 {have['sha256'][:12]})" if have else "no trained weights"
+            raise VocabularyError(
+                f"{source}: trained with the {modality} tokenizer at {want['checkpoint']} (sha256 "
+                f"{want['sha256'][:12]}), but the vocabulary has {found}; restore that tokenizer directory"
+            )
 
 
 @dataclass
@@ -159,7 +202,7 @@ class MotionGenerator:
         """Write the checkpoint directory atomically (built aside, then swapped in)."""
         out = Path(out)
         with atomic_dir(out) as tmp:
-            meta = {"spec": asdict(self.spec), "layout": self.vocab.layout()}
+            meta = {"spec": asdict(self.spec), "layout": self.vocab.layout(), "tokenizers": recorded_tokenizers(self.vocab, out)}
             np.save(tmp / "id_map.npy", self.id_map.global_ids)
             if self.spec.lora:
                 self.model.save_pretrained(tmp / "adapter")
@@ -172,7 +215,9 @@ class MotionGenerator:
         return out
 
     @classmethod
-    def load(cls, path: str | os.PathLike, vocab: UnifiedVocabulary) -> "MotionGenerator":
+    def load(cls, path: str | os.PathLike, vocab: UnifiedVocabulary | None = None, registry=None) -> "MotionGenerator":
+        """The generator at ``path``, on ``vocab`` if given, else on the installed plugins' vocabulary
+        with the checkpoint's recorded tokenizers swapped in where the installed ones differ."""
         from transformers import AutoModelForCausalLM
         from transformers.utils import logging as hf_logging
 
@@ -185,6 +230,10 @@ class MotionGenerator:
                 f"no generator at {path}; train one with `uniact train generator --data DIR --out {path}`"
             )
         meta = json.loads(meta_file.read_text())
+        recorded = meta.get("tokenizers", {})  # absent in checkpoints written before it was recorded
+        if vocab is None:
+            vocab = vocabulary_for(path, recorded, meta["layout"]["mode"], registry)
+        check_tokenizers(vocab, recorded, source=f"generator checkpoint {path}")
         vocab.check_layout(meta["layout"], source=f"generator checkpoint {path}")
         spec = GeneratorSpec(**meta["spec"])
         rows = np.load(path / "id_map.npy")

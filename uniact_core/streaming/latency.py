@@ -165,12 +165,11 @@ def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple
 
     from uniact_core.generator.commands import default_generator_dir
     from uniact_core.generator.model import MotionGenerator
-    from uniact_core.vocabulary import build_vocabulary
 
     torch.set_num_threads(1)
     model = Path(model) if model else default_generator_dir()
     if generator is None:
-        generator = MotionGenerator.load(model, build_vocabulary("substitute", registry) if registry else build_vocabulary("substitute"))
+        generator = MotionGenerator.load(model, registry=registry)
     summaries = [summarize(measure_chunk(generator, c, instructions, registry, lead=lead)) for c in chunks]
     report = {"model": str(model), "machine": f"{platform.processor() or platform.machine()}, torch {torch.__version__}, "
               f"{torch.get_num_threads()} thread(s)", "results": summaries}  # fmt: skip

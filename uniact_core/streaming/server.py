@@ -612,10 +612,9 @@ class StreamServer:
 def load_server(model: Path | None, config: ServerConfig) -> StreamServer:
     from uniact_core.generator.commands import default_generator_dir
     from uniact_core.generator.model import MotionGenerator
-    from uniact_core.vocabulary import build_vocabulary
 
     config.check()
-    generator = MotionGenerator.load(model or default_generator_dir(), build_vocabulary("substitute"))
+    generator = MotionGenerator.load(model or default_generator_dir())
     return StreamServer(generator, config)
 
 

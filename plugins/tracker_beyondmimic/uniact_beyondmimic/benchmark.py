@@ -30,6 +30,7 @@ results are paired and do not depend on the number of workers.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import sys
@@ -42,6 +43,8 @@ import numpy as np
 import typer
 
 from uniact_core.motion import MotionClip
+from uniact_core.options import name_values
+from uniact_core.resume import ResumableRun
 
 CATEGORIES = ("text", "music", "trajectory")
 SETTINGS = ("low_quality", "unseen", "reconstruction")
@@ -254,6 +257,7 @@ def tracking_table(
     noise_scales: Sequence[float] = (0, 1, 2, 4, 8),
     fsq: bool = True,
     tokenizer=None,
+    variants: dict[str, str | os.PathLike] | None = None,
     split: str = "test",
     train_split: str = "train",
     clips: int = 20,
@@ -267,13 +271,18 @@ def tracking_table(
     seed: int = 0,
     tracker_options: dict[str, dict] | None = None,
     progress: bool | Callable[[int, int], None] = False,
+    resume: bool = True,
 ) -> dict[str, Any]:
     """Run every tracker on every reference of the chosen settings, raw and (with ``fsq``)
     through the motion tokenizer; returns ``{"config", "units", "table", "by_scale", "sweep",
     "runs"}`` (JSON-serialisable; render with :func:`markdown`).
 
     ``tokenizer``: a ``MotionTokenizer``, a checkpoint folder, or None for the default checkpoint.
+    ``variants``: more motion tokenizers (name → checkpoint folder, e.g. the Table 2 ablations), each
+    one more route ``fsq:NAME``, shown as ``TRACKER + FSQ (NAME)``.
     ``progress``: True for a rich progress bar, or a callback ``(done, total)``.
+    ``resume``: keep every finished run (:class:`~uniact_core.resume.ResumableRun`), so the same
+    call after an interruption only runs the rest.
     """
     from uniact_core.errors import UniactInputError
 
@@ -287,13 +296,18 @@ def tracking_table(
     for name in trackers:  # fail fast (unknown name, missing policy or wheel) before any work
         _tracker(name, tracker_options.get(name))
     tok = None
-    routes = ["raw"]
+    tokenizers: dict[str, Any] = {}  # route → tokenizer
     if fsq:
         from uniact_motion import MotionTokenizer
 
         tok = tokenizer if isinstance(tokenizer, MotionTokenizer) else MotionTokenizer(checkpoint=tokenizer)
-        tok.loaded  # noqa: B018  (raises MissingCheckpointError with the training command)
-        routes.append("fsq")
+        tokenizers["fsq"] = tok
+        tokenizers.update({f"fsq:{name}": MotionTokenizer(checkpoint=path) for name, path in (variants or {}).items()})
+    elif variants:
+        raise UniactInputError("tokenizer variants need the FSQ route (fsq=True / --fsq)")
+    for route_tok in tokenizers.values():
+        route_tok.loaded  # noqa: B018  (raises MissingCheckpointError with the training command)
+    routes = ["raw", *tokenizers]
 
     # (reference, noise scale) pairs, then what each route feeds the trackers
     refs: list[tuple[Reference, float]] = []
@@ -309,9 +323,7 @@ def tracking_table(
     tasks, meta = [], []
     for ref, scale in refs:
         noisy = corrupt(ref.clean, scale, seed, ref.clip_id)
-        fed = {"raw": noisy}
-        if tok is not None:
-            fed["fsq"] = through_fsq(tok, noisy)
+        fed = {"raw": noisy} | {route: through_fsq(t, noisy) for route, t in tokenizers.items()}
         run_seed = int(_seq(seed, "run", ref.clip_id).generate_state(1)[0] % (2**31))
         for name in trackers:
             for route in routes:
@@ -320,29 +332,41 @@ def tracking_table(
                 meta.append({"tracker": name, "route": route, "setting": ref.setting, "category": ref.category,
                              "noise_scale": scale, "clip": ref.clip_id})  # fmt: skip
 
-    runs = [dict(m, **r) for m, r in zip(meta, _execute(tasks, workers, progress))]
+    config = {
+        "data": str(data), "trackers": trackers, "noise_scales": [float(s) for s in noise_scales], "fsq": fsq,
+        "tokenizer": str(tok.checkpoint) if tok is not None else None,
+        "codebook_size": tok.codebook_size if tok is not None else None,
+        "downsample": tok.downsample if tok is not None else None,
+        "routes": routes,
+        "variants": {route.partition(":")[2]: {"tokenizer": str(t.checkpoint), "codebook_size": t.codebook_size,
+                                               "downsample": t.downsample}
+                     for route, t in tokenizers.items() if route != "fsq"},
+        "split": split, "train_split": train_split, "clips": clips, "seconds": seconds,
+        "unseen_dir": str(unseen_dir) if unseen_dir else None, "unseen_dance": unseen_dance,
+        "unseen_clips": unseen_clips, "settings": list(settings), "categories": list(categories), "seed": seed,
+        "text_mpjpe_limit_cm": TEXT_MPJPE_LIMIT_CM,
+    }  # fmt: skip
+    inputs = hashlib.sha256()  # the references themselves: a re-made dataset never reuses old runs
+    for name, options, fed_dof, clean_dof, category, run_seed in tasks:
+        inputs.update(json.dumps([name, options, category, run_seed], sort_keys=True).encode())
+        inputs.update(np.ascontiguousarray(fed_dof).tobytes() + np.ascontiguousarray(clean_dof).tobytes())
+    identity = {**config, "inputs": inputs.hexdigest(), "tracker_options": tracker_options,
+                "tracker_weights": {t: _tracker(t, tracker_options.get(t)).weights() for t in trackers}}  # fmt: skip
+    run = ResumableRun("eval-tracking", identity) if resume else None
+    runs = [dict(m, **r) for m, r in zip(meta, _execute(tasks, workers, progress, run))]
+    if run is not None:
+        run.finish()
     lq = [r for r in runs if r["setting"] == "low_quality"]
     table = []
     for name in trackers:
         for route in routes:
-            row: dict[str, Any] = {"tracker": name, "route": route,
-                                   "method": name + (" + FSQ" if route == "fsq" else "")}  # fmt: skip
+            row: dict[str, Any] = {"tracker": name, "route": route, "method": method_name(name, route)}
             for setting in settings:
                 mine = [r for r in runs if r["tracker"] == name and r["route"] == route and r["setting"] == setting]
                 if setting == "low_quality":
                     mine = [r for r in mine if r["noise_scale"] > 0]
                 row[setting] = summarize(mine)
             table.append(row)
-    config = {
-        "data": str(data), "trackers": trackers, "noise_scales": [float(s) for s in noise_scales], "fsq": fsq,
-        "tokenizer": str(tok.checkpoint) if tok is not None else None,
-        "codebook_size": tok.codebook_size if tok is not None else None,
-        "downsample": tok.downsample if tok is not None else None,
-        "split": split, "train_split": train_split, "clips": clips, "seconds": seconds,
-        "unseen_dir": str(unseen_dir) if unseen_dir else None, "unseen_dance": unseen_dance,
-        "unseen_clips": unseen_clips, "settings": list(settings), "categories": list(categories), "seed": seed,
-        "text_mpjpe_limit_cm": TEXT_MPJPE_LIMIT_CM,
-    }  # fmt: skip
     return {
         "config": config,
         "units": {"mpjpe_cm": "cm", "joint_vel_err_rad_s": "rad/s", "body_vel_err_cm_s": "cm/s", "success_rate": "%"},
@@ -359,7 +383,7 @@ def _is_terminal() -> bool:
     return Console().is_terminal
 
 
-def _execute(tasks: list[tuple], workers: int, progress) -> list[dict]:
+def _execute(tasks: list[tuple], workers: int, progress, run: ResumableRun | None = None) -> list[dict]:
     total = len(tasks)
     bar = None
     if progress is True and not _is_terminal():
@@ -383,24 +407,33 @@ def _execute(tasks: list[tuple], workers: int, progress) -> list[dict]:
         tick = lambda done: progress(done, total)  # noqa: E731
     else:
         tick = lambda done: None  # noqa: E731
-    results = []
+    results: dict[int, dict] = {}
+    if run is not None:  # finished in an interrupted run of the same configuration
+        results = {i: run.json(str(i)) for i in range(total) if run.has(str(i))}
+    pending = [i for i in range(total) if i not in results]
+
+    def done(i: int, result: dict) -> None:
+        results[i] = result
+        if run is not None:
+            run.put_json(str(i), result)
+        tick(len(results))
+
     try:
-        if workers <= 1 or total <= 1:
-            for task in tasks:
-                results.append(_run_task(task))
-                tick(len(results))
+        tick(len(results))
+        if workers <= 1 or len(pending) <= 1:
+            for i in pending:
+                done(i, _run_task(tasks[i]))
         else:
             import multiprocessing as mp
 
             # spawn: the parent may hold torch / OpenMP threads (tokenizer), which fork does not survive
-            with mp.get_context("spawn").Pool(min(workers, total), initializer=_worker_init) as pool:
-                for r in pool.imap(_run_task, tasks, chunksize=1):
-                    results.append(r)
-                    tick(len(results))
+            with mp.get_context("spawn").Pool(min(workers, len(pending)), initializer=_worker_init) as pool:
+                for i, r in zip(pending, pool.imap(_run_task, [tasks[i] for i in pending], chunksize=1)):
+                    done(i, r)
     finally:
         if bar is not None:
             bar.stop()
-    return results
+    return [results[i] for i in range(total)]
 
 
 # -- markdown ------------------------------------------------------------------------------------
@@ -416,8 +449,16 @@ def _cells(s: dict) -> list[str]:
     return [_f(s["mpjpe_cm"]), _f(s["joint_vel_err_rad_s"]), _f(s["body_vel_err_cm_s"], 1), _f(s["success_rate"], 1)]
 
 
+def method_name(tracker: str, route: str) -> str:
+    """``raw`` → the tracker; ``fsq`` → ``TRACKER + FSQ``; ``fsq:NAME`` → ``TRACKER + FSQ (NAME)``."""
+    if route == "raw":
+        return tracker
+    variant = route.partition(":")[2]
+    return f"{tracker} + FSQ" + (f" ({variant})" if variant else "")
+
+
 def _name(row: dict) -> str:
-    return row["tracker"] + (" + FSQ" if row["route"] == "fsq" else "")
+    return method_name(row["tracker"], row["route"])
 
 
 def _table(header: list[str], rows: list[list[str]]) -> list[str]:
@@ -434,6 +475,8 @@ def markdown(result: dict[str, Any]) -> str:
     settings = [s for s in SETTINGS if s in cfg["settings"]]
     if cfg["fsq"]:
         tok = f"tokenizer `{cfg['tokenizer']}` ({cfg['codebook_size']} codes, {cfg['downsample']}× downsampled)"
+        for name, v in cfg.get("variants", {}).items():
+            tok += f"; {name}: `{v['tokenizer']}` ({v['codebook_size']} codes, {v['downsample']}× downsampled)"
     else:
         tok = "no tokenizer (raw references only)"
     out = ["## Motion tracking with discrete motion representation (Table 2 analog)", ""]
@@ -463,7 +506,7 @@ def markdown(result: dict[str, Any]) -> str:
     if result["by_scale"]:
         out += ["### By noise scale (all categories)", ""]
         rank = {t: i for i, t in enumerate(cfg["trackers"])}
-        route = {r: i for i, r in enumerate(ROUTES)}
+        route = {r: i for i, r in enumerate(cfg.get("routes", ROUTES))}
         rows = sorted(result["by_scale"], key=lambda r: (rank[r["tracker"]], route[r["route"]], r["noise_scale"]))
         out += _table(
             ["Method", "noise", "n", *METRIC_HEADER, "falls"],
@@ -499,6 +542,9 @@ def bench_trackers_command(
     tokenizer: Optional[Path] = typer.Option(
         None, "--tokenizer", help="Motion tokenizer checkpoint (default: models/tokenizers/motion)."
     ),
+    variant: list[str] = typer.Option(
+        [], "--variant", help="NAME=DIR: one more FSQ route through this tokenizer (repeatable; the ablations)."
+    ),
     clips: int = typer.Option(20, "--clips", help="Clips per category (and per setting)."),
     seconds: float = typer.Option(10.0, "--seconds", help="Clip length (s); unseen motion is cut to pieces this long."),
     unseen: Optional[Path] = typer.Option(None, "--unseen", help="Folder of MotionClip .npz files (unseen set)."),
@@ -511,15 +557,16 @@ def bench_trackers_command(
     seed: int = typer.Option(0, "--seed"),
     json_out: Optional[Path] = typer.Option(None, "--json-out", help="Write the full result (every run) as JSON."),
     md_out: Optional[Path] = typer.Option(None, "--md-out", help="Write the markdown tables."),
+    resume: bool = typer.Option(True, "--resume/--no-resume", help="Reuse the finished runs of an interrupted identical command."),
 ) -> None:
     """Trackers on clean / noisy / FSQ-routed references; the paper's Table 2 analog."""
     from uniact_core.atomic import write_text_atomic
 
     result = tracking_table(
         data, [t.strip() for t in trackers.split(",") if t.strip()], noise_scales=_floats(noise_scale), fsq=fsq,
-        tokenizer=tokenizer, split=split, clips=clips, seconds=seconds, unseen_dir=unseen, unseen_dance=not no_dance,
+        tokenizer=tokenizer, variants=name_values(variant, "--variant"), split=split, clips=clips, seconds=seconds, unseen_dir=unseen, unseen_dance=not no_dance,
         unseen_clips=unseen_clips, settings=[s.strip() for s in settings.split(",") if s.strip()], workers=workers,
-        seed=seed, progress=True,
+        seed=seed, progress=True, resume=resume,
     )  # fmt: skip
     text = markdown(result)
     if json_out is not None:

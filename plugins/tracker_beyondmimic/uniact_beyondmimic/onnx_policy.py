@@ -23,6 +23,7 @@ Any other file: pass ``layout=`` and the joint data explicitly.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 from dataclasses import dataclass
@@ -138,6 +139,7 @@ class OnnxPolicy:
         import onnxruntime as ort
 
         data = source if isinstance(source, bytes) else Path(source).read_bytes()
+        self.sha256 = hashlib.sha256(data).hexdigest()
         options = ort.SessionOptions()
         options.intra_op_num_threads = threads
         options.inter_op_num_threads = threads

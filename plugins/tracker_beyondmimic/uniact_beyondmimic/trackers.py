@@ -93,6 +93,9 @@ class PolicyTracker(SimTracker):
         self.last_action = np.zeros(len(spec.joint_names))
         self.last_obs: np.ndarray | None = None
 
+    def weights(self) -> dict[str, str] | None:
+        return {"sha256": self.policy.sha256}
+
     def reset(self, initial_dof_pos: np.ndarray | None = None, seed: int | None = None) -> StepResult:
         self.last_action = np.zeros(len(self.policy.spec.joint_names))
         return super().reset(initial_dof_pos, seed)
