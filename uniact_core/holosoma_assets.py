@@ -49,11 +49,9 @@ def _candidate_dirs(cache_dir: str | os.PathLike[str] | None) -> list[Path]:
 
 
 def _download_dir(cache_dir: str | os.PathLike[str] | None) -> Path:
-    if cache_dir is not None:
-        return Path(cache_dir)
-    if os.environ.get("UNIACT_CACHE"):
-        return Path(os.environ["UNIACT_CACHE"]) / "holosoma"
-    return Path.home() / ".cache" / "uniact" / "holosoma"
+    from uniact_core.paths import cache_root
+
+    return Path(cache_dir) if cache_dir is not None else cache_root() / "holosoma"
 
 
 def holosoma_wheel(cache_dir: str | os.PathLike[str] | None = None, download: bool = True) -> Path:

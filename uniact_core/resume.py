@@ -18,11 +18,7 @@ from typing import Any, Callable
 
 from uniact_core.atomic import write_text_atomic
 from uniact_core.errors import UniactInputError
-
-
-def cache_root() -> Path:
-    """``$UNIACT_CACHE``, else ``~/.cache/uniact``."""
-    return Path(os.environ.get("UNIACT_CACHE", Path.home() / ".cache" / "uniact"))
+from uniact_core.paths import cache_root
 
 
 def file_digest(path: str | os.PathLike) -> str | None:

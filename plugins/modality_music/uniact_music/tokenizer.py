@@ -15,6 +15,7 @@ import numpy as np
 from uniact_core.atomic import atomic_path
 from uniact_core.errors import UniactInputError
 from uniact_core.fsq_tokenizer import FSQTokenizer
+from uniact_core.paths import cache_root
 from uniact_music.features import FEATURE_DIM, FPS, load_audio, music_features, SAMPLE_RATE
 
 
@@ -22,7 +23,7 @@ FEATURE_VERSION = 1  # bump when the feature recipe changes: old cache entries a
 
 
 def cache_dir() -> Path:
-    return Path(os.environ.get("UNIACT_CACHE", Path.home() / ".cache" / "uniact")) / "music_features"
+    return cache_root() / "music_features"
 
 
 def cached_features(path: Path, compute: Callable[[], np.ndarray]) -> np.ndarray:
