@@ -78,10 +78,13 @@ def _fmt(value) -> str:
     return "–" if value is None else f"{value:.3g}" if abs(value) < 10 else f"{value:.1f}"
 
 
-def _mark(ours_diff: float, paper_diff: float) -> str:
-    """✓ when our difference has the paper's sign, = when either is a tie, ✗ otherwise."""
+def _mark(ours_diff: float, paper_diff: float, ours_interval: float = 0.0) -> str:
+    """✓ when our difference has the paper's sign, ✗ when it has the other, = when either is a
+    tie, ≈ when ours lies within the two rows' 95 % intervals (they overlap)."""
     if abs(paper_diff) < 1e-9 or abs(ours_diff) < 1e-9:
         return "="
+    if abs(ours_diff) <= ours_interval:
+        return "≈"
     return "✓" if (ours_diff > 0) == (paper_diff > 0) else "✗"
 
 
@@ -100,7 +103,8 @@ def table1_comparison(generation: dict) -> str:
     lines = ["### Against the paper's Table 1", "",
              "Paper rows as printed (R@k and success in %); ours scaled the same way. Agreement: ✓ our full "
              "model is better than the ablation in the metric exactly when the paper's is (Diversity: higher "
-             "counted better, as the paper's ↑), ✗ the opposite, = a tie.", ""]  # fmt: skip
+             "counted better, as the paper's ↑), ✗ the opposite, = a tie, ≈ our two rows' 95 % intervals "
+             "overlap (metrics with an interval only: Diversity, R@k).", ""]  # fmt: skip
     head = ["modality", "row", "FID ↓", "Div. ↑", "MM-Dist ↓", "R@1 ↑", "R@2 ↑", "R@3 ↑", "root err. ↓", "Genre ↑", "success ↑"]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     agreement = []
@@ -124,18 +128,23 @@ def table1_comparison(generation: dict) -> str:
                     marks.append("–")
                     continue
                 sign = -1 if metric in T1_LOWER_BETTER else 1
-                marks.append(_mark(sign * (o_full - o_abl), sign * (p_full - p_abl)))
+                spread = _ours_t1(ours_rows["ours"], metric, 1) + _ours_t1(ours_rows[ours_name], metric, 1)
+                marks.append(_mark(sign * (o_full - o_abl), sign * (p_full - p_abl), spread))
             agreement.append(f"| {modality} | ours vs {ours_name} | " + " | ".join(marks) + " |")
     if agreement:
         lines += ["", "| modality | comparison | " + " | ".join(head[2:]) + " |", "|" + "---|" * len(head)] + agreement
     return "\n".join(lines)
 
 
-def _ours_t1(row: dict, metric: str) -> float | None:
+def _ours_t1(row: dict, metric: str, part: int = 0) -> float | None:
+    """A metric of one of our rows, in the paper's units; ``part`` 1: its 95 % interval (0 if it has none)."""
     value = row.get(metric)
     if value is None:
         return None
-    value = value[0] if isinstance(value, list) else value
+    if isinstance(value, list):
+        value = value[part]
+    elif part == 1:
+        return 0.0
     return value * 100 if metric in ("r1", "r2", "r3") else value
 
 
@@ -197,7 +206,10 @@ def write_report(results: Path, out: Path) -> None:
         if md == "generation.md" and data is not None:
             parts += [generation_setup(data), ""]
         if md and (results / md).is_file():
-            parts.append((results / md).read_text().strip())
+            text = (results / md).read_text().strip()
+            if text.startswith("## "):  # the section has its own title
+                text = text.split("\n", 1)[1].strip()
+            parts.append(text)
         elif md is None and data is not None:
             parts.append(data["markdown"])
         else:

@@ -1,0 +1,71 @@
+"""`uniact eval report`: docs/RESULTS.md from the three result files, with the paper comparison."""
+
+import json
+
+from uniact_core.evaluation.report import _mark, table1_comparison, table2_comparison, write_report
+
+
+def _row(r1, r1_interval=0.0, fid=0.5):
+    return {"fid": fid, "diversity": [1.0, 0.01], "mm_dist": 0.8, "r1": [r1, r1_interval], "r2": [r1 + 0.1, 0.0],
+            "r3": [r1 + 0.2, 0.0], "success_pct": 100.0}  # fmt: skip
+
+
+def _generation():
+    return {
+        "config": {"models": {"ours": "models/generator", "0.25x codes": "runs/gen_c3840"}, "clips": 8, "seconds": 10.0,
+                   "replications": 20, "seed": 0, "tracker": "beyondmimic"},
+        "cases": {"text": 8},
+        "tables": {"text": {"ground truth": _row(0.9, fid=0.0), "ours": _row(0.40, 0.01, fid=0.2),
+                            "0.25x codes": _row(0.30, 0.01, fid=0.3)}},
+    }  # fmt: skip
+
+
+def test_marks_follow_the_paper_sign_and_the_intervals():
+    assert _mark(+0.1, +2.0) == "✓" and _mark(-0.1, +2.0) == "✗"
+    assert _mark(0.0, 1.0) == "=" and _mark(0.1, 0.0) == "="
+    assert _mark(0.01, 1.0, ours_interval=0.02) == "≈"
+
+
+def test_table1_agreement_of_ours_against_an_ablation():
+    text = table1_comparison(_generation())
+    assert "| text | paper: Ours (0.25× codes) | 1.84 |" in text
+    assert "| text | ours: ours | 0.2 | 1 | 0.8 | 40.0 |" in text  # R@k in % as in the paper
+    row = next(line for line in text.splitlines() if "ours vs 0.25x codes" in line)
+    cells = [c.strip() for c in row.strip("|").split("|")][2:]
+    # FID lower (paper: lower too) ✓; Diversity the same = ; R@1 40 vs 30 outside ±1+1 ✓
+    assert cells[0] == "✓" and cells[1] == "=" and cells[3] == "✓"
+    worse = _generation()
+    worse["tables"]["text"]["ours"]["r1"] = [0.29, 0.01]
+    row = next(line for line in table1_comparison(worse).splitlines() if "ours vs 0.25x codes" in line)
+    assert [c.strip() for c in row.strip("|").split("|")][5] == "≈"  # 29 vs 30 within ±2
+
+
+def test_table2_agreement_fsq_against_raw():
+    cell = {"n": 10, "mpjpe_cm": 5.0, "body_vel_err_cm_s": 30.0, "success_rate": 100.0}
+    raw = {"n": 10, "mpjpe_cm": 4.0, "body_vel_err_cm_s": 60.0, "success_rate": 50.0}
+    tracking = {"table": [
+        {"tracker": "beyondmimic", "route": "fsq", **{s: cell for s in ("low_quality", "unseen", "reconstruction")}},
+        {"tracker": "beyondmimic", "route": "raw", **{s: raw for s in ("low_quality", "unseen", "reconstruction")}},
+    ]}  # fmt: skip
+    row = next(line for line in table2_comparison(tracking).splitlines() if line.startswith("| FSQ vs raw"))
+    cells = [c.strip() for c in row.strip("|").split("|")][1:]
+    # (a): paper FSQ has lower MPJPE (ours higher ✗), lower velocity error ✓, higher success ✓
+    assert cells[:3] == ["✗", "✓", "✓"]
+    # (c): the paper's FSQ is worse in MPJPE on reconstruction, as ours is ✓; both succeed 100 % there, ours not
+    assert cells[6] == "✓"
+
+
+def test_report_has_every_section_machine_commit_and_says_what_is_missing(tmp_path):
+    results = tmp_path / "results"
+    results.mkdir()
+    (results / "generation.json").write_text(json.dumps(_generation()))
+    (results / "generation.md").write_text("| modality | method |\n|---|---|\n| text | ours |\n")
+    (results / "latency.json").write_text(json.dumps({"markdown": "| chunk | Model latency |\n|---|---|\n| 2 | 33 |"}))
+    out = tmp_path / "RESULTS.md"
+    write_report(results, out)
+    text = out.read_text()
+    assert "cores" in text and "commit" in text
+    assert "Generators: **ours** = `models/generator`, **0.25x codes** = `runs/gen_c3840`. Test clips per modality: text 8" in text
+    assert "### Against the paper's Table 1" in text and "| text | ours |" in text
+    assert f"_not produced: `{results / 'tracking.md'}` is missing_" in text
+    assert "| 2 | 33 |" in text
