@@ -14,6 +14,7 @@ def _generation():
     return {
         "config": {"models": {"ours": "models/generator", "0.25x codes": "runs/gen_c3840"}, "clips": 8, "seconds": 10.0,
                    "replications": 20, "seed": 0, "tracker": "beyondmimic"},
+        "made": {"commit": "abc1234", "date": "2026-12-12 17:00 UTC", "machine": "test machine"},
         "cases": {"text": 8},
         "tables": {"text": {"ground truth": _row(0.9, fid=0.0), "ours": _row(0.40, 0.01, fid=0.2),
                             "0.25x codes": _row(0.30, 0.01, fid=0.3)}},
@@ -65,6 +66,7 @@ def test_report_has_every_section_machine_commit_and_says_what_is_missing(tmp_pa
     write_report(results, out)
     text = out.read_text()
     assert "cores" in text and "commit" in text
+    assert "_Computed at commit abc1234, 2026-12-12 17:00 UTC, on test machine._" in text  # the table's own stamp
     assert "Generators: **ours** = `models/generator`, **0.25x codes** = `runs/gen_c3840`. Test clips per modality: text 8" in text
     assert "### Against the paper's Table 1" in text and "| text | ours |" in text
     assert f"_not produced: `{results / 'tracking.md'}` is missing_" in text

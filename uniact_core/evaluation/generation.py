@@ -30,6 +30,7 @@ import numpy as np
 from uniact_core.dataset import Dataset
 from uniact_core.evaluation import metrics
 from uniact_core.motion import MotionClip
+from uniact_core.provenance import provenance
 
 MODALITIES = ("text", "trajectory", "music")
 
@@ -212,7 +213,7 @@ def evaluate_generation(
     result: dict[str, Any] = {"config": {"data": str(data), "models": {k: str(v) for k, v in models.items()}, "clips": clips,
                                          "seconds": seconds, "replications": replications, "seed": seed, "tracker": tracker,
                                          "mm_instructions": mm_instructions, "mm_repeats": mm_repeats},
-                              "cases": {}, "tables": {}}  # fmt: skip
+                              "made": provenance(), "cases": {}, "tables": {}}  # fmt: skip
     run = None
     if resume:
         from uniact_core.resume import ResumableRun, file_digest

@@ -10,32 +10,10 @@ FSQ route) in the direction the paper reports?
 from __future__ import annotations
 
 import json
-import os
-import platform
-import subprocess
 from pathlib import Path
 
 from uniact_core.atomic import write_text_atomic
-
-
-def machine() -> str:
-    import torch
-
-    cpu = platform.processor() or platform.machine()
-    cpuinfo = Path("/proc/cpuinfo")  # Linux only; elsewhere platform's name is all we have
-    if cpuinfo.is_file():
-        names = [line.split(":", 1)[1].strip() for line in cpuinfo.read_text().splitlines() if line.startswith("model name")]
-        cpu = names[0] if names else cpu
-    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, torch {torch.__version__}, no GPU used"
-
-
-def commit() -> str:
-    try:
-        rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True).stdout.strip()
-        return rev + (" (with uncommitted changes)" if dirty else "")
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
+from uniact_core.provenance import commit, machine
 
 
 # Paper Table 1: FID, Diversity, MM-Dist, R@1, R@2, R@3 (%), root error (m), Genre, success (%).
@@ -191,7 +169,7 @@ def write_report(results: Path, out: Path) -> None:
     parts = [
         "# Results",
         "",
-        f"Made by `make results` on {machine()}, commit {commit()}. Dataset: UA-Net-mini `demo`, seed 0 "
+        f"Made by `make results`; assembled on {machine()}, commit {commit()}. Dataset: UA-Net-mini `demo`, seed 0 "
         "(our procedural benchmark, not the paper's UA-Net: compare trends, not absolute numbers).",
         "",
     ]
@@ -203,6 +181,9 @@ def write_report(results: Path, out: Path) -> None:
     for title, md, js, compare in sections:
         parts += [f"## {title}", ""]
         data = json.loads((results / js).read_text()) if (results / js).is_file() else None
+        made = (data or {}).get("made") or (data or {}).get("config", {}).get("made")
+        if made:
+            parts += [f"_Computed at commit {made['commit']}, {made['date']}, on {made['machine']}._", ""]
         if md == "generation.md" and data is not None:
             parts += [generation_setup(data), ""]
         if md and (results / md).is_file():

@@ -165,6 +165,7 @@ def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple
 
     from uniact_core.generator.commands import default_generator_dir
     from uniact_core.generator.model import MotionGenerator
+    from uniact_core.provenance import provenance
 
     torch.set_num_threads(1)
     model = Path(model) if model else default_generator_dir()
@@ -173,6 +174,7 @@ def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple
     summaries = [summarize(measure_chunk(generator, c, instructions, registry, lead=lead)) for c in chunks]
     report = {"model": str(model), "machine": f"{platform.processor() or platform.machine()}, torch {torch.__version__}, "
               f"{torch.get_num_threads()} thread(s)", "results": summaries}  # fmt: skip
+    report["made"] = provenance()
     report["markdown"] = markdown_table(summaries, f"Latency, {model.name} on {report['machine']}")
     if json_out:
         Path(json_out).write_text(json.dumps(report, indent=2))

@@ -44,6 +44,7 @@ import typer
 
 from uniact_core.motion import MotionClip
 from uniact_core.options import name_values
+from uniact_core.provenance import provenance
 from uniact_core.resume import ResumableRun
 
 CATEGORIES = ("text", "music", "trajectory")
@@ -369,6 +370,7 @@ def tracking_table(
             table.append(row)
     return {
         "config": config,
+        "made": provenance(),
         "units": {"mpjpe_cm": "cm", "joint_vel_err_rad_s": "rad/s", "body_vel_err_cm_s": "cm/s", "success_rate": "%"},
         "table": table,
         "by_scale": _group(lq, ("tracker", "route", "noise_scale")),
