@@ -138,6 +138,47 @@ def test_beyondmimic_joint_names_reorder_and_pelvis_by_name(tmp_path):
     np.testing.assert_allclose(back.root_pos, ref.root_pos, atol=1e-5)
 
 
+ISAACLAB_JOINTS = (  # Isaac Lab's G1 articulation order, as published with BeyondMimic-style policies
+    "left_hip_pitch_joint", "right_hip_pitch_joint", "waist_yaw_joint", "left_hip_roll_joint", "right_hip_roll_joint",
+    "waist_roll_joint", "left_hip_yaw_joint", "right_hip_yaw_joint", "waist_pitch_joint", "left_knee_joint",
+    "right_knee_joint", "left_shoulder_pitch_joint", "right_shoulder_pitch_joint", "left_ankle_pitch_joint",
+    "right_ankle_pitch_joint", "left_shoulder_roll_joint", "right_shoulder_roll_joint", "left_ankle_roll_joint",
+    "right_ankle_roll_joint", "left_shoulder_yaw_joint", "right_shoulder_yaw_joint", "left_elbow_joint",
+    "right_elbow_joint", "left_wrist_roll_joint", "right_wrist_roll_joint", "left_wrist_pitch_joint",
+    "right_wrist_pitch_joint", "left_wrist_yaw_joint", "right_wrist_yaw_joint",
+)  # fmt: skip
+
+
+def test_breadth_first_order_is_isaac_labs():
+    assert SPEC.breadth_first_joints == ISAACLAB_JOINTS
+    bodies = SPEC.breadth_first_bodies
+    assert bodies[:4] == ("pelvis", "left_hip_pitch_link", "right_hip_pitch_link", "waist_yaw_link")
+    assert bodies[9] == "torso_link" and sorted(bodies) == sorted(SPEC.body_names)
+
+
+def test_isaaclab_ordered_files_without_names(tmp_path):
+    """Isaac Lab tools write joint_pos in the articulation order and no joint_names: read with
+    joint_order="isaaclab"; read as G1 order the limits check refuses it and names the option."""
+    clip = knotted_clip(50.0, 2.0)
+    arrays = beyondmimic_arrays(clip, fps=50.0, joint_order="isaaclab")
+    assert tuple(arrays["joint_names"]) == ISAACLAB_JOINTS and arrays["body_names"][9] == "torso_link"
+    k = list(ISAACLAB_JOINTS).index("left_knee_joint")
+    np.testing.assert_allclose(arrays["joint_pos"][:, k], resample(clip, 50.0).dof_pos[:, SPEC.index("left_knee_joint")], atol=1e-6)
+    np.savez(tmp_path / "named.npz", **arrays)  # with names: read right whatever the option
+    np.testing.assert_allclose(read_beyondmimic(tmp_path / "named.npz").dof_pos, resample(clip, 30.0).dof_pos, atol=1e-5)
+    del arrays["joint_names"], arrays["body_names"]
+    np.savez(tmp_path / "bare.npz", **arrays)
+    back = import_motion(tmp_path / "bare.npz", "beyondmimic", joint_order="isaaclab")
+    np.testing.assert_allclose(back.dof_pos, resample(clip, 30.0).dof_pos, atol=1e-5)
+    np.testing.assert_allclose(back.root_pos, resample(clip, 30.0).root_pos, atol=1e-5)
+    with pytest.raises(UniactInputError, match="try --joint-order isaaclab"):
+        import_motion(tmp_path / "bare.npz", "beyondmimic")  # columns land on joints with other limits
+    with pytest.raises(UniactInputError, match="applies to --format beyondmimic"):
+        import_motion(tmp_path / "bare.npz", "holosoma", joint_order="isaaclab")
+    with pytest.raises(UniactInputError, match="unknown joint order 'mujoco'"):
+        import_motion(tmp_path / "bare.npz", "beyondmimic", joint_order="mujoco")
+
+
 # -- holosoma and LAFAN --------------------------------------------------------------------------
 
 
@@ -329,6 +370,16 @@ def test_cli_import_export_round_trip(tmp_path, capsys):
         # random frames: 30 → 50 → 30 fps interpolates between them, except on the shared 10 Hz grid
         np.testing.assert_allclose(second.dof_pos[::3][:-1], first.dof_pos[::3][:-1], atol=1e-5)
         np.testing.assert_allclose(second.root_pos[::3][:-1], first.root_pos[::3][:-1], atol=1e-5)
+    # Isaac Lab order out, names stripped as csv_to_npz.py writes them, and back in
+    assert run_main("data", "export", str(tmp_path / "ds"), "--out", str(tmp_path / "isaac"), "--joint-order", "isaaclab") == 0
+    assert json.loads((tmp_path / "isaac" / "manifest.json").read_text())["joint_order"] == "isaaclab"
+    for file in (tmp_path / "isaac").glob("*.npz"):
+        with np.load(file) as data:
+            np.savez(file, **{k: data[k] for k in data.files if k != "joint_names"})
+    assert run_main("data", "import", "--format", "beyondmimic", str(tmp_path / "isaac"), "--out", str(tmp_path / "ds3"),
+                    "--joint-order", "isaaclab") == 0  # fmt: skip
+    for a, b in zip(sorted(again, key=lambda r: r.group), sorted(Dataset(tmp_path / "ds3"), key=lambda r: r.group)):
+        np.testing.assert_allclose(Dataset(tmp_path / "ds3").motion(b).dof_pos, again.motion(a).dof_pos, atol=1e-6)
     capsys.readouterr()
     assert run_main("data", "import", "--format", "generic", str(src / "turn_left.csv"), "--out", str(tmp_path / "bad")) == 2
     assert "header" in capsys.readouterr().err

@@ -96,6 +96,22 @@ class RobotSpec:
         return tuple(body.name for body in self.bodies)
 
     @property
+    def breadth_first_bodies(self) -> tuple[str, ...]:
+        """Bodies level by level from the pelvis, siblings in table order: the order Isaac Lab gives
+        an articulation's bodies and joints, so the array order of BeyondMimic and other Isaac Lab
+        files (for the G1: left hip pitch, right hip pitch, waist yaw, left hip roll, ...)."""
+        order, level = [], [self.bodies[0].name]
+        while level:
+            order += level
+            level = [b.name for parent in level for b in self.bodies if b.parent == parent]
+        return tuple(order)
+
+    @property
+    def breadth_first_joints(self) -> tuple[str, ...]:
+        """The joints of :attr:`breadth_first_bodies` (each body's parent joint), the pelvis having none."""
+        return tuple(j for j in (self.body(name).joint for name in self.breadth_first_bodies) if j is not None)
+
+    @property
     def total_mass(self) -> float:
         return float(sum(body.mass for body in self.bodies))
 

@@ -6,8 +6,8 @@ Importers read a file of another tool and return a :class:`~uniact_core.motion.M
 ============  ==========================================================================
 beyondmimic   BeyondMimic / mjlab motion ``.npz``: ``fps``, ``joint_pos [T,29]``,
               ``body_pos_w [T,B,3]``, ``body_quat_w [T,B,4]`` (wxyz); root = body 0 (or
-              ``pelvis`` when ``body_names`` is stored); joints in G1 order unless a
-              ``joint_names`` array is stored.
+              ``pelvis`` when ``body_names`` is stored); joints in ``joint_names`` order when
+              stored, else G1 order, or Isaac Lab's with ``joint_order="isaaclab"``.
 holosoma      holosoma ``.npz``: ``joint_pos [T,36]`` = root xyz, root quat wxyz, 29 joints
               in ``joint_names`` order (G1 order when absent); ``fps``.
 lafan-csv     Unitree's LAFAN1-retargeted G1 CSV: no header, 36 columns = root xyz, root
@@ -18,8 +18,10 @@ generic       CSV with a header row, or ``.npz``, whose columns/keys are G1 join
 ============  ==========================================================================
 
 The exporter writes any clip as a BeyondMimic/mjlab motion ``.npz`` at 50 fps with the full
-body state from our forward kinematics (velocities by finite differences). A clip without a
-root (generated references) gets :meth:`G1Kinematics.ground_root`.
+body state from our forward kinematics (velocities by finite differences), joints and bodies in
+G1 order or, with ``joint_order="isaaclab"``, in the order Isaac Lab gives the G1 articulation
+(what BeyondMimic's motion loader indexes into). A clip without a root (generated references)
+gets :meth:`G1Kinematics.ground_root`.
 """
 
 from __future__ import annotations
@@ -40,6 +42,9 @@ from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
 
 FORMATS = ("beyondmimic", "holosoma", "lafan-csv", "generic")
+#: "g1": our table's order (URDF / MuJoCo: left leg, right leg, waist, left arm, right arm);
+#: "isaaclab": breadth-first over the tree, as Isaac Lab orders an articulation (RobotSpec.breadth_first_*).
+JOINT_ORDERS = ("g1", "isaaclab")
 IMPORT_FPS = 30.0
 EXPORT_FPS = 50.0
 LAFAN_FPS = 30.0
@@ -131,7 +136,7 @@ def _name_key(name: str) -> str:
     return key[: -len("_joint")] if key.endswith("_joint") else key
 
 
-def joint_order(names: Sequence[str], source: str) -> np.ndarray:
+def g1_columns(names: Sequence[str], source: str) -> np.ndarray:
     """Index into ``names`` of each G1 joint (G1 order); names may lack the ``_joint`` suffix.
 
     Raises :class:`UniactInputError` naming every G1 joint that is missing.
@@ -279,8 +284,15 @@ def _names(array: np.ndarray) -> list[str]:
 # -- importers -----------------------------------------------------------------------------------
 
 
-def read_beyondmimic(path: str | Path, fps: Optional[float] = None) -> MotionClip:
-    """BeyondMimic / mjlab motion ``.npz`` → MotionClip at 30 fps."""
+def _check_joint_order(joint_order: str) -> None:
+    if joint_order not in JOINT_ORDERS:
+        raise UniactInputError(f"unknown joint order {joint_order!r}; use one of {', '.join(JOINT_ORDERS)}")
+
+
+def read_beyondmimic(path: str | Path, fps: Optional[float] = None, joint_order: str = "g1") -> MotionClip:
+    """BeyondMimic / mjlab motion ``.npz`` → MotionClip at 30 fps. ``joint_order`` says how the
+    columns of a file without ``joint_names`` are ordered (stored names always win)."""
+    _check_joint_order(joint_order)
     path = Path(path)
     data = _load_npz(path)
     _require(data, ("joint_pos", "body_pos_w", "body_quat_w"), path, "BeyondMimic motion")
@@ -292,17 +304,25 @@ def read_beyondmimic(path: str | Path, fps: Optional[float] = None) -> MotionCli
         names = _names(data["joint_names"])
         if len(names) != joint_pos.shape[1]:
             raise UniactInputError(f"{path}: {len(names)} joint_names for {joint_pos.shape[1]} joint_pos columns")
-        joint_pos = joint_pos[:, joint_order(names, str(path))]
+        joint_pos = joint_pos[:, g1_columns(names, str(path))]
+    elif joint_order == "isaaclab" and joint_pos.shape[1] == g1().num_dof:
+        joint_pos = joint_pos[:, g1_columns(g1().breadth_first_joints, str(path))]
     body_pos, body_quat = np.asarray(data["body_pos_w"]), np.asarray(data["body_quat_w"])
     if body_pos.ndim != 3 or body_pos.shape[2] != 3 or body_quat.ndim != 3 or body_quat.shape[2] != 4:
         raise UniactInputError(
             f"{path}: body_pos_w must be [T, B, 3] and body_quat_w [T, B, 4], got {list(body_pos.shape)}, {list(body_quat.shape)}"
         )
-    root = 0
+    root = 0  # the pelvis in G1 and Isaac Lab order alike
     if "body_names" in data:
         bodies = _names(data["body_names"])
         root = bodies.index("pelvis") if "pelvis" in bodies else 0
-    return _clip(joint_pos, body_pos[:, root], body_quat[:, root], rate, path, "beyondmimic")
+    try:
+        return _clip(joint_pos, body_pos[:, root], body_quat[:, root], rate, path, "beyondmimic")
+    except UniactInputError as exc:
+        if "wrong joint order" in str(exc) and "joint_names" not in data and joint_order == "g1":
+            raise UniactInputError(f"{exc} (files written by Isaac Lab tools store joints in its order: "
+                                   "try --joint-order isaaclab)") from None  # fmt: skip
+        raise
 
 
 def read_holosoma(path: str | Path, fps: Optional[float] = None) -> MotionClip:
@@ -319,7 +339,7 @@ def read_holosoma(path: str | Path, fps: Optional[float] = None) -> MotionClip:
         names = _names(data["joint_names"])
         if len(names) != joints.shape[1]:
             raise UniactInputError(f"{path}: {len(names)} joint_names for {joints.shape[1]} joint columns")
-        joints = joints[:, joint_order(names, str(path))]
+        joints = joints[:, g1_columns(names, str(path))]
     return _clip(joints, qpos[:, 0:3], qpos[:, 3:7], rate, path, "holosoma")
 
 
@@ -373,7 +393,7 @@ def _generic_columns(columns: Mapping[str, np.ndarray], fps: Optional[float], pa
     meta_keys = {"fps", "time", "t", "frame", "timestamp"}
     root_keys = set(ROOT_POS_COLUMNS + ROOT_QUAT_COLUMNS)
     joint_cols = [k for k in columns if _name_key(k) not in meta_keys | root_keys]
-    order = joint_order(joint_cols, str(path))
+    order = g1_columns(joint_cols, str(path))
     known = {_name_key(j) for j in g1().joint_names}
     dof_pos = np.stack([np.asarray(columns[joint_cols[i]], dtype=np.float64).reshape(-1) for i in order], axis=1)
 
@@ -457,16 +477,22 @@ READERS: dict[str, Callable[..., MotionClip]] = {
 }
 
 
-def import_motion(path: str | Path, fmt: str, fps: Optional[float] = None) -> MotionClip:
+def import_motion(path: str | Path, fmt: str, fps: Optional[float] = None, joint_order: str = "g1") -> MotionClip:
     """Read ``path`` in format ``fmt`` (one of :data:`FORMATS`) as a MotionClip at 30 fps.
 
-    ``fps`` is the source rate where the file has none (it must agree where it has one).
+    ``fps`` is the source rate where the file has none (it must agree where it has one);
+    ``joint_order`` (beyondmimic only) the column order of a file without ``joint_names``.
     """
     if fmt not in READERS:
         raise UniactInputError(f"unknown format {fmt!r}; use one of {', '.join(FORMATS)}")
+    _check_joint_order(joint_order)
+    if joint_order != "g1" and fmt != "beyondmimic":
+        raise UniactInputError(f"--joint-order applies to --format beyondmimic; {fmt} files are read by their own rule")
     path = Path(path)
     if not path.is_file():
         raise UniactInputError(f"{path}: no such file")
+    if fmt == "beyondmimic":
+        return read_beyondmimic(path, fps=fps, joint_order=joint_order)
     return READERS[fmt](path, fps=fps)
 
 
@@ -486,12 +512,15 @@ def _angular_velocity(quat: np.ndarray, dt: float) -> np.ndarray:
     return _rotvec(_qmul(nxt, _qconj(prv))) / (steps[:, None, None] * dt)
 
 
-def beyondmimic_arrays(clip: MotionClip, fps: float = EXPORT_FPS) -> dict[str, np.ndarray]:
-    """The arrays of a BeyondMimic/mjlab motion file for ``clip``, resampled to ``fps``."""
+def beyondmimic_arrays(clip: MotionClip, fps: float = EXPORT_FPS, joint_order: str = "g1") -> dict[str, np.ndarray]:
+    """The arrays of a BeyondMimic/mjlab motion file for ``clip``, resampled to ``fps``, joints
+    and bodies in ``joint_order`` (:data:`JOINT_ORDERS`)."""
     from uniact_core.kinematics import G1Kinematics
 
+    _check_joint_order(joint_order)
     clip = resample(clip, fps)
-    kin = G1Kinematics()
+    spec = g1()
+    kin = G1Kinematics(spec.breadth_first_bodies if joint_order == "isaaclab" else None)
     dof = clip.dof_pos.astype(np.float64)
     root_pos = None if clip.root_pos is None else clip.root_pos.astype(np.float64)
     root_quat = None if clip.root_quat is None else clip.root_quat.astype(np.float64)
@@ -509,23 +538,25 @@ def beyondmimic_arrays(clip: MotionClip, fps: float = EXPORT_FPS) -> dict[str, n
         body_lin_vel = np.gradient(body_pos, dt, axis=0)
     else:
         joint_vel, body_lin_vel = np.zeros_like(dof), np.zeros_like(body_pos)
+    names = spec.breadth_first_joints if joint_order == "isaaclab" else spec.joint_names
+    columns = np.array([spec.index(n) for n in names])
     return {
         "fps": np.array([int(fps) if float(fps).is_integer() else float(fps)]),
-        "joint_pos": dof.astype(np.float32),
-        "joint_vel": joint_vel.astype(np.float32),
+        "joint_pos": dof[:, columns].astype(np.float32),
+        "joint_vel": joint_vel[:, columns].astype(np.float32),
         "body_pos_w": body_pos.astype(np.float32),
         "body_quat_w": body_quat.astype(np.float32),
         "body_lin_vel_w": body_lin_vel.astype(np.float32),
         "body_ang_vel_w": _angular_velocity(body_quat, dt).astype(np.float32),
-        "joint_names": np.array(g1().joint_names),
+        "joint_names": np.array(names),
         "body_names": np.array(kin.body_names),
     }
 
 
-def export_beyondmimic(clip: MotionClip, path: str | Path, fps: float = EXPORT_FPS) -> Path:
+def export_beyondmimic(clip: MotionClip, path: str | Path, fps: float = EXPORT_FPS, joint_order: str = "g1") -> Path:
     """Write ``clip`` as a BeyondMimic/mjlab motion ``.npz`` (atomically)."""
     path = Path(path)
-    save_npz(path, beyondmimic_arrays(clip, fps))
+    save_npz(path, beyondmimic_arrays(clip, fps, joint_order))
     return path
 
 
@@ -555,7 +586,8 @@ def text_from_name(path: Path) -> str:
     return " ".join(words).lower() or path.stem
 
 
-def import_files(sources: Sequence[Path], fmt: str, out: Path, fps: Optional[float] = None, seed: int = 0) -> Path:
+def import_files(sources: Sequence[Path], fmt: str, out: Path, fps: Optional[float] = None, seed: int = 0,
+                 joint_order: str = "g1") -> Path:  # fmt: skip
     """Import ``sources`` into a UniAct dataset directory ``out`` (replaced atomically)."""
     from uniact_core.dataset.format import Sample, write_dataset
 
@@ -565,7 +597,7 @@ def import_files(sources: Sequence[Path], fmt: str, out: Path, fps: Optional[flo
     manifests: dict[Path, dict] = {}
     samples = []
     for path in files:
-        clip = import_motion(path, fmt, fps)
+        clip = import_motion(path, fmt, fps, joint_order)
         if path.parent not in manifests:  # files from `uniact data export` keep their texts
             manifest = path.parent / "manifest.json"
             try:
@@ -578,7 +610,7 @@ def import_files(sources: Sequence[Path], fmt: str, out: Path, fps: Optional[flo
     return write_dataset(out, samples, {"name": f"imported-{fmt}", "scale": "imported"}, seed=seed)
 
 
-def export_paths(sources: Sequence[Path], fmt: str, out: Path, fps: float = EXPORT_FPS) -> list[Path]:
+def export_paths(sources: Sequence[Path], fmt: str, out: Path, fps: float = EXPORT_FPS, joint_order: str = "g1") -> list[Path]:
     """Export MotionClip files and/or dataset directories to ``out``; returns the files written.
 
     A dataset exports every clip as ``<clip id>.npz`` plus ``manifest.json`` (id → texts,
@@ -595,18 +627,18 @@ def export_paths(sources: Sequence[Path], fmt: str, out: Path, fps: float = EXPO
             dataset = Dataset(source)
             for record in dataset:
                 target = out / f"{record.id}.npz"
-                written.append(export_beyondmimic(dataset.motion(record), target, fps))
+                written.append(export_beyondmimic(dataset.motion(record), target, fps, joint_order))
                 manifest[target.name] = {"dataset": str(source), "id": record.id, "modality": record.modality,
                                          "split": record.split, "texts": record.texts}  # fmt: skip
         elif source.is_file():
             target = out / f"{source.stem}.npz"
-            written.append(export_beyondmimic(MotionClip.load(source), target, fps))
+            written.append(export_beyondmimic(MotionClip.load(source), target, fps, joint_order))
             manifest[target.name] = {"clip": str(source)}
         else:
             raise UniactInputError(f"{source}: no such file or directory")
     if len({p.name for p in written}) != len(written):
         raise UniactInputError("two sources export to the same file name; export them to separate --out directories")
-    write_text_atomic(out / "manifest.json", json.dumps({"format": fmt, "fps": fps, "files": manifest}, indent=1, sort_keys=True))
+    write_text_atomic(out / "manifest.json", json.dumps({"format": fmt, "fps": fps, "joint_order": joint_order, "files": manifest}, indent=1, sort_keys=True))
     return written
 
 
@@ -616,9 +648,10 @@ def import_command(
     out: Path = typer.Option(..., "--out", help="Dataset directory to write (replaced atomically)."),
     fps: Optional[float] = typer.Option(None, "--fps", help="Source rate where the file stores none (lafan-csv: 30)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the 80/20 train/test split."),
+    joint_order: str = typer.Option("g1", "--joint-order", help="beyondmimic files without joint_names: g1 or isaaclab (Isaac Lab's articulation order)."),
 ) -> None:
     """Import real motion files into a UniAct dataset (30 fps, one text clip per file)."""
-    path = import_files(sources, fmt, out, fps, seed)
+    path = import_files(sources, fmt, out, fps, seed, joint_order)
     from uniact_core.dataset.format import Dataset
 
     dataset = Dataset(path)
@@ -631,7 +664,8 @@ def export_command(
     fmt: str = typer.Option("beyondmimic", "--format", help="beyondmimic (BeyondMimic/mjlab motion .npz)."),
     out: Path = typer.Option(..., "--out", help="Directory for the exported files."),
     fps: float = typer.Option(EXPORT_FPS, "--fps", help="Output rate."),
+    joint_order: str = typer.Option("g1", "--joint-order", help="g1, or isaaclab: joints and bodies in Isaac Lab's order (for BeyondMimic training)."),
 ) -> None:
     """Export motions as BeyondMimic/mjlab motion files with full body state from our FK."""
-    written = export_paths(sources, fmt, out, fps)
+    written = export_paths(sources, fmt, out, fps, joint_order)
     typer.echo(f"exported {len(written)} motion(s) at {fps:g} fps → {out}")
