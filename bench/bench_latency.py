@@ -11,6 +11,7 @@ import argparse
 from pathlib import Path
 
 from uniact_core.streaming.latency import bench_latency_command
+from uniact_core.streaming.server import DEFAULT_LEAD
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -18,6 +19,6 @@ if __name__ == "__main__":
     parser.add_argument("--instructions", type=int, default=50)
     parser.add_argument("--chunk", default="1,2,4")
     parser.add_argument("--json-out", type=Path, default=None)
-    parser.add_argument("--lead", type=float, default=0.25)
+    parser.add_argument("--lead", type=float, default=DEFAULT_LEAD)
     args = parser.parse_args()
     bench_latency_command(args.model, args.instructions, args.chunk, args.json_out, args.lead)

@@ -182,6 +182,40 @@ def test_switching_ten_per_second_is_continuous(make_server):
     assert jump < JUMP_BOUND, jump
 
 
+def test_a_slow_client_does_not_pile_up_motion(make_server):
+    """A control loop playing at half speed: with playhead reports the server keeps its lead over
+    what was really played; without them (real-time estimate) the cache grows by 0.5 s each second."""
+    lead = 0.3
+
+    def pending_after(seconds: float, report: bool) -> float:
+        server = make_server(lead=lead)
+        client = StreamClient(server.url, report_playhead=report).start()
+        try:
+            client.instruct(text="wave the left hand", seconds=30, min_seconds=30, seed=0)
+            client.wait_event(lambda e: e.get("type") == "started", 20)
+            end = time.monotonic() + seconds
+            while time.monotonic() < end:
+                client.cache.read(0.01)  # one 20 ms tick plays 10 ms of stream
+                time.sleep(0.02)
+            return client.cache.pending_seconds()
+        finally:
+            client.close()
+
+    assert pending_after(3.0, report=False) > lead + 0.8  # the estimate ran ~1.5 s ahead of the playhead
+    assert pending_after(3.0, report=True) < lead + 0.25  # lead + a report period + a chunk in flight
+
+
+def test_bad_playhead_reports_are_refused(shared_server):
+    with connect(shared_server.url, open_timeout=5) as ws:
+        for bad in ("soon", -1, float("nan"), True):
+            ws.send(json.dumps({"type": "playhead", "t": bad}))
+            event = json.loads(ws.recv(timeout=5))
+            assert event["type"] == "error" and "playhead" in event["message"], event
+        ws.send(json.dumps({"type": "playhead", "t": 1.5}))  # accepted silently
+        ws.send(json.dumps({"type": "ping", "t": 1}))
+        assert json.loads(ws.recv(timeout=5))["type"] == "pong"
+
+
 def test_killed_client_frees_session_others_unaffected(make_server):
     server = make_server(lead=0.3)
     with connect(server.url, open_timeout=5) as other:

@@ -32,6 +32,7 @@ from uniact_core.streaming.protocol import FPS, unpack_frame
 log = logging.getLogger("uniact.streaming.client")
 
 CONTROL_PERIOD = 0.02  # 50 Hz
+PLAYHEAD_PERIOD = 0.1  # s between playhead reports: the server paces its lead on them
 
 
 @dataclass
@@ -97,6 +98,13 @@ class MotionCache:
             if not self._t:
                 return 0.0
             return self._t[-1] - (self.cursor if self.cursor is not None else self._t[0])
+
+    def stream_cursor(self) -> float | None:
+        """The played stream time in the current session's clock (None before its first frame is played)."""
+        with self._lock:
+            if self.cursor is None or self.cursor < self._offset:
+                return None
+            return self.cursor - self._offset
 
     def drained(self) -> bool:
         with self._lock:
@@ -205,11 +213,15 @@ class StreamClient:
 
     def __init__(self, url: str = "ws://127.0.0.1:8765", token: str | None = None, cache: MotionCache | None = None,
                  reconnect: bool = True, max_retries: int = 5, connect_timeout: float = 5.0,
-                 on_event: Callable[[dict[str, Any]], None] | None = None):  # fmt: skip
+                 on_event: Callable[[dict[str, Any]], None] | None = None, report_playhead: bool = True):  # fmt: skip
         self.url, self.token = url, token
         self.cache = cache or MotionCache()
         self.reconnect, self.max_retries, self.connect_timeout = reconnect, max_retries, connect_timeout
         self.on_event = on_event
+        # Tell the server how far the cache has been played, so its lead is counted from the real
+        # playhead: without it a client that plays slower than real time (stalls, a slow control
+        # loop) accumulates motion, and every new instruction waits behind it.
+        self.report_playhead = report_playhead
         self.events: deque[dict[str, Any]] = deque(maxlen=10_000)
         self._cond = threading.Condition()
         self.connected = threading.Event()
@@ -270,8 +282,13 @@ class StreamClient:
                             if self._last_instruction is not None and not self._active_done:
                                 await ws.send(json.dumps(self._last_instruction))  # resume after a reconnect
                         self.connected.set()
-                        async for message in ws:
-                            self._receive(message)
+                        reporter = asyncio.create_task(self._report_playhead(ws)) if self.report_playhead else None
+                        try:
+                            async for message in ws:
+                                self._receive(message)
+                        finally:
+                            if reporter is not None:
+                                reporter.cancel()
                     if self._closing or not self.reconnect:
                         return
                 except (OSError, asyncio.TimeoutError, websockets.InvalidHandshake, websockets.ConnectionClosed) as exc:
@@ -290,6 +307,21 @@ class StreamClient:
             self.finished.set()
             with self._cond:
                 self._cond.notify_all()
+
+    async def _report_playhead(self, ws) -> None:
+        import websockets
+
+        last = None
+        while True:
+            await asyncio.sleep(PLAYHEAD_PERIOD)
+            played = self.cache.stream_cursor()
+            if played is None or played == last:  # nothing new played: the server's estimate stands
+                continue
+            last = played
+            try:
+                await ws.send(json.dumps({"type": "playhead", "t": played}))
+            except websockets.ConnectionClosed:
+                return
 
     def _receive(self, message: str | bytes) -> None:
         now = time.monotonic()

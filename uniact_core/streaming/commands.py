@@ -7,6 +7,8 @@ from typing import Optional
 
 import typer
 
+from uniact_core.streaming.server import DEFAULT_LEAD
+
 
 def serve_command(
     host: str = typer.Option("127.0.0.1", "--host", help="Bind address; anything but loopback needs --token."),
@@ -15,7 +17,7 @@ def serve_command(
     token: Optional[str] = typer.Option(None, "--token", help="Shared secret clients must present (env UNIACT_SERVE_TOKEN)."),
     allowed_root: Optional[Path] = typer.Option(None, "--allowed-root", help="Folder file paths in instructions may point into (default: none allowed)."),
     chunk: int = typer.Option(2, "--chunk", help="Motion tokens per decoder push."),
-    lead: float = typer.Option(0.25, "--lead", help="Seconds of motion the server may run ahead of the client (inf: no pacing)."),
+    lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Seconds of motion the server may run ahead of the client (inf: no pacing)."),
 ) -> None:
     """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md)."""
     from uniact_core.streaming.server import serve_command as run
@@ -45,7 +47,7 @@ def bench_latency_command(
     instructions: int = typer.Option(50, "--instructions", help="Preempting instructions per chunk size."),
     chunk: str = typer.Option("1,2,4", "--chunk", help="Decoder chunk sizes to compare."),
     json_out: Optional[Path] = typer.Option(None, "--json-out", help="Also write the results as JSON."),
-    lead: float = typer.Option(0.25, "--lead", help="Server lead over the client playhead (s)."),
+    lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Server lead over the client playhead (s)."),
 ) -> None:
     """Table 3 latency breakdown: generation, decode, track, transmission, model latency, total delay."""
     from uniact_core.streaming.latency import bench_latency_command as run

@@ -26,6 +26,9 @@ from typing import Any
 
 import numpy as np
 
+from uniact_core.atomic import write_text_atomic
+from uniact_core.streaming.server import DEFAULT_LEAD
+
 TEXTS = ["wave the left hand", "raise the right arm and wave", "wave the right hand", "raise the left arm and wave"]
 COLUMNS = [
     ("generation_ms", "Motion generation"),
@@ -57,7 +60,7 @@ def make_tracker(registry, name: str | None = None):
 
 
 def measure_chunk(generator, chunk: int, instructions: int, registry=None, tracker: str | None = None,
-                  lead: float = 0.25, interval: float = 0.4, seed: int = 0) -> dict[str, Any]:  # fmt: skip
+                  lead: float = DEFAULT_LEAD, interval: float = 0.4, seed: int = 0) -> dict[str, Any]:  # fmt: skip
     """One server with ``chunk``; ``instructions`` preempting instructions; raw samples in ms."""
     from uniact_core.plugins import get_registry
     from uniact_core.streaming.client import Player, StreamClient
@@ -158,7 +161,7 @@ def markdown_table(summaries: list[dict[str, Any]], title: str) -> str:
 
 
 def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple[int, ...] = (1, 2, 4),
-                json_out: Path | None = None, lead: float = 0.25, generator=None, registry=None) -> dict[str, Any]:  # fmt: skip
+                json_out: Path | None = None, lead: float = DEFAULT_LEAD, generator=None, registry=None) -> dict[str, Any]:  # fmt: skip
     import platform
 
     import torch
@@ -177,12 +180,12 @@ def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple
     report["made"] = provenance()
     report["markdown"] = markdown_table(summaries, f"Latency, {model.name} on {report['machine']}")
     if json_out:
-        Path(json_out).write_text(json.dumps(report, indent=2))
+        write_text_atomic(json_out, json.dumps(report, indent=2))
     return report
 
 
 def bench_latency_command(model: Path | None = None, instructions: int = 50, chunk: str = "1,2,4",
-                          json_out: Path | None = None, lead: float = 0.25) -> None:  # fmt: skip
+                          json_out: Path | None = None, lead: float = DEFAULT_LEAD) -> None:  # fmt: skip
     import typer
 
     from uniact_core.errors import UniactInputError

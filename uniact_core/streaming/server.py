@@ -46,6 +46,12 @@ LOOPBACK = {"127.0.0.1", "localhost", "::1"}
 HISTORY_TOKENS = 10
 
 
+#: Motion the server may have in flight ahead of the client's reported playhead. 0.15 s gave no
+#: underrun on the 2-core machine even with a CPU hog beside it (0.1 s did); every new instruction
+#: waits behind it, so it is most of the total delay (docs/STREAMING.md).
+DEFAULT_LEAD = 0.15
+
+
 @dataclass
 class ServerConfig:
     host: str = "127.0.0.1"
@@ -53,7 +59,7 @@ class ServerConfig:
     token: str | None = None
     allowed_root: Path | None = None  # None: file paths are refused
     chunk: int = 2  # tokens per decoder push
-    lead: float = 0.25  # seconds of motion the server may run ahead of the client playhead
+    lead: float = DEFAULT_LEAD  # seconds of motion the server may run ahead of the client playhead
     queue_size: int = 64  # messages per session (frames + events)
     max_sessions: int = 64
     max_message_bytes: int = 16 * 2**20  # application limit -> error event
@@ -140,6 +146,7 @@ class Session:
         self.seq = 0
         self._est: float | None = None  # estimated client playhead (stream seconds)
         self._est_at = 0.0
+        self._reported: tuple[float, float] | None = None  # (client playhead, monotonic time received)
         self.thread = threading.Thread(target=self._run, name=f"uniact-session-{self.id}", daemon=True)
 
     # -- event loop side -------------------------------------------------------------------------
@@ -197,10 +204,18 @@ class Session:
     def event(self, kind: str, **fields: Any) -> bool:
         return self._put(json.dumps({"type": kind, **fields}))
 
+    def report_playhead(self, played: float) -> None:
+        """The client's own playhead (event-loop thread); the worker adopts it at its next pacing step."""
+        self._reported = (played, time.monotonic())
+
     def _playhead(self, now: float) -> float:
         if self._est is None:
             return -math.inf
         last_emitted = (self.seq - 1) / self.server.fps
+        reported, self._reported = self._reported, None
+        if reported is not None:  # the client's word replaces the real-time estimate
+            played, at = reported
+            self._est, self._est_at = played, at
         self._est = min(self._est + (now - self._est_at), last_emitted)
         self._est_at = now
         return self._est
@@ -556,6 +571,12 @@ class StreamServer:
         if kind == "stop":
             session.submit(STOP)
             return None
+        if kind == "playhead":
+            played = data.get("t")
+            if isinstance(played, bool) or not isinstance(played, (int, float)) or not math.isfinite(played) or played < 0:
+                return self._error(session, f'playhead "t" must be a finite number of stream seconds >= 0, got {played!r}')
+            session.report_playhead(float(played))
+            return None
         if kind == "instruct":
             text = data.get("text")
             if isinstance(text, str) and len(text) > cfg.max_text_chars:  # cheap checks before queueing
@@ -563,7 +584,7 @@ class StreamServer:
             instr = Instruction(next(self._instr_ids), data, time.monotonic())
             session.submit(instr)
             return None
-        return self._error(session, f"unknown message type {kind!r} (expected instruct, stop, ping or auth)")
+        return self._error(session, f"unknown message type {kind!r} (expected instruct, stop, playhead, ping or auth)")
 
     async def serve(self, stop: asyncio.Event | None = None) -> None:
         from websockets.asyncio.server import serve
@@ -625,7 +646,7 @@ def serve_command(
     token: str | None = None,
     allowed_root: Path | None = None,
     chunk: int = 2,
-    lead: float = 0.25,
+    lead: float = DEFAULT_LEAD,
 ) -> None:
     import typer
 
