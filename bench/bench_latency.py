@@ -11,7 +11,7 @@ import argparse
 from pathlib import Path
 
 from uniact_core.streaming.latency import bench_latency_command
-from uniact_core.streaming.server import DEFAULT_LEAD
+from uniact_core.streaming.protocol import DEFAULT_LEAD
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])

@@ -12,7 +12,6 @@ so listing plugins stays cheap and a missing checkpoint is reported where it mat
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
 import os
@@ -77,8 +76,10 @@ class FSQTokenizer(ModalityTokenizer):
         return {"checkpoint": str(self.checkpoint.resolve()), "sha256": self._weights_digest}
 
     @cached_property
-    def _weights_digest(self) -> str:
-        return hashlib.sha256((self.checkpoint / "model.pt").read_bytes()).hexdigest()
+    def _weights_digest(self) -> str | None:
+        from uniact_core.resume import file_digest
+
+        return file_digest(self.checkpoint / "model.pt")
 
     def at(self, checkpoint: str | os.PathLike) -> "FSQTokenizer":
         return type(self)(checkpoint)

@@ -167,12 +167,14 @@ def validate(
     root_pos: Optional[np.ndarray],
     root_quat: Optional[np.ndarray],
     source: str,
+    limit_hint: str = "",
 ) -> tuple[np.ndarray, Optional[np.ndarray], Optional[np.ndarray]]:
     """Check imported arrays; return them as float64 with root quaternions renormalized.
 
     Refuses (never guesses): NaN/inf (frame index given), joint values that look like degrees
     (|q| > 2π, or one joint sweeping more than 2π), joints far outside the G1 limits, a root
-    height that looks like centimetres, non-unit root quaternions.
+    height that looks like centimetres, non-unit root quaternions. ``limit_hint`` is appended to
+    the joint-limit error: the caller's guess at a likely mix-up.
     """
     spec = g1()
     dof_pos = np.asarray(dof_pos, dtype=np.float64)
@@ -206,7 +208,7 @@ def validate(
         frame, j = np.unravel_index(int(np.argmax(excess)), excess.shape)
         raise UniactInputError(
             f"{source}: {spec.joint_names[j]} = {dof_pos[frame, j]:.3f} rad at frame {frame} is far outside its "
-            f"limits [{spec.lower[j]:.2f}, {spec.upper[j]:.2f}]; wrong joint order or units?"
+            f"limits [{spec.lower[j]:.2f}, {spec.upper[j]:.2f}]; wrong joint order or units?{limit_hint}"
         )
     if root_pos is not None:
         root_pos = np.asarray(root_pos, dtype=np.float64)
@@ -251,8 +253,8 @@ def _fps(value: object, given: Optional[float], source: str) -> float:
     return fps
 
 
-def _clip(dof_pos, root_pos, root_quat, fps: float, source: Path, fmt: str, **meta) -> MotionClip:
-    dof_pos, root_pos, root_quat = validate(dof_pos, root_pos, root_quat, str(source))
+def _clip(dof_pos, root_pos, root_quat, fps: float, source: Path, fmt: str, limit_hint: str = "", **meta) -> MotionClip:
+    dof_pos, root_pos, root_quat = validate(dof_pos, root_pos, root_quat, str(source), limit_hint)
     clip = MotionClip(
         dof_pos=dof_pos,
         fps=fps,
@@ -284,15 +286,20 @@ def _names(array: np.ndarray) -> list[str]:
 # -- importers -----------------------------------------------------------------------------------
 
 
-def _check_joint_order(joint_order: str) -> None:
+def ordered_names(joint_order: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(joint names, body names) of the G1 in ``joint_order`` (one of :data:`JOINT_ORDERS`)."""
     if joint_order not in JOINT_ORDERS:
         raise UniactInputError(f"unknown joint order {joint_order!r}; use one of {', '.join(JOINT_ORDERS)}")
+    spec = g1()
+    if joint_order == "isaaclab":
+        return spec.breadth_first_joints, spec.breadth_first_bodies
+    return spec.joint_names, spec.body_names
 
 
 def read_beyondmimic(path: str | Path, fps: Optional[float] = None, joint_order: str = "g1") -> MotionClip:
     """BeyondMimic / mjlab motion ``.npz`` → MotionClip at 30 fps. ``joint_order`` says how the
     columns of a file without ``joint_names`` are ordered (stored names always win)."""
-    _check_joint_order(joint_order)
+    order_joints, _ = ordered_names(joint_order)
     path = Path(path)
     data = _load_npz(path)
     _require(data, ("joint_pos", "body_pos_w", "body_quat_w"), path, "BeyondMimic motion")
@@ -305,8 +312,8 @@ def read_beyondmimic(path: str | Path, fps: Optional[float] = None, joint_order:
         if len(names) != joint_pos.shape[1]:
             raise UniactInputError(f"{path}: {len(names)} joint_names for {joint_pos.shape[1]} joint_pos columns")
         joint_pos = joint_pos[:, g1_columns(names, str(path))]
-    elif joint_order == "isaaclab" and joint_pos.shape[1] == g1().num_dof:
-        joint_pos = joint_pos[:, g1_columns(g1().breadth_first_joints, str(path))]
+    elif joint_pos.shape[1] == len(order_joints):  # a wrong width is reported by validate()
+        joint_pos = joint_pos[:, g1_columns(order_joints, str(path))]
     body_pos, body_quat = np.asarray(data["body_pos_w"]), np.asarray(data["body_quat_w"])
     if body_pos.ndim != 3 or body_pos.shape[2] != 3 or body_quat.ndim != 3 or body_quat.shape[2] != 4:
         raise UniactInputError(
@@ -316,13 +323,10 @@ def read_beyondmimic(path: str | Path, fps: Optional[float] = None, joint_order:
     if "body_names" in data:
         bodies = _names(data["body_names"])
         root = bodies.index("pelvis") if "pelvis" in bodies else 0
-    try:
-        return _clip(joint_pos, body_pos[:, root], body_quat[:, root], rate, path, "beyondmimic")
-    except UniactInputError as exc:
-        if "wrong joint order" in str(exc) and "joint_names" not in data and joint_order == "g1":
-            raise UniactInputError(f"{exc} (files written by Isaac Lab tools store joints in its order: "
-                                   "try --joint-order isaaclab)") from None  # fmt: skip
-        raise
+    hint = ""
+    if "joint_names" not in data and joint_order == "g1":
+        hint = " (files written by Isaac Lab tools store joints in its order: try --joint-order isaaclab)"
+    return _clip(joint_pos, body_pos[:, root], body_quat[:, root], rate, path, "beyondmimic", limit_hint=hint)
 
 
 def read_holosoma(path: str | Path, fps: Optional[float] = None) -> MotionClip:
@@ -485,7 +489,7 @@ def import_motion(path: str | Path, fmt: str, fps: Optional[float] = None, joint
     """
     if fmt not in READERS:
         raise UniactInputError(f"unknown format {fmt!r}; use one of {', '.join(FORMATS)}")
-    _check_joint_order(joint_order)
+    ordered_names(joint_order)  # refuses an unknown order
     if joint_order != "g1" and fmt != "beyondmimic":
         raise UniactInputError(f"--joint-order applies to --format beyondmimic; {fmt} files are read by their own rule")
     path = Path(path)
@@ -517,10 +521,10 @@ def beyondmimic_arrays(clip: MotionClip, fps: float = EXPORT_FPS, joint_order: s
     and bodies in ``joint_order`` (:data:`JOINT_ORDERS`)."""
     from uniact_core.kinematics import G1Kinematics
 
-    _check_joint_order(joint_order)
+    names, bodies = ordered_names(joint_order)
     clip = resample(clip, fps)
     spec = g1()
-    kin = G1Kinematics(spec.breadth_first_bodies if joint_order == "isaaclab" else None)
+    kin = G1Kinematics(bodies)
     dof = clip.dof_pos.astype(np.float64)
     root_pos = None if clip.root_pos is None else clip.root_pos.astype(np.float64)
     root_quat = None if clip.root_quat is None else clip.root_quat.astype(np.float64)
@@ -538,7 +542,6 @@ def beyondmimic_arrays(clip: MotionClip, fps: float = EXPORT_FPS, joint_order: s
         body_lin_vel = np.gradient(body_pos, dt, axis=0)
     else:
         joint_vel, body_lin_vel = np.zeros_like(dof), np.zeros_like(body_pos)
-    names = spec.breadth_first_joints if joint_order == "isaaclab" else spec.joint_names
     columns = np.array([spec.index(n) for n in names])
     return {
         "fps": np.array([int(fps) if float(fps).is_integer() else float(fps)]),

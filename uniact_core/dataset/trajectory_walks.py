@@ -159,7 +159,7 @@ def _rot2(yaw: np.ndarray, v: np.ndarray) -> np.ndarray:
     return np.stack([c * v[..., 0] - s * v[..., 1], s * v[..., 0] + c * v[..., 1]], axis=-1)
 
 
-def _lower_foot(feet_rel: np.ndarray, hysteresis: float = 1e-3) -> np.ndarray:
+def lower_foot(feet_rel: np.ndarray, hysteresis: float = 1e-3) -> np.ndarray:
     z = feet_rel[:, :, 2]
     stance = np.empty(len(z), dtype=np.int64)
     cur = int(np.argmin(z[0]))
@@ -581,7 +581,7 @@ def motion_matching_expand(db: MotionDatabase, rng: np.random.Generator, clip_se
     dof, yaw, segs = _synthesize(db, target, n, rng)
     dof = np.clip(dof, spec.lower, spec.upper)
     feet_rel = legs.feet(dof)
-    stance = _lower_foot(feet_rel)
+    stance = lower_foot(feet_rel)
     root = root_from_stance(feet_rel, yaw, stance, soles=legs.soles(dof))
     group = f"trajectory-walk-{index:05d}"
     samples = []

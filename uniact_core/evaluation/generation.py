@@ -20,8 +20,7 @@ interval.
 from __future__ import annotations
 
 import json
-import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
@@ -30,7 +29,9 @@ import numpy as np
 from uniact_core.dataset import Dataset
 from uniact_core.evaluation import metrics
 from uniact_core.motion import MotionClip
+from uniact_core.odometry import kinematic_root, quat_yaw
 from uniact_core.provenance import provenance
+from uniact_core.resume import ResumableRun, file_digest
 
 MODALITIES = ("text", "trajectory", "music")
 
@@ -47,17 +48,6 @@ class Case:
     genre: str | None = None
 
 
-@dataclass
-class Row:
-    name: str
-    motions: dict[str, list[MotionClip]] = field(default_factory=dict)
-
-
-def _yaw(quat) -> float:
-    w, x, y, z = quat
-    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-
-
 def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed: int) -> list[Case]:
     records = dataset.select(modality, "test")
     picks = sorted(np.random.default_rng(seed).permutation(len(records))[:limit].tolist())
@@ -71,7 +61,7 @@ def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed
         case = Case(record, clip, text=record.texts[0] if record.texts else None, genre=record.labels.get("genre"))
         if modality == "trajectory":
             case.target_path = clip.root_pos[:, :2]
-            case.start_yaw = _yaw(clip.root_quat[0])
+            case.start_yaw = float(quat_yaw(clip.root_quat[0]))
         cases.append(case)
     return cases
 
@@ -79,17 +69,15 @@ def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed
 # -- generation ------------------------------------------------------------------------------------
 
 
-def generate_for(generator, vocab, modality: str, case: Case, dataset: Dataset, seed: int, seconds: float) -> MotionClip:
+def generate_for(generator, modality: str, case: Case, dataset: Dataset, seed: int, seconds: float) -> MotionClip:
     from uniact_core.generator.sampling import Sampling, generate_conditioned, stream_frames
 
+    vocab = generator.vocab
     target = vocab.tokenizer(generator.spec.target_modality)
     rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
     tokenizer = vocab.tokenizer(modality)
-    if modality == "text":
-        conditions = {"text": vocab.tokenizer("text").encode(case.text)}
-    else:
-        raw = tokenizer.dataset_inputs(dataset, case.record)[0]
-        conditions = {modality: tokenizer.encode(raw)}
+    raw = case.text if modality == "text" else tokenizer.dataset_inputs(dataset, case.record)[0]
+    conditions = {modality: tokenizer.encode(raw)}
     tokens = generate_conditioned(generator, conditions, rates, float(target.token_rate), None, seconds, Sampling(seed=seed))
     frames = list(stream_frames(tokens, target.stream_decoder(), chunk=4))
     if not frames:  # the model ended at once: an empty motion is scored as the default stance
@@ -139,8 +127,6 @@ def _resample_path(path: np.ndarray, fps: float, new_fps: float) -> np.ndarray:
 
 
 def root_error(clip: MotionClip, case: Case) -> float:
-    from uniact_core.odometry import kinematic_root
-
     root, _ = kinematic_root(clip.resample(30.0).dof_pos, start_xy=case.target_path[0], start_yaw=case.start_yaw)
     n = min(len(root), len(case.target_path))
     return metrics.root_rmse(root[:n], case.target_path[:n])
@@ -214,14 +200,10 @@ def evaluate_generation(
                                          "seconds": seconds, "replications": replications, "seed": seed, "tracker": tracker,
                                          "mm_instructions": mm_instructions, "mm_repeats": mm_repeats},
                               "made": provenance(), "cases": {}, "tables": {}}  # fmt: skip
-    run = None
-    if resume:
-        from uniact_core.resume import ResumableRun, file_digest
-
-        identity = {**result["config"], "dataset": file_digest(Path(data) / "index.json"),
-                    "weights": {k: file_digest(Path(v) / "generator.json") for k, v in models.items()},
-                    "tracker_weights": robot.weights() if robot else None}  # fmt: skip
-        run = ResumableRun("eval-generation", identity)
+    identity = {**result["config"], "dataset": file_digest(Path(data) / "index.json"),
+                "weights": {k: file_digest(Path(v) / "generator.json") for k, v in models.items()},
+                "tracker_weights": robot.weights() if robot else None}  # fmt: skip
+    run = ResumableRun("eval-generation", identity, keep=resume)
     for modality in modalities:
         cases = test_cases(dataset, modality, clips, seconds, seed)
         if len(cases) < 4:
@@ -235,8 +217,8 @@ def evaluate_generation(
         for name, generator in generators.items():
             made = []
             for i, case in enumerate(cases):
-                make = lambda: generate_for(generator, generator.vocab, modality, case, dataset, seed + i, seconds)  # noqa: E731
-                made.append(run.motion(f"{modality}/{name}/{i}", make) if run else make())
+                made.append(run.motion(f"{modality}/{name}/{i}",
+                                       lambda: generate_for(generator, modality, case, dataset, seed + i, seconds)))  # noqa: B023
             progress(f"{modality}: generated {len(made)} clips with {name}")
             rows[name] = made
             if modality == "text" and mm_repeats >= 2:  # HumanML3D's Multimodality: text only
@@ -244,9 +226,8 @@ def evaluate_generation(
                 for i, case in enumerate(cases[:mm_instructions]):
                     again = [made[i]]
                     for r in range(1, mm_repeats):
-                        make = lambda: generate_for(generator, generator.vocab, modality, case, dataset,  # noqa: E731
-                                                    seed + i + 7919 * r, seconds)  # fmt: skip
-                        again.append(run.motion(f"{modality}/{name}/{i}/repeat{r}", make) if run else make())
+                        again.append(run.motion(f"{modality}/{name}/{i}/repeat{r}",
+                                                lambda: generate_for(generator, modality, case, dataset, seed + i + 7919 * r, seconds)))  # noqa: B023
                     repeats.append(evaluator.motion_features(again))
                 multimodal[name] = np.stack(repeats)
         table = {}
@@ -255,18 +236,17 @@ def evaluate_generation(
             if robot is not None:
                 successes = []
                 for i, (motion, case) in enumerate(zip(motions, cases)):
-                    track = lambda: tracked_success(modality, case, motion, robot)  # noqa: E731
-                    successes.append(run.json(f"{modality}/{name}/{i}/success", track) if run else track())
+                    successes.append(run.json(f"{modality}/{name}/{i}/success",
+                                              lambda: tracked_success(modality, case, motion, robot)))  # noqa: B023
             table[name] = score(modality, cases, motions, gt_features, evaluator, replications, seed, successes)
             if name in multimodal:
                 mm = metrics.replicate(lambda s: metrics.multimodality(multimodal[name], n_pairs=10, seed=s), replications, seed)  # noqa: B023
                 table[name]["multimodality"] = [float(mm.mean), float(mm.interval)]
         result["tables"][modality] = table
         progress(f"{modality}: scored {len(rows)} rows on {len(cases)} test clips")
-    if run is not None:
-        if run.resumed:
-            progress(f"resumed {run.resumed} finished pieces of an interrupted run")
-        run.finish()
+    if run.resumed:
+        progress(f"resumed {run.resumed} finished pieces of an interrupted run")
+    run.finish()
     return result
 
 

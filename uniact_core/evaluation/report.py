@@ -56,6 +56,20 @@ def _fmt(value) -> str:
     return "–" if value is None else f"{value:.3g}" if abs(value) < 10 else f"{value:.1f}"
 
 
+def _agreement(ours_a: list, ours_b: list, paper_a: tuple, paper_b: tuple, higher_better: list[bool],
+               spread: list[float] | None = None) -> str:
+    """Table cells, metric by metric: is row a better than row b in ours exactly when it is in the
+    paper's (:func:`_mark`)? ``–`` where either side has no value."""
+    marks = []
+    for k, higher in enumerate(higher_better):
+        if None in (ours_a[k], ours_b[k], paper_a[k], paper_b[k]):
+            marks.append("–")
+            continue
+        sign = 1 if higher else -1
+        marks.append(_mark(sign * (ours_a[k] - ours_b[k]), sign * (paper_a[k] - paper_b[k]), spread[k] if spread else 0.0))
+    return " | ".join(marks)
+
+
 def _mark(ours_diff: float, paper_diff: float, ours_interval: float = 0.0) -> str:
     """✓ when our difference has the paper's sign, ✗ when it has the other, = when either is a
     tie, ≈ when ours lies within the two rows' 95 % intervals (they overlap)."""
@@ -95,20 +109,15 @@ def table1_comparison(generation: dict) -> str:
             lines.append(f"| {modality} | ours: {name} | " + " | ".join(_fmt(v) for v in values) + " |")
         if "ours" not in ours_rows:
             continue
+        full = ours_rows["ours"]
         for ours_name, paper_name in ABLATIONS.items():
             if ours_name not in ours_rows:
                 continue
-            marks = []
-            for k, metric in enumerate(T1_METRICS):
-                p_full, p_abl = paper_rows["Ours"][k], paper_rows[paper_name][k]
-                o_full, o_abl = _ours_t1(ours_rows["ours"], metric), _ours_t1(ours_rows[ours_name], metric)
-                if None in (p_full, p_abl, o_full, o_abl):
-                    marks.append("–")
-                    continue
-                sign = -1 if metric in T1_LOWER_BETTER else 1
-                spread = _ours_t1(ours_rows["ours"], metric, 1) + _ours_t1(ours_rows[ours_name], metric, 1)
-                marks.append(_mark(sign * (o_full - o_abl), sign * (p_full - p_abl), spread))
-            agreement.append(f"| {modality} | ours vs {ours_name} | " + " | ".join(marks) + " |")
+            ablation = ours_rows[ours_name]
+            spread = [(_ours_t1(full, m, 1) or 0.0) + (_ours_t1(ablation, m, 1) or 0.0) for m in T1_METRICS]
+            cells = _agreement([_ours_t1(full, m) for m in T1_METRICS], [_ours_t1(ablation, m) for m in T1_METRICS],
+                               paper_rows["Ours"], paper_rows[paper_name], [m not in T1_LOWER_BETTER for m in T1_METRICS], spread)  # fmt: skip
+            agreement.append(f"| {modality} | ours vs {ours_name} | {cells} |")
     if agreement:
         lines += ["", "| modality | comparison | " + " | ".join(head[2:]) + " |", "|" + "---|" * len(head)] + agreement
     return "\n".join(lines)
@@ -145,21 +154,9 @@ def table2_comparison(tracking: dict) -> str:
         if route in ours_values:
             lines.append(f"| ours: {name.replace('BeyondMimic', 'beyondmimic')} | " + " | ".join(_fmt(v) for v in ours_values[route]) + " |")
     pairs = [("fsq", "raw", "FSQ vs raw")] + [("fsq", r, f"FSQ vs {r[4:]}") for r in ("fsq:0.25x codes", "fsq:downsample 4")]
-    agreement = []
     higher = [h for _ in T2_SETTINGS for _, h in T2_METRICS]
-    for a, b, label in pairs:
-        if a not in ours_values or b not in ours_values:
-            continue
-        marks = []
-        for k in range(len(higher)):
-            p_a, p_b = PAPER_TABLE2[routes[a]][k], PAPER_TABLE2[routes[b]][k]
-            o_a, o_b = ours_values[a][k], ours_values[b][k]
-            if None in (o_a, o_b):
-                marks.append("–")
-                continue
-            sign = 1 if higher[k] else -1
-            marks.append(_mark(sign * (o_a - o_b), sign * (p_a - p_b)))
-        agreement.append(f"| {label} | " + " | ".join(marks) + " |")
+    agreement = [f"| {label} | {_agreement(ours_values[a], ours_values[b], PAPER_TABLE2[routes[a]], PAPER_TABLE2[routes[b]], higher)} |"
+                 for a, b, label in pairs if a in ours_values and b in ours_values]  # fmt: skip
     if agreement:
         lines += ["", "| comparison | " + " | ".join(head[1:]) + " |", "|" + "---|" * len(head)] + agreement
     return "\n".join(lines)
@@ -181,7 +178,7 @@ def write_report(results: Path, out: Path) -> None:
     for title, md, js, compare in sections:
         parts += [f"## {title}", ""]
         data = json.loads((results / js).read_text()) if (results / js).is_file() else None
-        made = (data or {}).get("made") or (data or {}).get("config", {}).get("made")
+        made = (data or {}).get("made")
         if made:
             parts += [f"_Computed at commit {made['commit']}, {made['date']}, on {made['machine']}._", ""]
         if md == "generation.md" and data is not None:

@@ -47,6 +47,10 @@ def recorded_tokenizers(vocab: UnifiedVocabulary, out: Path) -> dict[str, dict[s
     return recorded
 
 
+def _same_weights(have: dict[str, str] | None, want: dict[str, str]) -> bool:
+    return have is not None and have["sha256"] == want["sha256"]
+
+
 def vocabulary_for(path: Path, recorded: dict[str, dict[str, str]], mode: str, registry=None) -> UnifiedVocabulary:
     """The installed plugins' vocabulary, with each recorded tokenizer whose weights differ from the
     installed one read from its recorded directory (relative to the generator's ``path``)."""
@@ -54,12 +58,8 @@ def vocabulary_for(path: Path, recorded: dict[str, dict[str, str]], mode: str, r
     from uniact_core.vocabulary import build_vocabulary
 
     registry = registry or get_registry()
-    swaps = {}
-    for modality, want in recorded.items():
-        entry = registry.modalities.get(modality)
-        have = entry.tokenizer.weights() if entry else None
-        if entry and (have is None or have["sha256"] != want["sha256"]):
-            swaps[modality] = (path / want["checkpoint"]).resolve()
+    swaps = {m: (path / want["checkpoint"]).resolve() for m, want in recorded.items()
+             if m in registry.modalities and not _same_weights(registry.modalities[m].tokenizer.weights(), want)}  # fmt: skip
     return build_vocabulary(mode, registry, checkpoints=swaps)  # type: ignore[arg-type]
 
 
@@ -69,7 +69,7 @@ def check_tokenizers(vocab: UnifiedVocabulary, recorded: dict[str, dict[str, str
         if modality not in vocab.modalities:
             raise VocabularyError(f"{source}: trained with a {modality} tokenizer, but no plugin provides {modality!r}")
         have = vocab.tokenizer(modality).weights()
-        if have is None or have["sha256"] != want["sha256"]:
+        if not _same_weights(have, want):
             found = f"{have['checkpoint']} (sha256 {have['sha256'][:12]})" if have else "no trained weights"
             raise VocabularyError(
                 f"{source}: trained with the {modality} tokenizer at {want['checkpoint']} (sha256 "

@@ -7,7 +7,7 @@ from typing import Optional
 
 import typer
 
-from uniact_core.streaming.server import DEFAULT_LEAD
+from uniact_core.streaming.protocol import DEFAULT_LEAD
 
 
 def serve_command(

@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from uniact_core.atomic import write_text_atomic
-from uniact_core.streaming.server import DEFAULT_LEAD
+from uniact_core.streaming.protocol import DEFAULT_LEAD
 
 TEXTS = ["wave the left hand", "raise the right arm and wave", "wave the right hand", "raise the left arm and wave"]
 COLUMNS = [

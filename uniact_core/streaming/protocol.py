@@ -25,6 +25,10 @@ VERSION = 1
 FRAME_HEADER = struct.Struct("<2sBBIdH")
 FLAG_INSTRUCTION_START = 1
 FPS = 30.0
+#: Motion the server may have in flight ahead of the client's reported playhead. 0.15 s gave no
+#: underrun on the 2-core machine even with a CPU hog beside it (0.1 s did); every new instruction
+#: waits behind it, so it is most of the total delay (docs/STREAMING.md).
+DEFAULT_LEAD = 0.15
 
 
 @dataclass

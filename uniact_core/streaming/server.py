@@ -38,18 +38,12 @@ from typing import Any
 import numpy as np
 
 from uniact_core.errors import UniactError, UniactInputError
-from uniact_core.streaming.protocol import FLAG_INSTRUCTION_START, pack_frame
+from uniact_core.streaming.protocol import DEFAULT_LEAD, FLAG_INSTRUCTION_START, pack_frame
 
 log = logging.getLogger("uniact.streaming")
 
 LOOPBACK = {"127.0.0.1", "localhost", "::1"}
 HISTORY_TOKENS = 10
-
-
-#: Motion the server may have in flight ahead of the client's reported playhead. 0.15 s gave no
-#: underrun on the 2-core machine even with a CPU hog beside it (0.1 s did); every new instruction
-#: waits behind it, so it is most of the total delay (docs/STREAMING.md).
-DEFAULT_LEAD = 0.15
 
 
 @dataclass

@@ -54,7 +54,6 @@ SETTING_TITLES = {
     "unseen": "Unseen motions",
     "reconstruction": "Reconstruction",
 }
-ROUTES = ("raw", "fsq")
 #: A text clip also fails when the robot's pose is this far off (MPJPE, cm).
 TEXT_MPJPE_LIMIT_CM = 80.0
 REF_FPS = 30.0  # dataset and tokenizer rate; noise bursts are counted in these frames
@@ -353,10 +352,9 @@ def tracking_table(
         inputs.update(np.ascontiguousarray(fed_dof).tobytes() + np.ascontiguousarray(clean_dof).tobytes())
     identity = {**config, "inputs": inputs.hexdigest(), "tracker_options": tracker_options,
                 "tracker_weights": {t: _tracker(t, tracker_options.get(t)).weights() for t in trackers}}  # fmt: skip
-    run = ResumableRun("eval-tracking", identity) if resume else None
+    run = ResumableRun("eval-tracking", identity, keep=resume)
     runs = [dict(m, **r) for m, r in zip(meta, _execute(tasks, workers, progress, run))]
-    if run is not None:
-        run.finish()
+    run.finish()
     lq = [r for r in runs if r["setting"] == "low_quality"]
     table = []
     for name in trackers:
@@ -385,7 +383,7 @@ def _is_terminal() -> bool:
     return Console().is_terminal
 
 
-def _execute(tasks: list[tuple], workers: int, progress, run: ResumableRun | None = None) -> list[dict]:
+def _execute(tasks: list[tuple], workers: int, progress, run: ResumableRun) -> list[dict]:
     total = len(tasks)
     bar = None
     if progress is True and not _is_terminal():
@@ -409,15 +407,13 @@ def _execute(tasks: list[tuple], workers: int, progress, run: ResumableRun | Non
         tick = lambda done: progress(done, total)  # noqa: E731
     else:
         tick = lambda done: None  # noqa: E731
-    results: dict[int, dict] = {}
-    if run is not None:  # finished in an interrupted run of the same configuration
-        results = {i: run.json(str(i)) for i in range(total) if run.has(str(i))}
+    stored = {i: run.stored_json(str(i)) for i in range(total)}  # finished by an interrupted identical run
+    results: dict[int, dict] = {i: r for i, r in stored.items() if r is not None}
     pending = [i for i in range(total) if i not in results]
 
     def done(i: int, result: dict) -> None:
         results[i] = result
-        if run is not None:
-            run.put_json(str(i), result)
+        run.put_json(str(i), result)
         tick(len(results))
 
     try:
@@ -508,7 +504,7 @@ def markdown(result: dict[str, Any]) -> str:
     if result["by_scale"]:
         out += ["### By noise scale (all categories)", ""]
         rank = {t: i for i, t in enumerate(cfg["trackers"])}
-        route = {r: i for i, r in enumerate(cfg.get("routes", ROUTES))}
+        route = {r: i for i, r in enumerate(cfg["routes"])}
         rows = sorted(result["by_scale"], key=lambda r: (rank[r["tracker"]], route[r["route"]], r["noise_scale"]))
         out += _table(
             ["Method", "noise", "n", *METRIC_HEADER, "falls"],
