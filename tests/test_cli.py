@@ -80,3 +80,48 @@ def test_name_value_options_are_parsed_or_refused_by_name():
     for bad in (["ours"], ["=dir"], ["ours="], ["a=1", "a=2"]):
         with pytest.raises(UniactInputError, match="--model"):
             name_values(bad, "--model")
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["nosuch"], "error: No such command 'nosuch'. (see 'uniact --help')"),
+        (["vocab", "--bogus"], "error: No such option: --bogus (see 'uniact vocab --help')"),
+        (["render"], "error: Missing argument 'clip'. (see 'uniact render --help')"),
+        (["train", "tokenizer"], "error: Missing argument 'modality'. (see 'uniact train tokenizer --help')"),
+        (["generate", "--text"], "error: Option '--text' requires an argument."),
+    ],
+)
+def test_usage_errors_are_one_line_with_exit_code_2(args, message):
+    result = run_cli(*args)
+    assert (result.returncode, result.stderr.strip()) == (2, message)
+    debug = run_cli("--debug", *args)
+    assert debug.returncode != 0 and "Traceback" in debug.stderr
+
+
+def test_ctrl_c_exits_130_with_one_line():
+    """KeyboardInterrupt inside a command (typer turns it into a returned 130) reaches the shell as 130."""
+    code = """
+from uniact_core import plugins
+from uniact_core.hookspecs import hookimpl
+
+class Interrupted:
+    @hookimpl
+    def register_commands(self, app):
+        @app.command("wait")
+        def wait():
+            raise KeyboardInterrupt
+
+registry = plugins.new_registry()
+registry.add_plugin(Interrupted(), "interrupted")
+plugins._registry = registry
+from uniact_core.cli import main
+main(["wait"])
+"""
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert (result.returncode, result.stderr.strip()) == (130, "interrupted")
+
+
+def test_bare_uniact_shows_help():
+    result = run_cli()
+    assert result.returncode == 0 and "Commands" in result.stdout + result.stderr

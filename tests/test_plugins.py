@@ -1,5 +1,6 @@
 """The plugin manager: registration by hand, entry points, failures, conflicts, selection."""
 
+import json
 import sys
 import textwrap
 from importlib import metadata
@@ -8,6 +9,7 @@ import numpy as np
 import pytest
 import typer
 
+from conftest import run_cli
 from uniact_core.errors import PluginConflictError, PluginError
 from uniact_core.hookspecs import hookimpl
 from uniact_core.plugins import load_entry_points, new_registry
@@ -130,10 +132,42 @@ def test_broken_plugin_is_reported_without_hiding_others(fake_distributions, mon
     assert "missing GPU driver" in registry.failures[0].error
 
 
-def test_conflicting_distributions_name_each_other(fake_distributions, monkeypatch):
-    monkeypatch.setenv("UNIACT_LOAD_PLUGINS", "uniact-beep,uniact-beep-two")
-    with pytest.raises(PluginConflictError, match="uniact-beep .* and uniact-beep-two"):
-        load_entry_points(new_registry())
+def test_conflicting_distributions_disable_the_later_one(fake_distributions, monkeypatch):
+    # Entry points load in name order, so uniact_beep_two is the later one on every machine.
+    monkeypatch.setenv("UNIACT_LOAD_PLUGINS", "uniact-beep,uniact-beep-two,text")
+    registry = new_registry()
+    load_entry_points(registry)
+    assert registry.modalities["beep"].plugin.distribution == "uniact-beep"
+    assert "uniact_beep_two" not in registry.plugins and "text" in registry.modalities
+    [failure] = registry.failures
+    assert (failure.name, failure.distribution, failure.conflicts_with) == ("uniact_beep_two", "uniact-beep-two", "uniact-beep")
+    assert "uniact-beep (plugin 'uniact_beep') and uniact-beep-two" in failure.error
+
+
+def test_conflicting_trackers_stay_local_in_the_cli(fake_distributions):
+    """Two distributions registering one tracker name: every command still runs, `uniact plugins`
+    shows the clash and exits 0."""
+    tracker = """
+        from uniact_core.hookspecs import hookimpl
+
+        @hookimpl
+        def register_trackers(register):
+            register("pd", lambda **options: None, description="a second pd")
+    """
+    (fake_distributions / "uniact_pd_clone.py").write_text(textwrap.dedent(tracker))
+    info = fake_distributions / "uniact_pd_clone-1.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: uniact-pd-clone\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text("[uniact]\nzz_pd_clone = uniact_pd_clone\n")
+    env = {"PYTHONPATH": str(fake_distributions)}
+    result = run_cli("plugins", "--json", env=env)
+    assert result.returncode == 0, result.stderr
+    report = json.loads(result.stdout)
+    [failure] = [f for f in report["failures"] if f["name"] == "zz_pd_clone"]
+    assert failure["distribution"] == "uniact-pd-clone" and failure["conflicts_with"] == "uniact-tracker-beyondmimic"
+    assert any(m["name"] == "text" for p in report["plugins"] for m in p["modalities"])
+    result = run_cli("vocab", env=env)
+    assert result.returncode == 0, result.stderr
 
 
 def test_load_plugins_selection(monkeypatch):

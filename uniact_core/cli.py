@@ -7,6 +7,7 @@ shows the traceback).
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import sys
@@ -77,7 +78,8 @@ def plugins_command(json_output: bool = typer.Option(False, "--json", help="Mach
                 "trackers": trackers,
             }
         )
-    failures = [{"name": f.name, "distribution": f.distribution, "error": f.error} for f in registry.failures]
+    failures = [{"name": f.name, "distribution": f.distribution, "error": f.error, "conflicts_with": f.conflicts_with}
+                for f in registry.failures]  # fmt: skip
     if json_output:
         typer.echo(json.dumps({"plugins": rows, "failures": failures, "vocabulary_error": vocab_error}, indent=2))
         return
@@ -97,7 +99,8 @@ def plugins_command(json_output: bool = typer.Option(False, "--json", help="Mach
             table.add_row(*head, what, codes, ids)
     console.print(table)
     for failure in failures:
-        console.print(f"[red]failed to load[/red] {failure['name']} ({failure['distribution']}): {failure['error']}")
+        what = "disabled (name clash)" if failure["conflicts_with"] else "failed to load"
+        console.print(f"[red]{what}[/red] {failure['name']} ({failure['distribution']}): {failure['error']}")
     if vocab_error:
         console.print(f"[yellow]vocabulary:[/yellow] {vocab_error}")
 
@@ -320,28 +323,56 @@ def build_app() -> typer.Typer:
     return app
 
 
+def _usage_line(exc: Exception) -> str:
+    """A click/typer usage error as one line, with where to find help."""
+    message = exc.format_message() if hasattr(exc, "format_message") else str(exc)
+    ctx = getattr(exc, "ctx", None)
+    where = f" (see '{ctx.command_path} --help')" if ctx is not None else ""
+    return f"error: {' '.join(message.split())}{where}"
+
+
 def main(argv: Optional[list[str]] = None) -> None:
+    """Entry point of the ``uniact`` script: every failure a user can act on is one line on stderr
+    and exit code 2 (``--debug`` or ``UNIACT_DEBUG=1`` re-raises for the traceback); Ctrl-C is 130."""
     import click
 
     from uniact_core.plugins import get_registry
 
-    app = build_app()
+    args = argv if argv is not None else sys.argv[1:]
+    _debug["on"] = _debug["on"] or "--debug" in args  # usage errors happen before the callback runs
+    # typer ≥ 0.24 vendors click (typer._click): catch its exceptions and a real click's alike.
+    exceptions = [click.exceptions]
+    with contextlib.suppress(ImportError):
+        import typer._click.exceptions as vendored
+
+        exceptions.append(vendored)
+    click_errors = (typer.TyperException, *(m.ClickException for m in exceptions))
+    usage_errors = tuple(m.UsageError for m in exceptions)
+    no_args_help = tuple(m.NoArgsIsHelpError for m in exceptions if hasattr(m, "NoArgsIsHelpError"))
     try:
+        app = build_app()
         get_registry().register_commands(app)
         command = typer.main.get_command(app)
-        command.main(args=argv if argv is not None else sys.argv[1:], prog_name="uniact", standalone_mode=False)
+        code = command.main(args=args, prog_name="uniact", standalone_mode=False)
     except UniactError as exc:
         if _debug["on"]:
             raise
-        typer.echo(f"error: {exc}", err=True)
+        typer.echo(f"error: {' '.join(str(exc).split())}", err=True)
         raise SystemExit(2) from None
-    except click.exceptions.Exit as exc:
+    except (click.exceptions.Exit, typer.Exit) as exc:
         raise SystemExit(exc.exit_code) from None
-    except click.exceptions.Abort:
-        typer.echo("aborted", err=True)
+    except (click.exceptions.Abort, typer.Abort, KeyboardInterrupt):
+        typer.echo("interrupted", err=True)
         raise SystemExit(130) from None
-    except click.ClickException as exc:
-        exc.show()
-        raise SystemExit(exc.exit_code) from None
-    except KeyboardInterrupt:
-        raise SystemExit(130) from None
+    except click_errors as exc:
+        if isinstance(exc, no_args_help):  # `uniact` alone, or a group without its command: the help
+            exc.show()
+            raise SystemExit(0) from None
+        if _debug["on"]:
+            raise
+        typer.echo(_usage_line(exc) if isinstance(exc, usage_errors) else f"error: {exc.format_message()}", err=True)
+        raise SystemExit(2) from None
+    # In non-standalone mode typer turns Ctrl-C into a returned 130 and `raise typer.Exit(n)` into n.
+    if code == 130:
+        typer.echo("interrupted", err=True)
+    raise SystemExit(code if isinstance(code, int) else 0)

@@ -14,7 +14,12 @@ class PluginError(UniactError):
 
 
 class PluginConflictError(PluginError):
-    """Two plugins registered the same modality or tracker name."""
+    """Two plugins registered the same modality or tracker name; ``other`` is the
+    :class:`~uniact_core.plugins.PluginInfo` of the one that registered it first."""
+
+    def __init__(self, message: str, other=None):
+        super().__init__(message)
+        self.other = other
 
 
 class VocabularyError(UniactError):

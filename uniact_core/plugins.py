@@ -52,6 +52,8 @@ class PluginFailure:
     name: str
     distribution: str | None
     error: str
+    #: For a name clash: the distribution (or plugin) that kept the name; this one was disabled.
+    conflicts_with: str | None = None
 
 
 @dataclass
@@ -108,14 +110,14 @@ class Registry:
             if tokenizer.name in self.modalities:
                 other = self.modalities[tokenizer.name].plugin
                 raise PluginConflictError(
-                    f"modality {tokenizer.name!r} is registered by both {_who(other)} and {_who(info)}"
+                    f"modality {tokenizer.name!r} is registered by both {_who(other)} and {_who(info)}", other
                 )
             self.modalities[tokenizer.name] = ModalityEntry(tokenizer, info)
 
         def register_tracker(name: str, factory: Callable[..., Tracker], description: str = "") -> None:
             if name in self.trackers:
                 other = self.trackers[name].plugin
-                raise PluginConflictError(f"tracker {name!r} is registered by both {_who(other)} and {_who(info)}")
+                raise PluginConflictError(f"tracker {name!r} is registered by both {_who(other)} and {_who(info)}", other)
             self.trackers[name] = TrackerEntry(name, factory, description, info)
 
         for hook_name, register in (("register_modalities", register_modality), ("register_trackers", register_tracker)):
@@ -144,6 +146,10 @@ class Registry:
 _HOOK_NAMES = ("register_modalities", "register_trackers", "register_commands")
 
 
+def _dist_of(info: PluginInfo | None) -> str | None:
+    return None if info is None else info.distribution or info.name
+
+
 def _who(info: PluginInfo) -> str:
     return f"{info.distribution or info.name} (plugin {info.name!r})" if info.distribution else f"plugin {info.name!r}"
 
@@ -164,7 +170,11 @@ def _selected(entry_point: metadata.EntryPoint) -> bool:
 
 
 def load_entry_points(registry: Registry) -> None:
-    """Load every selected entry point; a failing plugin is recorded by name, the others still load."""
+    """Load every selected entry point; a failing plugin is recorded by name, the others still load.
+
+    Entry points load in name order, so when two claim one modality or tracker name the later
+    one is disabled — the same one on every machine — and recorded in ``failures`` with both
+    distributions; nothing it registered stays behind."""
     if os.environ.get("UNIACT_DISABLE_PLUGIN_AUTOLOAD"):
         return
     entry_points = sorted(metadata.entry_points(group=ENTRY_POINT_GROUP), key=lambda ep: ep.name)
@@ -176,8 +186,8 @@ def load_entry_points(registry: Registry) -> None:
         try:
             plugin = entry_point.load()
             registry.add_plugin(plugin, entry_point.name, dist_name, version)
-        except PluginConflictError:
-            raise  # two plugins claiming one name is never silently resolved
+        except PluginConflictError as exc:
+            registry.failures.append(PluginFailure(entry_point.name, dist_name, str(exc), _dist_of(exc.other)))
         except UniactError as exc:
             registry.failures.append(PluginFailure(entry_point.name, dist_name, str(exc)))
         except Exception as exc:  # a broken third-party plugin must not hide the others
