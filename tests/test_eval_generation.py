@@ -65,12 +65,12 @@ def test_kinematic_root_follows_the_dataset_walks(tmp_path):
     from uniact_core.dataset import Dataset
     from uniact_core.dataset.synth import synthesize
     from uniact_core.evaluation.generation import Case, root_error
-    from uniact_core.odometry import quat_yaw
+    from uniact_core.rotations import yaw_of
 
     data = Dataset(synthesize(tmp_path / "d", "tiny", seed=0, log=lambda *_: None))
     errors = []
     for record in data.select("trajectory"):
         clip = data.motion(record)
-        case = Case(record, clip, target_path=clip.root_pos[:, :2], start_yaw=float(quat_yaw(clip.root_quat[0])))
+        case = Case(record, clip, target_path=clip.root_pos[:, :2], start_yaw=float(yaw_of(clip.root_quat[0])))
         errors.append(root_error(clip, case))
     assert np.median(errors) < 1.0, errors

@@ -17,14 +17,10 @@ from uniact_core.dataset.formats import (
 from uniact_core.errors import UniactInputError
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
+from uniact_core.rotations import yaw_quat
 
 SPEC = g1()
 NAMES = SPEC.joint_names
-
-
-def yaw_quat(yaw):
-    yaw = np.asarray(yaw, dtype=np.float64)
-    return np.stack([np.cos(yaw / 2), np.zeros_like(yaw), np.zeros_like(yaw), np.sin(yaw / 2)], axis=-1)
 
 
 def knotted_clip(fps: float, seconds: float, seed: int = 0, knot: float = 0.1) -> MotionClip:

@@ -6,6 +6,7 @@ import pytest
 from uniact_core.dataset import trajectory_walks as tw
 from uniact_core.kinematics import G1Kinematics
 from uniact_core.robot import g1
+from uniact_core.rotations import yaw_quat
 
 BASE_SECONDS, TOTAL_SECONDS = 60.0, 100.0
 
@@ -33,16 +34,16 @@ def _contact_slides(world: np.ndarray, threshold: float = tw.CONTACT_HEIGHT) -> 
 
 def test_numpy_leg_kinematics_match_mujoco(feet):
     seq = tw.generate_base_gait(np.random.default_rng(0), 8.0)
-    pos, _ = feet.forward(seq.dof, seq.root_pos, tw.yaw_quat(seq.yaw))
+    pos, _ = feet.forward(seq.dof, seq.root_pos, yaw_quat(seq.yaw))
     world = np.concatenate([tw._rot2(seq.yaw[:, None], seq.feet_rel[..., :2]), seq.feet_rel[..., 2:]], axis=-1)
     assert np.abs(pos - (world + seq.root_pos[:, None])).max() < 1e-6
 
 
 def test_base_gait_stance_foot_is_fixed(feet):
     seq = tw.generate_base_gait(np.random.default_rng(1), 40.0)
-    pos, _ = feet.forward(seq.dof, seq.root_pos, tw.yaw_quat(seq.yaw))
+    pos, _ = feet.forward(seq.dof, seq.root_pos, yaw_quat(seq.yaw))
     assert max(_contact_slides(pos)) < 0.01
-    assert feet.feet_heights(seq.dof, seq.root_pos, tw.yaw_quat(seq.yaw)).min() > -0.01
+    assert feet.feet_heights(seq.dof, seq.root_pos, yaw_quat(seq.yaw)).min() > -0.01
     # the planned stance foot never moves at all
     for side in (0, 1):
         run = seq.stance == side

@@ -13,12 +13,7 @@ import numpy as np
 from uniact_core.dataset.trajectory_walks import lower_foot, root_from_stance
 from uniact_core.g1_model import FOOT_SITES
 from uniact_core.kinematics import G1Kinematics
-
-
-def quat_yaw(quat: np.ndarray) -> np.ndarray:
-    """Heading (rad) of wxyz quaternions ``[..., 4]``."""
-    w, x, y, z = np.moveaxis(quat, -1, 0)
-    return np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+from uniact_core.rotations import yaw_of
 
 
 def kinematic_root(dof_pos: np.ndarray, start_xy=(0.0, 0.0), start_yaw: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
@@ -27,7 +22,7 @@ def kinematic_root(dof_pos: np.ndarray, start_xy=(0.0, 0.0), start_yaw: float = 
     n = len(dof_pos)
     kin = G1Kinematics(body_names=FOOT_SITES)
     feet, quats = kin.forward(dof_pos, root_pos=np.zeros(3), root_quat=np.array([1.0, 0, 0, 0]))
-    rel_yaw = quat_yaw(quats)  # [N, 2] foot yaw in the pelvis frame
+    rel_yaw = yaw_of(quats)  # [N, 2] foot yaw in the pelvis frame
     stance = lower_foot(feet)
     yaw = np.empty(n)
     foot_yaw = start_yaw + rel_yaw[0, stance[0]]  # world yaw of the planted foot

@@ -40,6 +40,7 @@ from uniact_core.atomic import save_npz, write_text_atomic
 from uniact_core.errors import UniactInputError
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
+from uniact_core.rotations import quat_conj, quat_mul, quat_rotvec
 
 FORMATS = ("beyondmimic", "holosoma", "lafan-csv", "generic")
 #: "g1": our table's order (URDF / MuJoCo: left leg, right leg, waist, left arm, right arm);
@@ -55,37 +56,6 @@ ROOT_HEIGHT_MAX = 10.0  # m; a median pelvis height above this is centimetres or
 
 ROOT_POS_COLUMNS = ("root_x", "root_y", "root_z")
 ROOT_QUAT_COLUMNS = ("root_qw", "root_qx", "root_qy", "root_qz")
-
-
-# -- quaternions (wxyz) ---------------------------------------------------------------------------
-
-
-def _qmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    aw, ax, ay, az = np.moveaxis(a, -1, 0)
-    bw, bx, by, bz = np.moveaxis(b, -1, 0)
-    return np.stack(
-        [
-            aw * bw - ax * bx - ay * by - az * bz,
-            aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw,
-        ],
-        axis=-1,
-    )
-
-
-def _qconj(q: np.ndarray) -> np.ndarray:
-    return q * np.array([1.0, -1.0, -1.0, -1.0])
-
-
-def _rotvec(q: np.ndarray) -> np.ndarray:
-    """Rotation vector (axis × angle) of unit quaternions, shortest way round."""
-    q = np.where(q[..., :1] < 0, -q, q)
-    v = q[..., 1:]
-    s = np.linalg.norm(v, axis=-1, keepdims=True)
-    angle = 2.0 * np.arctan2(s, q[..., :1])
-    scale = np.where(s > 1e-12, angle / np.maximum(s, 1e-12), 2.0)  # small angles: 2 v
-    return v * scale
 
 
 def _continuous(q: np.ndarray) -> np.ndarray:
@@ -513,7 +483,7 @@ def _angular_velocity(quat: np.ndarray, dt: float) -> np.ndarray:
     prv = np.concatenate([quat[:1], quat[:-1]])
     steps = np.full(n, 2.0)
     steps[0] = steps[-1] = 1.0
-    return _rotvec(_qmul(nxt, _qconj(prv))) / (steps[:, None, None] * dt)
+    return quat_rotvec(quat_mul(nxt, quat_conj(prv))) / (steps[:, None, None] * dt)
 
 
 def beyondmimic_arrays(clip: MotionClip, fps: float = EXPORT_FPS, joint_order: str = "g1") -> dict[str, np.ndarray]:

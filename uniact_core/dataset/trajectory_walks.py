@@ -37,6 +37,7 @@ import numpy as np
 from uniact_core.dataset.format import FPS, Sample
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
+from uniact_core.rotations import quat_to_mat, yaw_quat
 
 # base gait seconds, output seconds per scale (``full`` is the paper's 20 min -> 10 h).
 SCALES = {"tiny": (90.0, 60.0), "demo": (240.0, 1200.0), "full": (1200.0, 36000.0)}
@@ -53,17 +54,6 @@ LEG = ("hip_pitch", "hip_roll", "hip_yaw", "knee", "ankle_pitch", "ankle_roll")
 
 
 # -- kinematics ---------------------------------------------------------------------------------
-
-
-def _quat_mat(q) -> np.ndarray:
-    w, x, y, z = q
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
 
 
 def _axis_rot(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
@@ -86,7 +76,7 @@ class LegKinematics:
             links = []
             for name in LEG:
                 body = spec.body(f"{side}_{name}_link")
-                links.append((np.array(body.pos), _quat_mat(body.quat), np.array(body.axis)))
+                links.append((np.array(body.pos), quat_to_mat(body.quat), np.array(body.axis)))
             self.chains.append(links)
             self.joints.append(np.array([spec.index(f"{side}_{name}_joint") for name in LEG]))
         self.sole_geoms = [
@@ -199,10 +189,6 @@ def root_from_stance(feet_rel: np.ndarray, yaw: np.ndarray, stance: np.ndarray, 
     if soles is not None:
         root[:, 2] = np.maximum(root[:, 2], -soles.min(axis=1))
     return root
-
-
-def yaw_quat(yaw: np.ndarray) -> np.ndarray:
-    return np.stack([np.cos(yaw / 2), np.zeros_like(yaw), np.zeros_like(yaw), np.sin(yaw / 2)], axis=1)
 
 
 def _smoothstep(s):

@@ -29,7 +29,8 @@ import numpy as np
 from uniact_core.dataset import Dataset
 from uniact_core.evaluation import metrics
 from uniact_core.motion import MotionClip
-from uniact_core.odometry import kinematic_root, quat_yaw
+from uniact_core.odometry import kinematic_root
+from uniact_core.rotations import yaw_of
 from uniact_core.provenance import provenance
 from uniact_core.resume import ResumableRun, file_digest
 
@@ -61,7 +62,7 @@ def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed
         case = Case(record, clip, text=record.texts[0] if record.texts else None, genre=record.labels.get("genre"))
         if modality == "trajectory":
             case.target_path = clip.root_pos[:, :2]
-            case.start_yaw = float(quat_yaw(clip.root_quat[0]))
+            case.start_yaw = float(yaw_of(clip.root_quat[0]))
         cases.append(case)
     return cases
 

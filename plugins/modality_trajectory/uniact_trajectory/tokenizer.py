@@ -21,6 +21,7 @@ from typing import Any, Iterable, Iterator
 import numpy as np
 
 from uniact_core.errors import UniactInputError
+from uniact_core.rotations import yaw_of
 from uniact_core.tokenizer import ModalityTokenizer
 
 TOKEN_FPS = 5.0
@@ -201,8 +202,7 @@ class TrajectoryTokenizer(ModalityTokenizer):
             return []
         heading = None
         if clip.root_quat is not None:
-            w, x, y, z = clip.root_quat[0]
-            heading = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+            heading = float(yaw_of(clip.root_quat[0]))
         return [Trajectory(clip.root_pos[:, :2], clip.fps, heading)]
 
     def load(self, path: str | os.PathLike) -> Trajectory:

@@ -182,7 +182,7 @@ def measure(result, clean: MotionClip, category: str) -> dict[str, Any]:
     from uniact_core.tracker import TrackResult
 
     from uniact_beyondmimic.evaluation import metrics
-    from uniact_beyondmimic.rotations import quat_to_mat
+    from uniact_core.rotations import quat_to_mat
 
     n = min(len(result.dof_pos), clean.num_frames)
     result = TrackResult(result.dof_pos[:n], result.root_pos[:n], result.root_quat[:n], result.joint_error[:n],

@@ -27,7 +27,7 @@ def metrics(result: TrackResult, ref: MotionClip) -> dict[str, np.ndarray | floa
     robot_pos, _ = kin.forward(result.dof_pos, result.root_pos, result.root_quat)
     ref_pos, _ = kin.forward(q_ref, on_floor=True)
     # root-relative positions in each one's pelvis frame (reference pelvis upright; robot: rotate back)
-    from uniact_beyondmimic.rotations import quat_to_mat
+    from uniact_core.rotations import quat_to_mat
 
     rel = robot_pos - robot_pos[:, :1]
     rot = np.stack([quat_to_mat(q) for q in result.root_quat])

@@ -13,7 +13,7 @@ from typing import Callable
 
 import numpy as np
 
-from uniact_beyondmimic.rotations import gravity_in_frame, quat_conj, quat_mul, quat_to_mat, yaw_of, yaw_quat
+from uniact_core.rotations import gravity_in_frame, quat_conj, quat_mul, quat_to_mat, yaw_of, yaw_quat
 
 
 @dataclass

@@ -33,7 +33,7 @@ from uniact_core.g1_model import (
 from uniact_core.kinematics import G1Kinematics
 from uniact_core.robot import g1
 
-from uniact_beyondmimic.rotations import gravity_in_frame, quat_to_mat
+from uniact_core.rotations import gravity_in_frame, quat_to_mat
 
 DECIMATION = 4
 

@@ -18,7 +18,7 @@ from uniact_core.tracker import StepResult, Tracker
 
 from uniact_beyondmimic.mdp import ObsContext, build_observation
 from uniact_beyondmimic.onnx_policy import OnnxPolicy
-from uniact_beyondmimic.rotations import quat_mul, yaw_of, yaw_quat
+from uniact_core.rotations import quat_mul, yaw_of, yaw_quat
 from uniact_beyondmimic.sim import G1Sim, SimConfig
 
 
