@@ -107,34 +107,73 @@ def plugins_command(json_output: bool = typer.Option(False, "--json", help="Mach
 
 def vocab_command(
     mode: str = typer.Option("substitute", "--mode", help="substitute (paper, Table A1) or append."),
+    model: Optional[Path] = typer.Option(None, "--model", help="Show this generator's pinned layout instead (its ids, on the installed plugins)."),
     json_output: bool = typer.Option(False, "--json", help="Print the layout JSON saved with checkpoints."),
 ) -> None:
-    """Show how the unified vocabulary allocates ids to text, special tokens and every codebook."""
+    """Show how the unified vocabulary allocates ids to text, special tokens and every codebook.
+
+    Without --model: a fresh allocation of the installed plugins (what a new model is trained on).
+    With --model: the layout the model was trained with; installing or removing plugins never
+    moves these ids, and modalities installed later are placed after them.
+    """
     from uniact_core.vocabulary import build_vocabulary
 
-    vocab = build_vocabulary(mode)  # type: ignore[arg-type]
+    status: dict[str, str] = {}
+    if model is not None:
+        from uniact_core.generator.model import checkpoint_vocabulary, read_checkpoint_meta
+
+        meta = read_checkpoint_meta(model)
+        vocab = checkpoint_vocabulary(model, meta=meta)
+        pinned = {r["name"] for r in meta["layout"]["ranges"]}
+        status = {r.name: "pinned" if r.name in pinned else "new: after the model's ids, untrained" for r in vocab.ranges}
+        status |= {name: f"unavailable: {reason}" for name, reason in vocab.unavailable.items()}
+        title = f"Vocabulary of {model} ({vocab.mode}, pinned): {vocab.size:,} ids"
+    else:
+        vocab = build_vocabulary(mode)  # type: ignore[arg-type]
+        title = f"Unified vocabulary ({mode}): {vocab.size:,} ids"
     if json_output:
-        typer.echo(vocab.layout_json())
+        layout = vocab.layout()
+        if status:
+            layout["status"] = {name: status[name] for name in (r.name for r in vocab.ranges) if status[name] != "pinned"}
+        typer.echo(json.dumps(layout, indent=2))
         return
-    table = Table(title=f"Unified vocabulary ({mode}): {vocab.size:,} ids")
-    for column in ("token / modality", "kind", "ids", "size", "plugin"):
+    table = Table(title=title)
+    columns = ("token / modality", "kind", "ids", "size", "plugin") + (("status",) if status else ())
+    for column in columns:
         table.add_column(column)
     ranges = vocab.ranges
     i = 0
     while i < len(ranges):
         r = ranges[i]
+        extra = (status[r.name],) if status else ()
         if r.kind == "text_special":  # Qwen's 22 own special tokens: one row, not 22
             j = i
             while j + 1 < len(ranges) and ranges[j + 1].kind == "text_special":
                 j += 1
             size = ranges[j].stop - r.start
-            table.add_row(f"{r.name} … {ranges[j].name}", "text special", _id_span(r.start, size), f"{size:,}", r.distribution or "")
+            table.add_row(f"{r.name} … {ranges[j].name}", "text special", _id_span(r.start, size), f"{size:,}", r.distribution or "", *extra)
             i = j + 1
             continue
         plugin = f"{r.distribution} {r.version}" if r.distribution else "core"
-        table.add_row(r.name, r.kind, _id_span(r.start, r.size), f"{r.size:,}", plugin)
+        table.add_row(r.name, r.kind, _id_span(r.start, r.size), f"{r.size:,}", plugin, *extra)
         i += 1
     console.print(table)
+    if vocab.mode == "substitute":
+        console.print(substitute_note(vocab))
+
+
+def substitute_note(vocab) -> str:
+    """Why substitute mode shows more ids than the text model has ranks: only the *ranks* are kept
+    in size; the text model's own special tokens and the delimiters come after them."""
+    text = vocab.range_of("text")
+    specials = [r for r in vocab.ranges if r.kind == "text_special"]
+    ranks = specials[0].start if specials else None
+    delimiters = sum(r.size for r in vocab.ranges if r.kind == "delimiter")
+    if ranks is None:
+        return f"substitute: <SOM>, <EOM> and the codebooks take text ids {text.stop:,} and up"
+    return (f"substitute: <SOM>, <EOM> and the codebooks take the {ranks - text.stop:,} highest of the text model's "
+            f"{ranks:,} ranks ({text.stop:,}–{ranks - 1:,}); its {len(specials)} special tokens keep their ids and "
+            f"the {delimiters} delimiters follow them, so {vocab.size:,} ids in all")
 
 
 def train_tokenizer_command(
@@ -281,8 +320,11 @@ def group(app: typer.Typer, name: str) -> typer.Typer:
 def build_app() -> typer.Typer:
     """The core commands, without plugin commands (plugins add theirs in ``main``)."""
     from uniact_core.dataset.formats import export_command, import_command
+    from uniact_core.dataset.real.command import data_real_command
     from uniact_core.evaluation.commands import eval_generation_command, eval_report_command, train_evaluator_command
+    from uniact_core.evaluation.tracking import bench_trackers_command
     from uniact_core.generator.commands import generate_command, train_generator_command
+    from uniact_core.sim.commands import track_command
     from uniact_core.streaming.commands import bench_latency_command, client_command, serve_command
 
     app = typer.Typer(
@@ -305,9 +347,11 @@ def build_app() -> typer.Typer:
     app.command("render")(render_command)
     app.command("serve")(serve_command)
     app.command("client")(client_command)
+    app.command("track")(track_command)
     data = sub("data", "Build, inspect, import and export datasets.")
     data.command("synth")(data_synth_command)
     data.command("show")(data_show_command)
+    data.command("real")(data_real_command)
     data.command("import")(import_command)
     data.command("export")(export_command)
     train = sub("train", "Train tokenizers, generators, evaluators and trackers.")
@@ -316,9 +360,11 @@ def build_app() -> typer.Typer:
     train.command("evaluator")(train_evaluator_command)
     bench = sub("bench", "Benchmarks: latency, trackers.")
     bench.command("latency")(bench_latency_command)
+    bench.command("trackers")(bench_trackers_command)
     evaluate = sub("eval", "Reproduce the paper's tables on a UniAct dataset.")
     evaluate.command("generation")(eval_generation_command)
     evaluate.command("latency")(bench_latency_command)
+    evaluate.command("tracking")(bench_trackers_command)  # the Table 2 analog
     evaluate.command("report")(eval_report_command)
     return app
 

@@ -24,7 +24,8 @@ from uniact_core.motion import MotionClip
 
 FORMAT = 1
 FPS = 30.0
-Modality = Literal["text", "music", "trajectory"]
+#: "motion" clips carry no condition: real motion for tokenizers and trackers (``uniact data real``).
+Modality = Literal["text", "music", "trajectory", "motion"]
 
 
 @dataclass
@@ -46,7 +47,7 @@ class ClipRecord:
     id: str
     modality: Modality
     group: str
-    split: Literal["train", "test"]
+    split: Literal["train", "test", "eval"]  # "eval": never trained on (a held-out evaluation clip)
     motion: str  # path relative to the dataset directory
     frames: int
     duration: float
@@ -97,8 +98,12 @@ def assign_splits(groups: Iterable[str], seed: int, test_fraction: float = 0.2) 
     return {g: ("test" if g in test else "train") for g in unique}
 
 
-def write_dataset(out: str | os.PathLike, samples: Iterable[Sample], info: dict[str, Any], seed: int) -> Path:
-    """Write samples to ``out`` atomically: built in a sibling temp dir, then swapped in."""
+def write_dataset(
+    out: str | os.PathLike, samples: Iterable[Sample], info: dict[str, Any], seed: int, splits: dict[str, str] | None = None
+) -> Path:
+    """Write samples to ``out`` atomically: built in a sibling temp dir, then swapped in.
+
+    ``splits`` (``"modality:group" → split``) replaces the seeded 80/20 split, e.g. to hold out whole sources."""
     import soundfile
 
     out = Path(out)
@@ -106,7 +111,8 @@ def write_dataset(out: str | os.PathLike, samples: Iterable[Sample], info: dict[
         (tmp / "motions").mkdir()
         (tmp / "audio").mkdir()
         samples = list(samples)
-        splits = assign_splits((f"{s.modality}:{s.group}" for s in samples), seed)
+        if splits is None:
+            splits = assign_splits((f"{s.modality}:{s.group}" for s in samples), seed)
         counters: dict[str, int] = {}
         records = []
         for sample in samples:

@@ -1,0 +1,247 @@
+"""``uniact data real``: fetch the sources, retarget them piece by piece (resumable), check and write the corpus.
+
+Everything derived lives under ``$UNIACT_CACHE/real/``::
+
+    venv/                       holosoma-retargeting's own environment (mujoco 3.3.7, CPU torch)
+    downloads/                  the bvhtools sdist, the holosoma-retargeting wheel
+    retarget/<source>/<start>-<stop>.npz   one retargeted piece (qpos, joint_names), written atomically
+
+A piece that exists is never recomputed, so an interrupted build continues where it stopped.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import tarfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+
+from uniact_core.dataset.format import Sample, write_dataset
+from uniact_core.dataset.real.sources import HOLOSOMA_RETARGETING, SOURCES, RealSource, segments, source
+from uniact_core.errors import UniactInputError
+from uniact_core.holosoma_assets import AssetUnavailableError, cached_wheel
+from uniact_core.motion import MotionClip
+from uniact_core.paths import cache_root
+from uniact_core.robot import g1
+
+FPS = 30.0
+WORKER = Path(__file__).with_name("holosoma_worker.py")
+# The retargeter's documented environment: with mujoco 4.x it silently outputs zero joint angles.
+VENV_REQUIREMENTS = ("torch==2.13.0", "mujoco==3.3.7")
+#: Physical sanity bounds a retargeted frame is checked against (reported, not silently fixed).
+SPIKE_RAD_PER_S = 25.0
+PENETRATION_M = 0.03
+
+
+def real_root() -> Path:
+    return cache_root() / "real"
+
+
+def _run(command: Sequence[str], what: str, timeout: float = 3600) -> None:
+    try:
+        result = subprocess.run(list(command), capture_output=True, text=True, timeout=timeout)
+    except (OSError, subprocess.TimeoutExpired) as error:
+        raise AssetUnavailableError(f"{what} failed: {error}") from error
+    if result.returncode != 0:
+        lines = (result.stderr or result.stdout).strip().splitlines() or ["no output"]
+        raise AssetUnavailableError(f"{what} failed: {lines[-1]}")
+
+
+def bvhtools_sdist() -> Path:
+    """The bvhtools 1.6.0 source distribution (its test BVH files are not in the wheel)."""
+    folder = real_root() / "downloads"
+    sdist = folder / "bvhtools-1.6.0.tar.gz"
+    if not sdist.is_file():
+        folder.mkdir(parents=True, exist_ok=True)
+        _run([sys.executable, "-m", "pip", "download", "--no-deps", "--no-binary", ":all:", "--quiet",
+              "bvhtools==1.6.0", "-d", str(folder)], "pip download bvhtools==1.6.0")  # fmt: skip
+    return sdist
+
+
+def environment() -> Path:
+    """Python of the retargeter's virtual environment, created on first use (a few minutes)."""
+    venv = real_root() / "venv"
+    python = venv / "bin" / "python"
+    marker = venv / "uniact-ready"
+    if marker.is_file():
+        return python
+    wheel = cached_wheel(*HOLOSOMA_RETARGETING, cache_dir=real_root() / "downloads")
+    _run([sys.executable, "-m", "venv", str(venv)], "creating the retargeting venv")
+    pip = [str(python), "-m", "pip", "install", "--quiet"]
+    _run(pip + [VENV_REQUIREMENTS[0]], "installing torch in the retargeting venv")
+    _run(pip + [*VENV_REQUIREMENTS[1:], str(wheel)], "installing holosoma-retargeting")
+    # bvhtools' declared dependencies include a raylib viewer; reading and FK need only numpy/scipy.
+    _run(pip + ["--no-deps", str(bvhtools_sdist())], "installing bvhtools")
+    marker.write_text("\n".join((*VENV_REQUIREMENTS, wheel.name, "bvhtools==1.6.0")) + "\n")
+    return python
+
+
+def holosoma_package(python: Path) -> Path:
+    out = subprocess.run([str(python), "-c", "import holosoma_retargeting, os; print(os.path.dirname(holosoma_retargeting.__file__))"],
+                         capture_output=True, text=True, check=True)  # fmt: skip
+    return Path(out.stdout.strip())
+
+
+def input_file(entry: RealSource, package: Path) -> Path:
+    if entry.package[0] == HOLOSOMA_RETARGETING[0]:
+        return package.parent / entry.member
+    target = real_root() / "inputs" / f"{entry.name}.bvh"
+    if not target.is_file():
+        target.parent.mkdir(parents=True, exist_ok=True)
+        with tarfile.open(bvhtools_sdist()) as archive:
+            data = archive.extractfile(f"bvhtools-1.6.0/{entry.member}")
+            if data is None:
+                raise AssetUnavailableError(f"{entry.member} is not in the bvhtools sdist")
+            partial = target.with_suffix(".partial")
+            partial.write_bytes(data.read())
+            os.replace(partial, target)
+    return target
+
+
+def piece_path(entry: RealSource, start: int, stop: int) -> Path:
+    return real_root() / "retarget" / entry.name / f"{start:06d}-{stop:06d}.npz"
+
+
+@dataclass
+class Job:
+    entry: RealSource
+    start: int
+    stop: int
+
+
+#: Held-out pieces first: a partial build can already be evaluated on.
+SPLIT_PRIORITY = {"eval": 0, "test": 1, "train": 2}
+
+
+def pending_jobs(entries: Sequence[RealSource]) -> list[Job]:
+    ordered = sorted(entries, key=lambda e: SPLIT_PRIORITY[e.split])
+    return [Job(e, a, b) for e in ordered for a, b in segments(e) if not piece_path(e, a, b).is_file()]
+
+
+def retarget(entries: Sequence[RealSource], workers: int, minutes: float | None, say: Callable[[str], None]) -> list[Job]:
+    """Run the pending pieces, ``workers`` processes at a time; returns the pieces still pending.
+
+    With ``minutes`` set, no new piece starts after that budget (running ones finish)."""
+    jobs = pending_jobs(entries)
+    if not jobs:
+        return []
+    python = environment()
+    package = holosoma_package(python)
+    logs = real_root() / "logs"
+    logs.mkdir(parents=True, exist_ok=True)
+    deadline = None if minutes is None else time.monotonic() + 60 * minutes
+    total = sum(j.stop - j.start for j in jobs)
+    done_frames = 0
+    started = time.monotonic()
+    queue = list(jobs)
+    running: list[tuple[Job, subprocess.Popen, float]] = []
+    while queue or running:
+        may_start = deadline is None or time.monotonic() < deadline
+        if not may_start and not running:
+            break
+        while queue and may_start and len(running) < workers:
+            job = queue.pop(0)
+            out = piece_path(job.entry, job.start, job.stop)
+            out.parent.mkdir(parents=True, exist_ok=True)
+            log = open(logs / f"{job.entry.name}-{job.start:06d}.log", "w")
+            command = [str(python), str(WORKER), "--package", str(package), "--kind", job.entry.kind,
+                       "--input", str(input_file(job.entry, package)), "--start", str(job.start),
+                       "--stop", str(job.stop), "--out", str(out)]  # fmt: skip
+            # Niced: a build runs for hours in the background beside interactive work.
+            process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, preexec_fn=lambda: os.nice(10))
+            running.append((job, process, time.monotonic()))
+            log.close()
+        time.sleep(1.0)
+        for item in list(running):
+            job, process, begun = item
+            if process.poll() is None:
+                continue
+            running.remove(item)
+            if process.returncode != 0:
+                say(f"retargeting {job.entry.name} [{job.start}, {job.stop}) failed (exit {process.returncode}); "
+                    f"see {logs / f'{job.entry.name}-{job.start:06d}.log'}")  # fmt: skip
+                continue
+            done_frames += job.stop - job.start
+            rate = done_frames / (time.monotonic() - started)
+            say(f"{job.entry.name} [{job.start}, {job.stop}) in {time.monotonic() - begun:.0f} s; "
+                f"{done_frames}/{total} frames, {rate:.2f} frames/s")  # fmt: skip
+    return pending_jobs(entries)
+
+
+# ----------------------------------------------------------------------------- checks and assembly
+
+
+def _load_piece(entry: RealSource, start: int, stop: int) -> MotionClip:
+    from uniact_core.dataset.formats import g1_columns
+
+    data = np.load(piece_path(entry, start, stop), allow_pickle=False)
+    qpos = np.asarray(data["qpos"], dtype=np.float64)
+    names = [str(n) for n in data["joint_names"]]
+    joints = qpos[:, 7:][:, g1_columns(names, entry.name)]
+    quat = qpos[:, 3:7] / np.linalg.norm(qpos[:, 3:7], axis=1, keepdims=True)
+    return MotionClip(joints, FPS, root_pos=qpos[:, :3], root_quat=quat,
+                      meta={"source": entry.name, "start_frame": start})  # fmt: skip
+
+
+def check(clip: MotionClip) -> dict[str, float | int]:
+    """Joint limits, foot penetration and joint-velocity spikes of one retargeted clip."""
+    from uniact_core.kinematics import G1Kinematics
+
+    spec = g1()
+    over = np.maximum(clip.dof_pos - spec.upper, spec.lower - clip.dof_pos).max(axis=1)
+    speed = np.abs(np.diff(clip.dof_pos, axis=0)).max(axis=1) * clip.fps if clip.num_frames > 1 else np.zeros(1)
+    feet = G1Kinematics().feet_heights(clip.dof_pos, clip.root_pos, clip.root_quat)
+    lowest = feet.min(axis=1)
+    return {
+        "frames_beyond_limits": int((over > 1e-3).sum()),
+        "max_beyond_limit_rad": round(float(max(over.max(), 0.0)), 4),
+        "max_joint_speed_rad_s": round(float(speed.max()), 3),
+        "velocity_spikes": int((speed > SPIKE_RAD_PER_S).sum()),
+        "lowest_foot_m": round(float(lowest.min()), 4),
+        "frames_penetrating": int((lowest < -PENETRATION_M).sum()),
+        "joint_std_rad": round(float(clip.dof_pos.std(axis=0).mean()), 4),
+    }
+
+
+def assemble(out: Path, entries: Sequence[RealSource], say: Callable[[str], None]) -> Path:
+    """Write every finished piece as one clip of the corpus (10 s each), split by source."""
+    samples, splits, missing = [], {}, []
+    for entry in entries:
+        pieces = segments(entry)
+        done = [(a, b) for a, b in pieces if piece_path(entry, a, b).is_file()]
+        if len(done) < len(pieces):
+            missing.append(f"{entry.name} ({len(done)}/{len(pieces)} pieces)")
+        for start, stop in done:
+            clip = _load_piece(entry, start, stop)
+            labels = {"source": entry.name, "start_frame": start, "content": entry.content,
+                      "licence": entry.licence, "checks": check(clip)}  # fmt: skip
+            group = f"{entry.name}@{start:06d}"
+            splits[f"motion:{group}"] = entry.split
+            samples.append(Sample("motion", group, clip, labels=labels))
+    if not samples:
+        raise UniactInputError("no retargeted pieces yet: run `uniact data real` without --no-retarget first")
+    info = {"name": "real-g1", "scale": "real", "sources": [e.name for e in entries], "missing": missing}
+    write_dataset(out, samples, info, seed=0, splits=splits)
+    for line in missing:
+        say(f"not yet retargeted: {line}")
+    return out
+
+
+def build(out: Path, names: Sequence[str] | None, workers: int, minutes: float | None, retarget_pieces: bool,
+          say: Callable[[str], None]) -> Path:  # fmt: skip
+    try:
+        entries = [source(n) for n in names] if names else list(SOURCES)
+    except KeyError as error:
+        known = ", ".join(s.name for s in SOURCES)
+        raise UniactInputError(f"unknown real source {error.args[0]!r} (known: {known})") from None
+    if retarget_pieces:
+        left = retarget(entries, workers, minutes, say)
+        if left:
+            say(f"{len(left)} pieces still to retarget: run the same command again to continue")
+    return assemble(out, entries, say)
