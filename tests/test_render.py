@@ -1,10 +1,26 @@
+"""Renders of the real G1 (meshes from the cached holosoma-retargeting wheel). Small frames keep
+these fast on software GL; the default size and the camera framing are checked once each."""
+
 import numpy as np
 import pytest
 
 from uniact_core.errors import UniactInputError
 from uniact_core.motion import MotionClip
-from uniact_core.render import render_clip
 from uniact_core.robot import g1
+
+
+def _meshes_cached() -> bool:
+    from uniact_core.g1_meshes import meshes_wheel
+    from uniact_core.holosoma_assets import AssetUnavailableError
+
+    try:
+        meshes_wheel(download=False)
+        return True
+    except AssetUnavailableError:
+        return False
+
+
+needs_meshes = pytest.mark.skipif(not _meshes_cached(), reason="holosoma-retargeting wheel not cached (make install)")
 
 
 def raise_arm(frames=15):
@@ -14,33 +30,79 @@ def raise_arm(frames=15):
     return MotionClip(dof, 30.0)
 
 
-def test_png_strip_and_gif(tmp_path):
+def test_meshes_fold_onto_moving_bodies():
+    pytest.importorskip("mujoco")
+    if not _meshes_cached():
+        pytest.skip("holosoma-retargeting wheel not cached")
+    from uniact_core.g1_meshes import visual_geoms
+    from uniact_core.render_scene import render_model
+    from uniact_core.g1_model import build_model
+
+    geoms = visual_geoms()
+    assert {"head_link.STL", "left_rubber_hand.STL", "torso_link.STL"} <= {g.mesh for g in geoms}
+    assert {g.body for g in geoms} <= set(g1().body_names)
+    head = next(g for g in geoms if g.mesh == "head_link.STL")
+    assert head.body == "torso_link"  # a fixed link, folded into its moving parent
+    render, physics = render_model(), build_model(scene=False)
+    # The physics stays the physics model's: same bodies, masses, joint frames.
+    assert render.nbody == physics.nbody and np.allclose(render.body_mass, physics.body_mass)
+    assert np.allclose(render.body_pos, physics.body_pos) and np.allclose(render.jnt_range, physics.jnt_range)
+
+
+@needs_meshes
+def test_png_strip_gif_and_framing(tmp_path):
     from PIL import Image
 
-    png = render_clip(raise_arm(), tmp_path / "a.png", width=160, height=120)
+    from uniact_core.render import render_clip
+
+    png = render_clip(raise_arm(), tmp_path / "a.png", size=(160, 120))
     image = np.asarray(Image.open(png))
     assert image.shape == (120, 5 * 160, 3)
     first, last = image[:, :160].astype(int), image[:, -160:].astype(int)
     assert np.abs(first - last).mean() > 0.5  # the arm moved between the first and last frame
-    gif = render_clip(raise_arm(), tmp_path / "a.gif", fps=10, width=160, height=120)
+    gif = render_clip(raise_arm(), tmp_path / "a.gif", fps=10, size=(160, 120))
     assert Image.open(gif).n_frames == 5
+    # Default 640x480: the robot (light shell over a darker floor/sky) spans over half the height.
+    still = np.asarray(Image.open(render_clip(raise_arm(), tmp_path / "b.png", strip=1))).astype(int)
+    assert still.shape == (480, 640, 3)
+    sky = np.abs(still - still[5, 5]).sum(axis=2) < 30
+    rows = np.flatnonzero((~sky[:, 280:360]).any(axis=1) & (still[:, 280:360].min(axis=(1, 2)) < 80))
+    assert rows.max() - rows.min() > 240
 
 
-def test_trajectory_is_drawn(tmp_path):
+@needs_meshes
+def test_paths_drawn_and_mp4(tmp_path):
     from PIL import Image
+
+    from uniact_core.render import render_clip, render_side_by_side
 
     clip = raise_arm(30)
     clip.root_pos = np.stack([np.linspace(0, 1, 30), np.zeros(30), np.full(30, 0.757)], axis=1).astype(np.float32)
     clip.root_quat = np.tile(np.array([1, 0, 0, 0], dtype=np.float32), (30, 1))
-    def yellow(path):
+    target = np.stack([np.linspace(0, 2, 20), np.full(20, -0.4)], axis=1)  # beside the walked line
+
+    def count(path, rgb):
         image = np.asarray(Image.open(path)).astype(int)
-        return int(((image[..., 0] > 180) & (image[..., 1] > 140) & (image[..., 2] < 90)).sum())
+        return int((np.abs(image - np.array(rgb)).max(axis=2) < 60).sum())
 
-    with_path = yellow(render_clip(clip, tmp_path / "t.png", width=160, height=120))
-    without = yellow(render_clip(raise_arm(30), tmp_path / "u.png", width=160, height=120))
-    assert with_path >= 10 and without == 0
+    drawn = tmp_path / "t.png"
+    render_clip(clip, drawn, size=(160, 120), strip=1, camera="side", target_path=target)
+    plain = render_clip(raise_arm(30), tmp_path / "u.png", size=(160, 120), strip=1, camera="side")
+    assert count(drawn, (255, 140, 25)) >= 10 and count(plain, (255, 140, 25)) == 0  # orange target
+    assert count(drawn, (40, 115, 240)) >= 5 and count(plain, (40, 115, 240)) == 0  # blue walked path
+    mp4 = render_side_by_side(raise_arm(10), clip, tmp_path / "s.mp4", fps=10, size=(160, 120), camera="side")
+    import imageio_ffmpeg
+
+    reader = imageio_ffmpeg.read_frames(str(mp4))
+    meta = next(reader)
+    assert meta["size"] == (320, 120) and sum(1 for _ in reader) == 3  # min(10, 30) frames at 30 fps -> 10 fps
 
 
-def test_unknown_format(tmp_path):
+def test_bad_arguments(tmp_path):
+    from uniact_core.render import parse_size, render_clip
+
     with pytest.raises(UniactInputError, match=r"\.mp4, \.gif or \.png"):
         render_clip(raise_arm(), tmp_path / "a.bmp")
+    assert parse_size("641x480") == (640, 480)
+    with pytest.raises(UniactInputError, match="640x480"):
+        parse_size("big")

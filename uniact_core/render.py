@@ -1,14 +1,25 @@
-"""``uniact render``: a MotionClip drawn by MuJoCo's offscreen renderer.
+"""``uniact render`` (and ``generate/track --render``): the real G1 drawn by MuJoCo's offscreen renderer.
 
-On a machine without a GPU MuJoCo renders through Mesa (EGL, or OSMesa with
-``MUJOCO_GL=osmesa``); ``MUJOCO_GL`` defaults to ``egl`` here. Clips without a root are placed
-on the floor with :meth:`G1Kinematics.ground_root`; a root path, when present, is drawn as a
-line of markers on the floor.
+The scene is :func:`uniact_core.render_scene.render_model`: the physics model with the G1's STL
+shell, a floor and a sun that casts shadows. On a machine without a GPU MuJoCo renders through Mesa
+(EGL, or OSMesa with ``MUJOCO_GL=osmesa``); ``MUJOCO_GL`` defaults to ``egl`` here.
+
+Where the robot stands: a clip's own root when it has one (tracked robots, trajectories); otherwise
+the pelvis upright on the floor (:meth:`G1Kinematics.ground_root`), or, when a target path is
+given, the root its stance feet imply (:func:`uniact_core.odometry.kinematic_root`), so a generated
+walk really walks. The camera follows the pelvis and frames the whole body.
+
+Floor overlays: the target path (orange) and the path the pelvis has walked so far (blue).
+Outputs: ``.mp4`` (H.264 through imageio-ffmpeg's bundled ffmpeg), ``.gif`` and ``.png`` (a strip
+of frames spread over the clip). :func:`render_side_by_side` puts a reference and the tracked
+robot next to each other, each panel followed by its own camera.
 """
 
 from __future__ import annotations
 
+import math
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -16,20 +27,147 @@ import numpy as np
 from uniact_core.errors import UniactError, UniactInputError
 from uniact_core.motion import MotionClip
 
+CAMERAS = ("follow", "side", "front")
+DEFAULT_SIZE = (640, 480)
+#: Camera distance (m) at MuJoCo's default 45 deg vertical field of view: the frame is 1.8 m tall at
+#: the robot, so the 1.3 m G1 fills about 70 % of its height.
+CAMERA_DISTANCE = 2.2
+LOOK_HEIGHT = 0.62  # about half the G1's height
+TARGET_RGBA = np.array([1.0, 0.55, 0.1, 1.0], dtype=np.float32)
+WALKED_RGBA = np.array([0.15, 0.45, 0.95, 1.0], dtype=np.float32)
 
-def _frames(clip: MotionClip, fps: float, width: int, height: int, path: np.ndarray | None = None) -> list[np.ndarray]:
-    import mujoco
 
-    from uniact_core.g1_model import JOINT_QPOS, build_model
+def parse_size(text: str) -> tuple[int, int]:
+    """``"640x480"`` -> (640, 480); both even (H.264 with 4:2:0 colour needs even sides)."""
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise UniactInputError(f"--size must look like 640x480, got {text!r}") from None
+    if not (16 <= width <= 4096 and 16 <= height <= 4096):
+        raise UniactInputError(f"--size {text}: each side must be in 16..4096 pixels")
+    return width - width % 2, height - height % 2
+
+
+@dataclass
+class _Placed:
+    """A clip with a root for every frame (resampled to the render rate)."""
+
+    dof_pos: np.ndarray
+    root_pos: np.ndarray
+    root_quat: np.ndarray
+
+
+def _place(clip: MotionClip, target_path: np.ndarray | None) -> _Placed:
+    if clip.root_pos is not None:
+        quat = clip.root_quat if clip.root_quat is not None else np.tile([1.0, 0, 0, 0], (clip.num_frames, 1))
+        return _Placed(clip.dof_pos, clip.root_pos.astype(np.float64), quat.astype(np.float64))
     from uniact_core.kinematics import G1Kinematics
 
+    root_pos, root_quat = G1Kinematics().ground_root(clip.dof_pos)
+    root_pos, root_quat = np.array(root_pos, dtype=np.float64), np.array(root_quat, dtype=np.float64)
+    if target_path is not None and len(target_path) > 1:
+        from uniact_core.odometry import kinematic_root
+
+        # Start where the path starts, facing its first move: the walk is then drawn over its target.
+        start = np.asarray(target_path[0][:2], dtype=np.float64)
+        moves = np.diff(np.asarray(target_path)[:, :2], axis=0)
+        moving = np.flatnonzero(np.linalg.norm(moves, axis=1) > 1e-6)
+        yaw0 = math.atan2(moves[moving[0], 1], moves[moving[0], 0]) if len(moving) else 0.0
+        walked, yaw = kinematic_root(clip.dof_pos, start_xy=tuple(start), start_yaw=yaw0)
+        root_pos[:, :2] = walked[:, :2]
+        # Ground-root tilt stays; the heading comes from the stance feet.
+        half = yaw / 2
+        yaw_quat = np.stack([np.cos(half), np.zeros_like(half), np.zeros_like(half), np.sin(half)], axis=1)
+        root_quat = _quat_mul(yaw_quat, root_quat)
+    return _Placed(clip.dof_pos, root_pos, root_quat)
+
+
+def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    aw, ax, ay, az = np.moveaxis(a, -1, 0)
+    bw, bx, by, bz = np.moveaxis(b, -1, 0)
+    return np.stack([aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
+                     aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw], axis=-1)  # fmt: skip
+
+
+def _yaw(quat: np.ndarray) -> float:
+    w, x, y, z = quat
+    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+
+class _Camera:
+    """Follows the pelvis, smoothed so steps and sway do not shake the picture."""
+
+    def __init__(self, mode: str, start_xy: np.ndarray, start_yaw: float):
+        import mujoco
+
+        if mode not in CAMERAS:
+            raise UniactInputError(f"--camera must be one of {', '.join(CAMERAS)}, got {mode!r}")
+        self.mode = mode
+        self.cam = mujoco.MjvCamera()
+        self.cam.distance, self.cam.elevation = CAMERA_DISTANCE, -10.0
+        self.xy, self.yaw = np.array(start_xy, dtype=np.float64), start_yaw
+
+    def update(self, xy: np.ndarray, yaw: float, smooth: float) -> "mujoco.MjvCamera":  # noqa: F821
+        self.xy += smooth * (np.asarray(xy) - self.xy)
+        self.yaw += smooth * math.remainder(yaw - self.yaw, 2 * math.pi)
+        # MuJoCo's azimuth is the direction the camera looks in; the robot faces +x at yaw 0.
+        if self.mode == "side":
+            azimuth = 90.0  # from the robot's right, fixed in the world
+        elif self.mode == "front":
+            azimuth = 180.0  # facing the robot's starting heading
+        else:  # three-quarter front view that turns with the robot
+            azimuth = math.degrees(self.yaw) + 180.0 - 30.0
+        self.cam.azimuth = azimuth
+        self.cam.lookat[:] = [self.xy[0], self.xy[1], LOOK_HEIGHT]
+        return self.cam
+
+
+def _add_segments(scene, points: np.ndarray, rgba: np.ndarray, width: float = 0.014, height: float = 0.004) -> None:
+    import mujoco
+
+    for a, b in zip(points[:-1], points[1:]):
+        if scene.ngeom >= scene.maxgeom:
+            return
+        if np.linalg.norm(b[:2] - a[:2]) < 1e-4:
+            continue
+        geom = scene.geoms[scene.ngeom]
+        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3), np.eye(3).ravel(), rgba)
+        mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, width,
+                             np.array([a[0], a[1], height]), np.array([b[0], b[1], height]))  # fmt: skip
+        scene.ngeom += 1
+
+
+def _thin(points: np.ndarray, step: float = 0.05) -> np.ndarray:
+    """Points at least ``step`` m apart (keeps the overlay within MuJoCo's geom budget)."""
+    kept = [points[0]]
+    for p in points[1:]:
+        if np.linalg.norm(p[:2] - kept[-1][:2]) >= step:
+            kept.append(p)
+    return np.asarray(kept)
+
+
+def render_frames(
+    clip: MotionClip,
+    fps: float = 15.0,
+    size: tuple[int, int] = DEFAULT_SIZE,
+    camera: str = "follow",
+    target_path: np.ndarray | None = None,
+    picks: np.ndarray | None = None,
+) -> list[np.ndarray]:
+    """RGB frames ``[H, W, 3]`` of ``clip`` at ``fps`` (or only the frame indices ``picks`` of the
+    resampled clip). ``target_path`` ``[K, 2|3]`` is drawn on the floor."""
+    import mujoco
+
+    from uniact_core.g1_model import JOINT_QPOS
+    from uniact_core.render_scene import render_model, scene_option
+
     clip = clip.resample(fps)
-    model = build_model(scene=True)
+    target = None if target_path is None else np.asarray(target_path, dtype=np.float64)
+    placed = _place(clip, target)
+    model = render_model()
+    width, height = size
+    model.vis.global_.offwidth, model.vis.global_.offheight = max(width, 640), max(height, 480)
     data = mujoco.MjData(model)
-    if clip.root_pos is None:
-        root_pos, root_quat = G1Kinematics(model=build_model(scene=False)).ground_root(clip.dof_pos)
-    else:
-        root_pos, root_quat = clip.root_pos, clip.root_quat if clip.root_quat is not None else np.tile([1.0, 0, 0, 0], (clip.num_frames, 1))
     try:
         renderer = mujoco.Renderer(model, height, width)
     except Exception as exc:  # no GL context: say how to get one
@@ -37,61 +175,121 @@ def _frames(clip: MotionClip, fps: float, width: int, height: int, path: np.ndar
             f"MuJoCo cannot render here ({exc}); install Mesa (Debian: libegl1 libgl1 or libosmesa6) "
             "and set MUJOCO_GL=egl or osmesa"
         ) from exc
-    camera = mujoco.MjvCamera()
-    camera.distance, camera.elevation, camera.azimuth = 2.4, -12.0, 150.0
-    if path is None and clip.root_pos is not None:
-        path = clip.root_pos[:: max(1, int(round(clip.fps / 5)))]
+    option = scene_option()
+    frames = range(clip.num_frames) if picks is None else [int(i) for i in picks]
+    view = _Camera(camera, placed.root_pos[frames[0], :2], _yaw(placed.root_quat[frames[0]]))
+    smooth = 1.0 if picks is not None else min(1.0, 3.0 / fps)  # ~1/3 s lag in a video; none in stills
+    target_line = None if target is None else _thin(target)
     images = []
-    for t in range(clip.num_frames):
-        data.qpos[:3] = root_pos[t]
-        data.qpos[3:7] = root_quat[t]
-        data.qpos[JOINT_QPOS] = clip.dof_pos[t]
-        mujoco.mj_forward(model, data)
-        camera.lookat[:] = [root_pos[t][0], root_pos[t][1], 0.7]
-        renderer.update_scene(data, camera)
-        if path is not None:
-            scene = renderer.scene
-            for point in path:
-                if scene.ngeom >= scene.maxgeom:
-                    break
-                mujoco.mjv_initGeom(
-                    scene.geoms[scene.ngeom], mujoco.mjtGeom.mjGEOM_SPHERE, np.array([0.04, 0, 0]),
-                    np.array([point[0], point[1], 0.01]), np.eye(3).ravel(), np.array([1.0, 0.8, 0.1, 1.0], dtype=np.float32),
-                )  # fmt: skip
-                scene.ngeom += 1
-        images.append(renderer.render().copy())
-    renderer.close()
+    try:
+        for t in frames:
+            data.qpos[:3] = placed.root_pos[t]
+            data.qpos[3:7] = placed.root_quat[t]
+            data.qpos[JOINT_QPOS] = placed.dof_pos[t]
+            mujoco.mj_forward(model, data)
+            cam = view.update(placed.root_pos[t, :2], _yaw(placed.root_quat[t]), smooth)
+            renderer.update_scene(data, cam, option)
+            if target_line is not None:
+                _add_segments(renderer.scene, target_line, TARGET_RGBA)
+            walked = placed.root_pos[: t + 1]
+            if np.ptp(placed.root_pos[:, :2], axis=0).max() > 0.05 and len(walked) > 1:
+                _add_segments(renderer.scene, _thin(walked), WALKED_RGBA, width=0.016, height=0.008)
+            images.append(renderer.render().copy())
+    finally:
+        renderer.close()
     return images
 
 
-def render_clip(clip: MotionClip, out: str | os.PathLike, fps: float = 15.0, width: int = 320, height: int = 240) -> Path:
-    """Write ``.mp4``, ``.gif`` or ``.png`` (a strip of 5 frames spread over the clip)."""
-    out = Path(out)
-    suffix = out.suffix.lower()
-    if suffix not in (".mp4", ".gif", ".png"):
-        raise UniactInputError(f"{out}: render to .mp4, .gif or .png")
+def _label(image: np.ndarray, text: str) -> np.ndarray:
+    from PIL import Image, ImageDraw
+
+    picture = Image.fromarray(image)
+    draw = ImageDraw.Draw(picture)
+    draw.rectangle([0, 0, 8 + 7 * len(text), 20], fill=(30, 30, 30))
+    draw.text((5, 4), text, fill=(255, 255, 255))
+    return np.asarray(picture)
+
+
+def _write(images: list[np.ndarray], out: Path, fps: float, strip: bool) -> Path:
     from PIL import Image
 
     from uniact_core.atomic import atomic_path
 
-    if suffix == ".png":
-        picks = np.linspace(0, clip.num_frames - 1, 5).round().astype(int)
-        strip = MotionClip(clip.dof_pos[picks], clip.fps, None if clip.root_pos is None else clip.root_pos[picks],
-                           None if clip.root_quat is None else clip.root_quat[picks])  # fmt: skip
-        path = None if clip.root_pos is None else clip.root_pos[:: max(1, int(round(clip.fps / 5)))]
-        images = _frames(strip, strip.fps, width, height, path)
-        with atomic_path(out) as tmp:
-            Image.fromarray(np.concatenate(images, axis=1)).save(tmp, format="PNG")
-        return out
-    images = _frames(clip, fps, width, height)
+    suffix = out.suffix.lower()
     with atomic_path(out) as tmp:
-        if suffix == ".gif":
+        if suffix == ".png":
+            Image.fromarray(np.concatenate(images, axis=1) if strip else images[0]).save(tmp, format="PNG")
+        elif suffix == ".gif":
             frames = [Image.fromarray(i) for i in images]
             frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:], duration=int(1000 / fps), loop=0)
         else:
-            import imageio.v2 as imageio
+            import imageio_ffmpeg
 
-            with imageio.get_writer(tmp, format="FFMPEG", fps=fps, codec="libx264", macro_block_size=8) as writer:
-                for image in images:
-                    writer.append_data(image)
+            height, width = images[0].shape[:2]
+            # imageio-ffmpeg's own ffmpeg binary; yuv420p so every player opens it.
+            writer = imageio_ffmpeg.write_frames(str(tmp), (width, height), fps=fps, codec="libx264",
+                                                 pix_fmt_out="yuv420p", quality=7, macro_block_size=1,
+                                                 output_params=["-f", "mp4"])  # fmt: skip
+            writer.send(None)
+            for image in images:
+                writer.send(np.ascontiguousarray(image))
+            writer.close()
     return out
+
+
+def _check_out(out: str | os.PathLike) -> Path:
+    out = Path(out)
+    if out.suffix.lower() not in (".mp4", ".gif", ".png"):
+        raise UniactInputError(f"{out}: render to .mp4, .gif or .png")
+    return out
+
+
+def render_clip(
+    clip: MotionClip,
+    out: str | os.PathLike,
+    fps: float = 15.0,
+    size: tuple[int, int] = DEFAULT_SIZE,
+    camera: str = "follow",
+    target_path: np.ndarray | None = None,
+    strip: int = 5,
+) -> Path:
+    """Write ``.mp4``, ``.gif`` or ``.png`` (a strip of ``strip`` frames spread over the clip; 1: one
+    frame from the middle)."""
+    out = _check_out(out)
+    picks = None
+    if out.suffix.lower() == ".png":
+        n = clip.resample(fps).num_frames
+        picks = np.array([n // 2]) if strip <= 1 else np.linspace(0, n - 1, strip).round().astype(int)
+    images = render_frames(clip, fps, size, camera, target_path, picks)
+    return _write(images, out, fps, strip > 1)
+
+
+def render_side_by_side(
+    reference: MotionClip,
+    tracked: MotionClip,
+    out: str | os.PathLike,
+    fps: float = 15.0,
+    size: tuple[int, int] = DEFAULT_SIZE,
+    camera: str = "follow",
+    target_path: np.ndarray | None = None,
+    labels: tuple[str, str] = ("reference", "tracked"),
+) -> Path:
+    """Reference (left) and tracked robot (right), each panel ``size``, same camera mode; the
+    tracked panel's video stops where the tracked clip does (e.g. a fall that ended the run)."""
+    out = _check_out(out)
+    n = min(reference.resample(fps).num_frames, tracked.resample(fps).num_frames)
+    picks = np.arange(n)
+    if out.suffix.lower() == ".png":
+        picks = np.array([n // 2])
+    left = render_frames(reference, fps, size, camera, target_path, picks)
+    right = render_frames(tracked, fps, size, camera, target_path, picks)
+    images = [np.concatenate([_label(a, labels[0]), _label(b, labels[1])], axis=1) for a, b in zip(left, right)]
+    return _write(images, out, fps, strip=False)
+
+
+def trajectory_points(path: str | os.PathLike) -> np.ndarray:
+    """Positions ``[N, 2]`` of a trajectory file, read by the trajectory plugin's own loader."""
+    from uniact_core.plugins import get_registry
+
+    trajectory = get_registry().modality("trajectory").load(path)
+    return np.asarray(trajectory.positions, dtype=np.float64)[:, :2]
