@@ -298,14 +298,19 @@ def data_show_command(
 
 def render_command(
     clip: Path = typer.Argument(..., help="A MotionClip .npz."),
-    out: Path = typer.Option(..., "--out", help=".mp4, .gif or .png (a strip of 5 frames)."),
+    out: Path = typer.Option(..., "--out", help=".mp4, .gif or .png (a strip of --strip frames)."),
     fps: float = typer.Option(15.0, "--fps"),
+    size: str = typer.Option("640x480", "--size", help="Frame size WIDTHxHEIGHT."),
+    camera: str = typer.Option("follow", "--camera", help="follow (turns with the robot), side or front."),
+    trajectory: Optional[Path] = typer.Option(None, "--trajectory", help="Target path (.json/.csv) drawn on the floor."),
+    strip: int = typer.Option(5, "--strip", help=".png only: frames in the strip (1: the middle frame)."),
 ) -> None:
-    """Render a motion with MuJoCo's offscreen renderer."""
+    """Render a motion of the real G1 (meshes, shadows, a camera following the pelvis) with MuJoCo."""
     from uniact_core.motion import MotionClip
-    from uniact_core.render import render_clip
+    from uniact_core.render import parse_size, render_clip, trajectory_points
 
-    render_clip(MotionClip.load(clip), out, fps=fps)
+    target = trajectory_points(trajectory) if trajectory else None
+    render_clip(MotionClip.load(clip), out, fps=fps, size=parse_size(size), camera=camera, target_path=target, strip=strip)
     console.print(f"rendered {out}")
 
 
@@ -326,6 +331,7 @@ def build_app() -> typer.Typer:
     from uniact_core.generator.commands import generate_command, train_generator_command
     from uniact_core.sim.commands import track_command
     from uniact_core.streaming.commands import bench_latency_command, client_command, serve_command
+    from uniact_core.tokens_command import detokenize_command, tokenize_command
 
     app = typer.Typer(
         name="uniact",
@@ -348,6 +354,8 @@ def build_app() -> typer.Typer:
     app.command("serve")(serve_command)
     app.command("client")(client_command)
     app.command("track")(track_command)
+    app.command("tokenize")(tokenize_command)
+    app.command("detokenize")(detokenize_command)
     data = sub("data", "Build, inspect, import and export datasets.")
     data.command("synth")(data_synth_command)
     data.command("show")(data_show_command)

@@ -29,10 +29,10 @@ from uniact_core.motion import MotionClip
 
 CAMERAS = ("follow", "side", "front")
 DEFAULT_SIZE = (640, 480)
-#: Camera distance (m) at MuJoCo's default 45 deg vertical field of view: the frame is 1.8 m tall at
-#: the robot, so the 1.3 m G1 fills about 70 % of its height.
-CAMERA_DISTANCE = 2.2
-LOOK_HEIGHT = 0.62  # about half the G1's height
+#: Camera distance (m) at MuJoCo's default 45 deg vertical field of view: the frame is 2.0 m tall at
+#: the robot, so the 1.3 m G1 fills about 65 % of its height.
+CAMERA_DISTANCE = 2.4
+LOOK_HEIGHT = 0.68  # a little above half the G1's height: raised hands stay in the frame
 TARGET_RGBA = np.array([1.0, 0.55, 0.1, 1.0], dtype=np.float32)
 WALKED_RGBA = np.array([0.15, 0.45, 0.95, 1.0], dtype=np.float32)
 
