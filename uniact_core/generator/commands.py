@@ -126,7 +126,8 @@ def generate_command(
         f"{timing.tokens_per_s:.0f} tokens/s, {rtf:.1f}x real time"
     )
     if render:
-        from uniact_core.render import render_clip
+        from uniact_core.render import render_clip, trajectory_points
 
-        render_clip(clip, render)
+        # A trajectory instruction: its path on the floor, and the walk its stance feet imply.
+        render_clip(clip, render, target_path=trajectory_points(trajectory) if trajectory else None)
         typer.echo(f"rendered {render}")
