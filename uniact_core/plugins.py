@@ -14,7 +14,7 @@ import os
 import threading
 from dataclasses import dataclass, field
 from importlib import metadata
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 import pluggy
 
@@ -22,6 +22,9 @@ from uniact_core import hookspecs
 from uniact_core.errors import PluginConflictError, PluginError, UniactError
 from uniact_core.tokenizer import ModalityTokenizer
 from uniact_core.tracker import Tracker
+
+if TYPE_CHECKING:
+    from uniact_core.sim.judge import Judge
 
 ENTRY_POINT_GROUP = "uniact"
 
@@ -132,15 +135,32 @@ class Registry:
         except KeyError:
             raise PluginError(f"unknown modality {name!r}; loaded: {', '.join(sorted(self.modalities)) or 'none'}") from None
 
-    def tracker(self, name: str, **options: Any) -> Tracker:
+    def tracker(self, name: str, sim_config: Any = None, **options: Any) -> "Judge":
+        """The tracker ``name`` (``factory(**options)``) inside the core's judge: a
+        :class:`uniact_core.sim.Judge` with its own G1 simulation (``sim_config``: a
+        :class:`uniact_core.sim.SimConfig`, e.g. with randomization)."""
         try:
             entry = self.trackers[name]
         except KeyError:
             raise PluginError(f"unknown tracker {name!r}; loaded: {', '.join(sorted(self.trackers)) or 'none'}") from None
-        return entry.factory(**options)
+        controller = entry.factory(**options)
+        if not isinstance(controller, Tracker):
+            raise PluginError(f"tracker {name!r} of {_who(entry.plugin)}: its factory returned {controller!r}, "
+                              "not a uniact_core.tracker.Tracker")  # fmt: skip
+        from uniact_core.sim.judge import Judge  # mujoco: only when a tracker is used
+
+        return Judge(controller, sim_config)
 
     def register_commands(self, app: Any) -> None:
-        self.manager.hook.register_commands(app=app)
+        """Let every plugin add its commands; one that raises is recorded in ``failures`` (its
+        commands are missing) and the others' commands, and the core's, still work."""
+        for impl in self.manager.hook.register_commands.get_hookimpls():
+            try:
+                impl.function(app=app)
+            except Exception as exc:
+                info = self.plugins.get(impl.plugin_name)
+                self.failures.append(PluginFailure(impl.plugin_name, info.distribution if info else None,
+                                                   f"its commands failed to load: {type(exc).__name__}: {exc}"))  # fmt: skip
 
 
 _HOOK_NAMES = ("register_modalities", "register_trackers", "register_commands")

@@ -9,6 +9,11 @@ ranks) and motion 15,360 / music 6,144 / trajectory 60 this is exactly Table A1.
 ``append``: the same block goes after the text vocabulary and its special tokens (for resizing
 a pretrained embedding without giving up any text id).
 
+Both are promises about a *fresh* allocation (``uniact vocab``, training a new model). A trained
+checkpoint pins the layout it was trained with (:func:`pinned_vocabulary`): its ids never move
+when plugins are installed or removed, modalities installed later get ids after its ranges, and
+only a missing or changed tokenizer the model needs is an error.
+
 Delimiters (``<text>``, ``</text>``, ``<music>``, ...) go in the special-token region after the
 text model's own special tokens, as Qwen's special tokens do. Codebook order is
 ``(tokenizer.order, name)``, never plugin call order.
@@ -20,7 +25,7 @@ import bisect
 import json
 import logging
 from dataclasses import asdict, dataclass
-from typing import Any, Literal, Sequence
+from typing import Any, Callable, Literal, Sequence
 
 import numpy as np
 
@@ -59,10 +64,14 @@ class Range:
 class UnifiedVocabulary:
     """Maps local codes of each modality to global ids and back."""
 
-    def __init__(self, mode: Mode, ranges: Sequence[Range], tokenizers: dict[str, ModalityTokenizer] | None = None):
+    def __init__(self, mode: Mode, ranges: Sequence[Range], tokenizers: dict[str, ModalityTokenizer] | None = None,
+                 unavailable: dict[str, str] | None = None):  # fmt: skip
+        """``unavailable`` maps a modality whose ids are reserved but cannot be used (a pinned layout's
+        modality whose plugin is gone or changed) to the reason, given when it is asked for."""
         self.mode = mode
         self.ranges = sorted(ranges, key=lambda r: r.start)
         self.tokenizers = dict(tokenizers or {})
+        self.unavailable = dict(unavailable or {})
         for a, b in zip(self.ranges, self.ranges[1:]):
             if b.start < a.stop:
                 raise VocabularyError(
@@ -88,7 +97,14 @@ class UnifiedVocabulary:
 
     @property
     def modalities(self) -> list[str]:
-        return [r.name for r in self.ranges if r.kind in ("text", "codebook")]
+        """Modalities that can be used (their ids and a tokenizer); reserved ones are left out."""
+        return [r.name for r in self.ranges if r.kind in ("text", "codebook") and r.name not in self.unavailable]
+
+    @property
+    def conditions(self) -> list[str]:
+        """Usable modalities with a delimiter pair, i.e. that can condition generation."""
+        delimited = {r.name for r in self.ranges if r.kind == "delimiter"}
+        return [m for m in self.modalities if begin_token(m) in delimited]
 
     def special(self, name: str) -> int:
         entry = self._by_name.get(name)
@@ -119,6 +135,8 @@ class UnifiedVocabulary:
 
     # -- encoding through the registered tokenizers ----------------------------------------------
     def tokenizer(self, modality: str) -> ModalityTokenizer:
+        if modality in self.unavailable:
+            raise VocabularyError(self.unavailable[modality])
         if modality not in self.tokenizers:
             raise VocabularyError(f"no tokenizer for modality {modality!r} in this vocabulary")
         return self.tokenizers[modality]
@@ -126,7 +144,7 @@ class UnifiedVocabulary:
     def with_tokenizer(self, modality: str, tokenizer: ModalityTokenizer) -> "UnifiedVocabulary":
         """The same id layout with one modality's tokenizer swapped (e.g. a model's restricted text)."""
         self.tokenizer(modality)
-        return UnifiedVocabulary(self.mode, self.ranges, {**self.tokenizers, modality: tokenizer})
+        return UnifiedVocabulary(self.mode, self.ranges, {**self.tokenizers, modality: tokenizer}, self.unavailable)
 
     def encode(self, modality: str, raw: Any) -> np.ndarray:
         """Raw input → global ids (without delimiters)."""
@@ -252,3 +270,102 @@ def build_vocabulary(mode: Mode = "substitute", registry=None, checkpoints: dict
                   for e in entries]  # fmt: skip
     provenance = {e.tokenizer.name: (e.plugin.distribution, e.plugin.version) for e in entries}
     return VocabularyAllocator(mode).allocate(tokenizers, provenance)
+
+
+def pinned_vocabulary(
+    layout: dict[str, Any],
+    registry=None,
+    checkpoints: dict[str, Any] | None = None,
+    required: Sequence[str] = (),
+    source: str = "checkpoint",
+    accept: Callable[[str, ModalityTokenizer], str | None] | None = None,
+) -> UnifiedVocabulary:
+    """The vocabulary a checkpoint was trained with, on the installed plugins.
+
+    Every recorded range keeps its ids. Each recorded modality takes the installed tokenizer of
+    that name (from ``checkpoints[name]`` when given) if it is the same one: same distribution,
+    same codebook size (for text: same ranks and special tokens) and whatever ``accept`` checks
+    (the generator's weight digests). A modality that is missing or changed keeps its ids reserved;
+    it is an error now if it is in ``required``, else when it is used. Installed modalities the
+    layout lacks get ids after its last one, in ``(order, name)`` order, with their delimiters.
+    """
+    from uniact_core.plugins import get_registry
+
+    if layout.get("format") != LAYOUT_FORMAT:
+        raise VocabularyError(f"{source}: unknown vocabulary layout format {layout.get('format')!r}")
+    mode = layout.get("mode")
+    if mode not in ("substitute", "append"):
+        raise VocabularyError(f"{source}: unknown allocation mode {mode!r}")
+    registry = registry or get_registry()
+    checkpoints = checkpoints or {}
+    ranges = [Range(**r) for r in layout["ranges"]]
+    tokenizers: dict[str, ModalityTokenizer] = {}
+    unavailable: dict[str, str] = {}
+    for pinned in (r for r in ranges if r.kind in ("text", "codebook")):
+        entry = registry.modalities.get(pinned.name)
+        tokenizer = None
+        if entry is None:
+            reason = f"the {source} needs the {pinned.name!r} modality ({_origin(pinned)}), but no loaded plugin provides it"
+            failed = [f for f in registry.failures if pinned.distribution in (f.distribution, f.name)]
+            if failed:
+                reason += f" ({failed[0].distribution or failed[0].name} did not load: {failed[0].error})"
+        else:
+            tokenizer = entry.tokenizer.at(checkpoints[pinned.name]) if pinned.name in checkpoints else entry.tokenizer
+            reason = _changed(pinned, entry.plugin.distribution, tokenizer, ranges, source)
+            if reason is None and accept is not None:
+                reason = accept(pinned.name, tokenizer)
+            if reason is None and entry.plugin.version != pinned.version:
+                log.warning("%s: %s was %s %s, now %s", source, pinned.name, pinned.distribution, pinned.version,
+                            entry.plugin.version)  # fmt: skip
+        if reason is not None:
+            if pinned.name in required:
+                raise VocabularyError(reason)
+            unavailable[pinned.name] = reason
+        elif pinned.kind == "text":
+            assert isinstance(tokenizer, TextTokenizer)
+            tokenizers[pinned.name] = tokenizer.restricted(pinned.size) if pinned.size < tokenizer.codebook_size else tokenizer
+        else:
+            tokenizers[pinned.name] = tokenizer  # type: ignore[assignment]
+
+    # Modalities installed after the checkpoint was made: after its last id, never between its ranges.
+    known = {r.name for r in ranges}
+    cursor = max(r.stop for r in ranges)
+    new = sorted((e for e in registry.modalities.values() if e.tokenizer.name not in known and not e.tokenizer.is_text),
+                 key=lambda e: (e.tokenizer.order, e.tokenizer.name))  # fmt: skip
+    for entry in new:
+        tokenizer = entry.tokenizer
+        origin = {"distribution": entry.plugin.distribution, "version": entry.plugin.version}
+        ranges.append(Range(tokenizer.name, "codebook", cursor, tokenizer.codebook_size, **origin))
+        cursor += tokenizer.codebook_size
+        tokenizers[tokenizer.name] = tokenizer
+    for entry in new:
+        if entry.tokenizer.is_condition:
+            for token in (begin_token(entry.tokenizer.name), end_token(entry.tokenizer.name)):
+                ranges.append(Range(token, "delimiter", cursor, 1))
+                cursor += 1
+    return UnifiedVocabulary(mode, ranges, tokenizers, unavailable)
+
+
+def _origin(r: Range) -> str:
+    return f"{r.distribution} {r.version}" if r.distribution else "registered by hand"
+
+
+def _changed(pinned: Range, distribution: str | None, tokenizer: ModalityTokenizer, ranges: list[Range], source: str) -> str | None:
+    """Why the installed ``tokenizer`` is not the one behind ``pinned``, or ``None``."""
+    name = pinned.name
+    if distribution != pinned.distribution:
+        return (f"the {source} was trained with the {name!r} modality of {pinned.distribution or 'a hand-registered plugin'}, "
+                f"but {distribution or 'a hand-registered plugin'} provides it now")  # fmt: skip
+    if pinned.kind == "text":
+        if not isinstance(tokenizer, TextTokenizer):
+            return f"the {source}'s text modality {name!r} is not a text vocabulary now"
+        recorded = [(r.name, r.start) for r in ranges if r.kind == "text_special"]
+        specials = sorted(tokenizer.special_tokens.items(), key=lambda kv: kv[1])
+        ranks = recorded[0][1] if recorded else pinned.size
+        if specials != recorded or tokenizer.codebook_size < pinned.size or (recorded and tokenizer.codebook_size != ranks):
+            return (f"the {source} was trained with a text vocabulary of {ranks:,} ranks and {len(recorded)} special "
+                    f"tokens; {name!r} has {tokenizer.codebook_size:,} and {len(specials)} now")  # fmt: skip
+        return None
+    if tokenizer.codebook_size != pinned.size:
+        return f"the {source} was trained with {pinned.size:,} {name} codes; the installed {name} tokenizer has {tokenizer.codebook_size:,}"
+    return None

@@ -51,16 +51,45 @@ def _same_weights(have: dict[str, str] | None, want: dict[str, str]) -> bool:
     return have is not None and have["sha256"] == want["sha256"]
 
 
-def vocabulary_for(path: Path, recorded: dict[str, dict[str, str]], mode: str, registry=None) -> UnifiedVocabulary:
-    """The installed plugins' vocabulary, with each recorded tokenizer whose weights differ from the
-    installed one read from its recorded directory (relative to the generator's ``path``)."""
-    from uniact_core.plugins import get_registry
-    from uniact_core.vocabulary import build_vocabulary
+def read_checkpoint_meta(path: Path) -> dict[str, Any]:
+    meta_file = Path(path) / "generator.json"
+    if not meta_file.is_file():
+        raise MissingCheckpointError(f"no generator at {path}; train one with `uniact train generator --data DIR --out {path}`")
+    return json.loads(meta_file.read_text())
 
+
+def checkpoint_vocabulary(path: str | os.PathLike, registry=None, meta: dict[str, Any] | None = None) -> UnifiedVocabulary:
+    """The vocabulary the generator at ``path`` was trained with, pinned (its ids never move), on the
+    installed plugins. Each recorded trained tokenizer whose weights differ from the installed one
+    is read from its recorded directory (relative to ``path``), so an ablation's generator decodes
+    with its own tokenizer. Text and the target modality must be there unchanged; any other
+    missing or changed modality is an error only when an instruction uses it."""
+    from uniact_core.plugins import get_registry
+    from uniact_core.vocabulary import pinned_vocabulary
+
+    path = Path(path)
+    meta = meta or read_checkpoint_meta(path)
+    recorded = meta.get("tokenizers", {})  # absent in checkpoints written before it was recorded
     registry = registry or get_registry()
     swaps = {m: (path / want["checkpoint"]).resolve() for m, want in recorded.items()
-             if m in registry.modalities and not _same_weights(registry.modalities[m].tokenizer.weights(), want)}  # fmt: skip
-    return build_vocabulary(mode, registry, checkpoints=swaps)  # type: ignore[arg-type]
+             if m in registry.modalities and not _same_weights(registry.modalities[m].tokenizer.weights(), want)
+             and (path / want["checkpoint"]).is_dir()}  # fmt: skip
+    source = f"generator checkpoint {path}"
+
+    def accept(modality: str, tokenizer) -> str | None:
+        return _weights_problem(tokenizer, recorded[modality], modality, source) if modality in recorded else None
+
+    required = ("text", meta.get("spec", {}).get("target_modality", "motion"))
+    return pinned_vocabulary(meta["layout"], registry, swaps, required, source, accept)
+
+
+def _weights_problem(tokenizer, want: dict[str, str], modality: str, source: str) -> str | None:
+    have = tokenizer.weights()
+    if _same_weights(have, want):
+        return None
+    found = f"{have['checkpoint']} (sha256 {have['sha256'][:12]})" if have else "no trained weights"
+    return (f"{source}: trained with the {modality} tokenizer at {want['checkpoint']} (sha256 {want['sha256'][:12]}), "
+            f"but the vocabulary has {found}; restore that tokenizer directory")  # fmt: skip
 
 
 def check_tokenizers(vocab: UnifiedVocabulary, recorded: dict[str, dict[str, str]], source: str) -> None:
@@ -68,13 +97,8 @@ def check_tokenizers(vocab: UnifiedVocabulary, recorded: dict[str, dict[str, str
     for modality, want in recorded.items():
         if modality not in vocab.modalities:
             raise VocabularyError(f"{source}: trained with a {modality} tokenizer, but no plugin provides {modality!r}")
-        have = vocab.tokenizer(modality).weights()
-        if not _same_weights(have, want):
-            found = f"{have['checkpoint']} (sha256 {have['sha256'][:12]})" if have else "no trained weights"
-            raise VocabularyError(
-                f"{source}: trained with the {modality} tokenizer at {want['checkpoint']} (sha256 "
-                f"{want['sha256'][:12]}), but the vocabulary has {found}; restore that tokenizer directory"
-            )
+        if (problem := _weights_problem(vocab.tokenizer(modality), want, modality, source)) is not None:
+            raise VocabularyError(problem)
 
 
 @dataclass
@@ -133,7 +157,7 @@ def compact_ids(vocab: UnifiedVocabulary, text_ids: set[int]) -> np.ndarray:
 class MotionGenerator:
     """A causal LM over the unified vocabulary, with the id map and the spec it was built with."""
 
-    def __init__(self, vocab: UnifiedVocabulary, model, id_map: IdMap, spec: GeneratorSpec):
+    def __init__(self, vocab: UnifiedVocabulary, model, id_map: IdMap, spec: GeneratorSpec, trained: list[str] | None = None):
         if spec.mode == "compact":
             # The text ids this model has rows for; BPE over them (plus bytes) never leaves the map.
             text = vocab.range_of("text")
@@ -143,6 +167,8 @@ class MotionGenerator:
         self.model = model
         self.id_map = id_map
         self.spec = spec
+        # Modalities of the layout it was trained on; ones installed later have ids but no training.
+        self.trained = list(trained) if trained is not None else list(vocab.modalities)
 
     # -- construction --------------------------------------------------------------------------
     @classmethod
@@ -224,17 +250,12 @@ class MotionGenerator:
         hf_logging.disable_progress_bar()  # a progress bar per load clutters `uniact generate`
 
         path = Path(path)
-        meta_file = path / "generator.json"
-        if not meta_file.is_file():
-            raise MissingCheckpointError(
-                f"no generator at {path}; train one with `uniact train generator --data DIR --out {path}`"
-            )
-        meta = json.loads(meta_file.read_text())
-        recorded = meta.get("tokenizers", {})  # absent in checkpoints written before it was recorded
+        meta = read_checkpoint_meta(path)
         if vocab is None:
-            vocab = vocabulary_for(path, recorded, meta["layout"]["mode"], registry)
-        check_tokenizers(vocab, recorded, source=f"generator checkpoint {path}")
-        vocab.check_layout(meta["layout"], source=f"generator checkpoint {path}")
+            vocab = checkpoint_vocabulary(path, registry, meta)
+        else:  # a vocabulary handed in must be exactly the checkpoint's
+            check_tokenizers(vocab, meta.get("tokenizers", {}), source=f"generator checkpoint {path}")
+            vocab.check_layout(meta["layout"], source=f"generator checkpoint {path}")
         spec = GeneratorSpec(**meta["spec"])
         rows = np.load(path / "id_map.npy")
         id_map = IdMap(rows, max(vocab.size, int(rows.max()) + 1))
@@ -247,9 +268,17 @@ class MotionGenerator:
             model = PeftModel.from_pretrained(base, path / "adapter")
         else:
             model = AutoModelForCausalLM.from_pretrained(path / "model", dtype=torch.float32)
-        return cls(vocab, model.eval(), id_map, spec)
+        trained = [r["name"] for r in meta["layout"]["ranges"] if r["kind"] in ("text", "codebook")]
+        return cls(vocab, model.eval(), id_map, spec, trained)
 
     # -- helpers -------------------------------------------------------------------------------
+    def condition_tokenizer(self, modality: str):
+        """The tokenizer of a condition this model can take; a one-line error naming why not otherwise."""
+        if modality not in self.trained:
+            raise UniactInputError(f"this generator was not trained with {modality} conditions (it knows "
+                                   f"{', '.join(m for m in self.trained if m in self.vocab.conditions)})")  # fmt: skip
+        return self.vocab.tokenizer(modality)
+
     def base_lm(self):
         """The plain ``Qwen2ForCausalLM`` (LoRA adapters merged for inference)."""
         model = self.model
