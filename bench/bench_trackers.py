@@ -17,13 +17,10 @@ import numpy as np  # noqa: E402
 
 
 def _make(name: str, policy: str | None):
-    from uniact_beyondmimic import trackers
+    """The tracker inside the core's judge (sim + fall rule): what every command runs."""
+    from uniact_core.plugins import get_registry
 
-    if name == "pd":
-        return trackers.PDTracker()
-    if name == "holosoma-wbt":
-        return trackers.HolosomaWBTTracker()
-    return trackers.BeyondMimicTracker(policy)
+    return get_registry().tracker(name, **({"policy": policy} if name == "beyondmimic" and policy else {}))
 
 
 def _run(name: str, policy: str | None, steps: int) -> float:

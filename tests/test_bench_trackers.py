@@ -10,7 +10,7 @@ import pytest
 
 from uniact_core.motion import MotionClip
 
-from uniact_beyondmimic.benchmark import (
+from uniact_core.evaluation.tracking import (
     CATEGORIES,
     SETTINGS,
     corrupt,

@@ -9,7 +9,7 @@ from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
 
 import uniact_beyondmimic
-from uniact_beyondmimic.sim import G1Sim
+from uniact_core.sim import G1Sim, Judge
 
 from conftest import run_cli, wheel_available as _wheel_available
 
@@ -164,7 +164,7 @@ def test_student_onnx_round_trip(tmp_path):
     # ... and it drives the robot through the generic policy tracker
     from uniact_beyondmimic.trackers import BeyondMimicTracker
 
-    result = BeyondMimicTracker(path).run(waving_clip(0.2))
+    result = Judge(BeyondMimicTracker(path)).run(waving_clip(0.2))
     assert len(result.dof_pos) == 10
 
 

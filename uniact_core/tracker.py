@@ -1,14 +1,24 @@
-"""The interface every motion tracker implements: follow a joint-space reference in physics."""
+"""The interface a motion tracker implements: a controller that maps what it observes of the
+simulated G1 to PD targets (or joint torques). The core steps the simulation and judges it.
+
+A tracker never steps physics and never reports its own falls: :class:`uniact_core.sim.Judge`
+owns one :class:`~uniact_core.sim.G1Sim` per tracker, builds an :class:`Observation` at every
+control step, applies the tracker's :meth:`Tracker.act`, and applies the one fall rule
+(:mod:`uniact_core.sim.fall`) — so every tracker is measured by the same judge.
+"""
 
 from __future__ import annotations
 
 import abc
 from dataclasses import dataclass, field
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar, Union
 
 import numpy as np
 
 from uniact_core.motion import MotionClip
+
+if TYPE_CHECKING:  # the simulation imports mujoco; the interface does not need it at import time
+    from uniact_core.sim.g1 import RobotView
 
 
 @dataclass
@@ -19,7 +29,7 @@ class TrackResult:
     root_pos: np.ndarray  # [T, 3] world
     root_quat: np.ndarray  # [T, 4] wxyz
     joint_error: np.ndarray  # [T] mean |q - q_ref| (rad)
-    fell: bool
+    fell: bool  # the judge's verdict, never the tracker's
     fall_step: int | None = None
     info: dict[str, Any] = field(default_factory=dict)
 
@@ -29,52 +39,66 @@ class TrackResult:
 
 @dataclass
 class StepResult:
+    """The robot after one judged control step."""
+
     dof_pos: np.ndarray  # [29]
     root_pos: np.ndarray  # [3]
     root_quat: np.ndarray  # [4]
-    fell: bool
+    fell: bool  # the judge's verdict
+    reason: str | None = None  # why the judge called it a fall
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What a tracker sees at one control step (UniAct joint order, :func:`uniact_core.robot.g1`).
+
+    ``robot`` is a read-only view of the simulated robot (joint state, pelvis and torso
+    orientation, body-frame velocities, FK of a reference frame); the reference frame comes with
+    its velocity (given, or finite differences of consecutive frames)."""
+
+    robot: "RobotView"
+    ref_dof_pos: np.ndarray  # [29]
+    ref_dof_vel: np.ndarray  # [29]
+    step: int  # control steps since reset
+
+
+@dataclass(frozen=True)
+class Torques:
+    """Joint torques ``[29]`` (N·m, UniAct order) to hold for one control step; the judge clips
+    them to the G1's effort limits, as it does PD torques."""
+
+    tau: np.ndarray
+
+
+#: What :meth:`Tracker.act` returns: PD position targets ``[29]`` (rad) or :class:`Torques`.
+Action = Union[np.ndarray, Torques]
 
 
 class Tracker(abc.ABC):
-    """A physics-based tracker. One instance owns one simulated robot."""
+    """A controller for the simulated G1: observation → PD targets (or torques).
+
+    Subclasses set :attr:`name` and implement :meth:`act`. The judge runs PD at 200 Hz with the
+    gains of :meth:`gains` (the G1's own by default) towards the targets, ``200 / control_hz``
+    physics steps per control step."""
 
     name: ClassVar[str]
-    #: Policy (control) rate; references are resampled to it.
+    #: Policy (control) rate; references are resampled to it. Must divide the 200 Hz physics rate.
     control_hz: ClassVar[float] = 50.0
 
-    @abc.abstractmethod
-    def reset(self, initial_dof_pos: np.ndarray | None = None, seed: int | None = None) -> StepResult:
-        """Put the robot on the floor in the given (or default) pose."""
+    def reset(self, seed: int | None = None) -> None:
+        """Forget the previous episode (last action, clocks); called by the judge after it stood
+        the robot up. ``seed`` is the episode's seed, for stochastic controllers."""
 
     @abc.abstractmethod
-    def step(self, reference_dof_pos: np.ndarray, reference_dof_vel: np.ndarray | None = None) -> StepResult:
-        """Advance one control step towards one reference frame ``[29]``."""
+    def act(self, obs: Observation) -> Action:
+        """One control step: PD targets ``[29]`` (or :class:`Torques`) for ``obs``."""
+
+    def gains(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """PD gains ``(kp [29], kd [29])`` in UniAct order that this controller was trained
+        with, or ``None`` for the G1's (:attr:`uniact_core.robot.RobotSpec.kp` / ``kd``)."""
+        return None
 
     def weights(self) -> dict[str, str] | None:
         """``{"sha256": ...}`` of the trained policy behind this tracker, or ``None`` for a fixed
         controller; evaluations key their resumable results on it."""
         return None
-
-    def run(self, reference: MotionClip, seed: int | None = None) -> TrackResult:
-        """Track a whole clip, resampled to ``control_hz``; stops at the first fall."""
-        ref = reference.resample(self.control_hz)
-        vel = ref.dof_vel()
-        state = self.reset(ref.dof_pos[0], seed=seed)
-        rows, errors = [], []
-        fall_step = None
-        for t in range(ref.num_frames):
-            state = self.step(ref.dof_pos[t], vel[t])
-            rows.append(state)
-            errors.append(float(np.abs(state.dof_pos - ref.dof_pos[t]).mean()))
-            if state.fell:
-                fall_step = t
-                break
-        return TrackResult(
-            dof_pos=np.stack([r.dof_pos for r in rows]),
-            root_pos=np.stack([r.root_pos for r in rows]),
-            root_quat=np.stack([r.root_quat for r in rows]),
-            joint_error=np.asarray(errors),
-            fell=fall_step is not None,
-            fall_step=fall_step,
-            info={"tracker": self.name},
-        )

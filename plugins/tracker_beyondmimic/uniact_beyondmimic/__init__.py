@@ -1,5 +1,5 @@
-"""UniAct trackers in MuJoCo: a PD baseline, holosoma's pretrained BeyondMimic-style tracker and
-UniAct's own 151-D tracker distilled from it. See docs/TRACKERS.md."""
+"""UniAct trackers (controllers the core's judge steps in MuJoCo): PD baseline, holosoma's BeyondMimic-style
+tracker, UniAct's distilled 151-D student, and its DAgger training. Imports the core only. See docs/TRACKERS.md."""
 
 from uniact_core.hookspecs import hookimpl
 

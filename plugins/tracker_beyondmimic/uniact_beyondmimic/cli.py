@@ -1,37 +1,12 @@
-"""CLI commands: ``uniact track``, ``uniact train tracker`` and ``uniact bench trackers``."""
+"""CLI command ``uniact train tracker`` (``uniact track`` and ``uniact bench trackers`` are the core's:
+the judge is not a contestant)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 from typing import Optional
 
-import numpy as np
 import typer
-
-
-def track_command(
-    reference: Path = typer.Argument(..., help="Reference MotionClip .npz (29 joint positions)."),
-    tracker: str = typer.Option("holosoma-wbt", "--tracker", help="Tracker name (see `uniact plugins`)."),
-    policy: Optional[Path] = typer.Option(None, "--policy", help="ONNX policy file for policy trackers."),
-    seed: int = typer.Option(0, "--seed"),
-    out: Path = typer.Option(Path("result.npz"), "--out", help="Where to write the result .npz."),
-) -> None:
-    """Track a reference in MuJoCo and write what the robot did."""
-    from uniact_core.motion import MotionClip
-    from uniact_core.plugins import get_registry
-
-    from uniact_beyondmimic.evaluation import save_result, track_clip
-
-    clip = MotionClip.load(reference)
-    options = {"policy": str(policy)} if policy is not None else {}
-    t = get_registry().tracker(tracker, **options)
-    summary = save_result(out, *track_clip(t, clip, seed=seed))
-    fall = f" at {summary['fall_time_s']:.2f} s" if summary["fell"] else ""
-    typer.echo(
-        f"{tracker}: {summary['frames']} frames ({summary['frames'] / 50:.1f} s), "
-        f"fell={summary['fell']}{fall}, "
-        f"joint error {summary['mean_joint_error']:.3f} rad, MPJPE {summary['mpjpe_cm']:.1f} cm -> {out}"
-    )
 
 
 def train_tracker_command(
@@ -66,9 +41,4 @@ def train_tracker_command(
 def register(app: typer.Typer) -> None:
     from uniact_core.cli import group
 
-    app.command("track")(track_command)
     group(app, "train").command("tracker")(train_tracker_command)
-    from uniact_beyondmimic.benchmark import bench_trackers_command
-
-    group(app, "bench").command("trackers")(bench_trackers_command)
-    group(app, "eval").command("tracking")(bench_trackers_command)  # the Table 2 analog

@@ -21,10 +21,12 @@ import torch
 from torch import nn
 
 from uniact_core.robot import g1
+from uniact_core.sim import Judge, RandomizationConfig, SimConfig
+from uniact_core.sim.observations import build_observation
+from uniact_core.tracker import Observation, Tracker
 
 from uniact_beyondmimic.onnx_io import mlp_to_onnx
 from uniact_beyondmimic.references import dataset_clips, random_reference
-from uniact_beyondmimic.sim import RandomizationConfig, SimConfig
 
 #: UniAct tracker observation (paper §3.4): no global orientation.
 STUDENT_LAYOUT: list[tuple[str, int, float]] = [
@@ -116,34 +118,44 @@ def _save_torch(obj, path: Path) -> None:
         torch.save(obj, tmp)
 
 
-def rollout(teacher, student: Student | None, reference, beta: float, rng: np.random.Generator, seed: int):
-    """One DAgger episode. Returns (student obs [T,151], teacher actions [T,29], fell, mean joint error)."""
-    from uniact_beyondmimic.mdp import build_observation
+class DaggerMix(Tracker):
+    """The DAgger behaviour policy: each step the teacher's action with probability ``beta``, else
+    the student's; records the student's observation and the teacher's action of every state."""
 
-    ref = reference
-    vel = ref.dof_vel()
-    teacher.reset(ref.dof_pos[0], seed=seed)
-    obs_s, act_t, errors = [], [], []
-    fell = False
-    for t in range(ref.num_frames):
-        q_ref, v_ref = ref.dof_pos[t].astype(np.float64), vel[t].astype(np.float64)
-        teacher._prev_ref = q_ref
-        ctx = teacher.context(q_ref, v_ref)
-        o_t = build_observation(ctx, teacher.policy.spec.layout)
+    name = "dagger"
+
+    def __init__(self, teacher, student: Student | None, beta: float, rng: np.random.Generator) -> None:
+        self.teacher, self.student, self.beta, self.rng = teacher, student, beta, rng
+        self.obs_s: list[np.ndarray] = []
+        self.act_t: list[np.ndarray] = []
+
+    def gains(self):
+        return self.teacher.gains()
+
+    def reset(self, seed: int | None = None) -> None:
+        self.teacher.reset(seed)
+
+    def act(self, obs: Observation) -> np.ndarray:
+        ctx = self.teacher.context(obs)
+        o_t = build_observation(ctx, self.teacher.policy.spec.layout)
         o_s = build_observation(ctx, STUDENT_LAYOUT).astype(np.float32)
-        a_t = teacher.policy.act(o_t)
+        a_t = self.teacher.policy.act(o_t)
         a = a_t
-        if student is not None and rng.random() >= beta:
+        if self.student is not None and self.rng.random() >= self.beta:
             with torch.no_grad():
-                a = student(torch.from_numpy(o_s)[None])[0].numpy().astype(np.float64)
-        obs_s.append(o_s)
-        act_t.append(a_t.astype(np.float32))
-        teacher.sim.step(teacher.action_to_target(a))
-        errors.append(float(np.abs(teacher.sim.dof_pos() - q_ref).mean()))
-        if teacher.sim.fallen(q_ref):
-            fell = True
-            break
-    return np.stack(obs_s), np.stack(act_t), fell, float(np.mean(errors))
+                a = self.student(torch.from_numpy(o_s)[None])[0].numpy().astype(np.float64)
+        self.obs_s.append(o_s)
+        self.act_t.append(a_t.astype(np.float32))
+        return self.teacher.action_to_target(a)
+
+
+def rollout(teacher, student: Student | None, reference, beta: float, rng: np.random.Generator, seed: int,
+            sim_config: SimConfig | None = None):  # fmt: skip
+    """One DAgger episode, judged by the core's simulation and fall rule. Returns (student obs
+    [T,151], teacher actions [T,29], fell, mean joint error)."""
+    mix = DaggerMix(teacher, student, beta, rng)
+    result = Judge(mix, sim_config).run(reference, seed=seed)
+    return np.stack(mix.obs_s), np.stack(mix.act_t), result.fell, float(result.joint_error.mean())
 
 
 def train(out: str | os.PathLike, config: DistillConfig, log=print) -> dict:
@@ -153,7 +165,7 @@ def train(out: str | os.PathLike, config: DistillConfig, log=print) -> dict:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     sim_config = SimConfig(randomization=RandomizationConfig.paper() if config.randomize else RandomizationConfig())
-    teacher = HolosomaWBTTracker(sim_config=sim_config)
+    teacher = HolosomaWBTTracker()
     student = Student(hidden=tuple(config.hidden))
     optimizer = torch.optim.Adam(student.parameters(), lr=config.lr)
     ckpt_path = out / "checkpoint.pt"
@@ -180,7 +192,8 @@ def train(out: str | os.PathLike, config: DistillConfig, log=print) -> dict:
                 ref = pool[rng.integers(len(pool))]
             else:
                 ref = random_reference(rng, config.seconds)
-            o, a, fell, err = rollout(teacher, student if it > 0 else None, ref, beta, rng, seed=int(rng.integers(2**31)))
+            o, a, fell, err = rollout(teacher, student if it > 0 else None, ref, beta, rng, seed=int(rng.integers(2**31)),
+                                      sim_config=sim_config)
             obs.append(o), act.append(a), errs.append(err)
             falls += fell
         obs, act = np.concatenate(obs), np.concatenate(act)
@@ -222,11 +235,13 @@ def train(out: str | os.PathLike, config: DistillConfig, log=print) -> dict:
 
 
 def evaluate(tracker, n: int = 20, seed: int = 12345, seconds: float = 8.0) -> dict:
-    """Fall rate and mean joint error on ``n`` fresh random references (no randomization)."""
+    """Fall rate and mean joint error on ``n`` fresh random references (no randomization), as
+    the core's judge sees them."""
     rng = np.random.default_rng(seed)
     falls, errors = 0, []
+    judge = tracker if isinstance(tracker, Judge) else Judge(tracker)
     for _ in range(n):
-        result = tracker.run(random_reference(rng, seconds), seed=int(rng.integers(2**31)))
+        result = judge.run(random_reference(rng, seconds), seed=int(rng.integers(2**31)))
         falls += result.fell
         errors.append(float(result.joint_error.mean()))
     return {"references": n, "falls": falls, "mean_joint_error": float(np.mean(errors))}

@@ -4,7 +4,7 @@ What a tracker needs from a policy file, read from its metadata:
 
 * joint names (the policy's joint order), PD gains ``kp``/``kd``, default pose, action scale;
 * the observation layout: an ordered list of ``(term, dim, scale)`` whose terms are functions in
-  :mod:`uniact_beyondmimic.mdp`.
+  :mod:`uniact_core.sim.observations`.
 
 Recognised formats:
 
@@ -35,7 +35,7 @@ import numpy as np
 from uniact_core.errors import UniactError
 from uniact_core.robot import g1
 
-from uniact_beyondmimic import mdp
+from uniact_core.sim import observations as mdp
 
 
 class PolicyFormatError(UniactError):

@@ -15,7 +15,7 @@ All metrics are measured against the **clean** reference (the noisy or decoded c
 the tracker is fed), at the 50 Hz control rate, over the frames tracked before a fall:
 
 * MPJPE (cm): FK of all 30 bodies, root-relative, each in its own pelvis frame
-  (``uniact_beyondmimic.evaluation.metrics``, BeyondMimic's convention);
+  (:func:`uniact_core.sim.metrics.metrics`, BeyondMimic's convention);
 * joint velocity error (rad/s): mean |q̇ − q̇_ref| over joints and frames;
 * body velocity error (cm/s): mean ‖v − v_ref‖ of the root-relative body positions above (the
   unit of the paper's "Error vel.");
@@ -58,6 +58,8 @@ SETTING_TITLES = {
 TEXT_MPJPE_LIMIT_CM = 80.0
 REF_FPS = 30.0  # dataset and tokenizer rate; noise bursts are counted in these frames
 METRICS = ("mpjpe_cm", "joint_vel_err_rad_s", "body_vel_err_cm_s")
+#: The modality whose tokenizer the "+FSQ" route goes through (found in the plugin registry).
+FSQ_MODALITY = "motion"
 
 
 @dataclass
@@ -122,7 +124,7 @@ def unseen_references(
     """The holosoma dance cut into pieces (needs the holosoma wheel) + imported clips."""
     refs: list[Reference] = []
     if dance:
-        from uniact_beyondmimic.trackers import holosoma_dance_clip
+        from uniact_core.sim.references import holosoma_dance_clip
 
         pieces = _pieces(holosoma_dance_clip(), seconds)[:limit]
         refs += [Reference("unseen", "holosoma-dance", f"dance-{i:02d}", p) for i, p in enumerate(pieces)]
@@ -178,29 +180,13 @@ def _worker_init() -> None:
 
 def measure(result, clean: MotionClip, category: str) -> dict[str, Any]:
     """Metrics of one tracked run against the clean reference (both at the control rate)."""
-    from uniact_core.kinematics import G1Kinematics
+    from uniact_core.sim.metrics import metrics
     from uniact_core.tracker import TrackResult
-
-    from uniact_beyondmimic.evaluation import metrics
-    from uniact_core.rotations import quat_to_mat
 
     n = min(len(result.dof_pos), clean.num_frames)
     result = TrackResult(result.dof_pos[:n], result.root_pos[:n], result.root_quat[:n], result.joint_error[:n],
                          result.fell, result.fall_step, result.info)  # fmt: skip
-    ref = MotionClip(clean.dof_pos[:n], clean.fps)
-    m = metrics(result, ref)
-    # body velocities: root-relative positions in the pelvis frame, finite differences
-    kin = G1Kinematics()
-    pos, _ = kin.forward(result.dof_pos, result.root_pos, result.root_quat)
-    rot = np.stack([quat_to_mat(q) for q in result.root_quat])
-    rel = np.einsum("nji,nbj->nbi", rot, pos - pos[:, :1])
-    ref_pos, _ = kin.forward(ref.dof_pos.astype(np.float64), on_floor=True)
-    ref_rel = ref_pos - ref_pos[:, :1]
-    if n > 1:
-        dt = 1.0 / clean.fps
-        body_vel = np.linalg.norm(np.gradient(rel, dt, axis=0) - np.gradient(ref_rel, dt, axis=0), axis=-1).mean()
-    else:
-        body_vel = 0.0
+    m = metrics(result, MotionClip(clean.dof_pos[:n], clean.fps))
     mpjpe_cm = float(m["mpjpe_cm"])
     success = (not result.fell) and (category != "text" or mpjpe_cm < TEXT_MPJPE_LIMIT_CM)
     return {
@@ -210,7 +196,7 @@ def measure(result, clean: MotionClip, category: str) -> dict[str, Any]:
         "success": bool(success),
         "mpjpe_cm": mpjpe_cm,
         "joint_vel_err_rad_s": float(m["joint_vel_error"].mean()),
-        "body_vel_err_cm_s": float(body_vel * 100),
+        "body_vel_err_cm_s": m["body_vel_error_cm_s"],
         "joint_error_rad": float(m["joint_error"].mean()),
     }
 
@@ -277,7 +263,8 @@ def tracking_table(
     through the motion tokenizer; returns ``{"config", "units", "table", "by_scale", "sweep",
     "runs"}`` (JSON-serialisable; render with :func:`markdown`).
 
-    ``tokenizer``: a ``MotionTokenizer``, a checkpoint folder, or None for the default checkpoint.
+    ``tokenizer``: a motion tokenizer, a checkpoint folder, or None for the registered ``motion``
+    modality's default checkpoint.
     ``variants``: more motion tokenizers (name → checkpoint folder, e.g. the Table 2 ablations), each
     one more route ``fsq:NAME``, shown as ``TRACKER + FSQ (NAME)``.
     ``progress``: True for a rich progress bar, or a callback ``(done, total)``.
@@ -298,11 +285,17 @@ def tracking_table(
     tok = None
     tokenizers: dict[str, Any] = {}  # route → tokenizer
     if fsq:
-        from uniact_motion import MotionTokenizer
+        from uniact_core.plugins import get_registry
+        from uniact_core.tokenizer import ModalityTokenizer
 
-        tok = tokenizer if isinstance(tokenizer, MotionTokenizer) else MotionTokenizer(checkpoint=tokenizer)
+        # the motion modality's tokenizer from the registry (the core imports no plugin)
+        default = get_registry().modality(FSQ_MODALITY)
+        if isinstance(tokenizer, ModalityTokenizer):
+            tok = tokenizer
+        else:
+            tok = default if tokenizer is None else default.at(tokenizer)
         tokenizers["fsq"] = tok
-        tokenizers.update({f"fsq:{name}": MotionTokenizer(checkpoint=path) for name, path in (variants or {}).items()})
+        tokenizers.update({f"fsq:{name}": default.at(path) for name, path in (variants or {}).items()})
     elif variants:
         raise UniactInputError("tokenizer variants need the FSQ route (fsq=True / --fsq)")
     for route_tok in tokenizers.values():

@@ -1,18 +1,7 @@
-"""The G1 in MuJoCo for tracking: PD control at 200 Hz, a 50 Hz control step, domain
-randomization, and the fall rule.
+"""The G1 in MuJoCo for tracking: PD control at 200 Hz, a control step of ``decimation`` physics
+steps (50 Hz), domain randomization, and the fall rule of :mod:`uniact_core.sim.fall`.
 
-Fall rule (see docs/TRACKERS.md), checked after every control step:
-
-1. **Floor contact**: a body touches the floor that the reference does not put near it. The
-   feet are always allowed; any other body is allowed only while the reference (FK with an
-   upright pelvis, lowest sole on the floor) has that body's origin below
-   ``allowed_contact_height`` (0.15 m) — e.g. hands on the floor, kneeling.
-2. **Torso tilt**: ``|g_z(robot torso) − g_z(reference torso)| > 0.8``, where ``g_z`` is the z
-   component of world gravity in the ``torso_link`` frame (BeyondMimic's anchor-orientation
-   termination). The reference torso comes from the same FK, so a deep squat (torso 0.45 m, pelvis
-   pitched by the waist) is compared with itself, not with "standing", and is no fall.
-
-There is deliberately no "pelvis below X m" rule: the holosoma dance squats to a 0.454 m torso.
+:class:`G1Sim` is the judge's robot; a tracker sees it only through :class:`RobotView`.
 """
 
 from __future__ import annotations
@@ -32,10 +21,11 @@ from uniact_core.g1_model import (
 )
 from uniact_core.kinematics import G1Kinematics
 from uniact_core.robot import g1
+from uniact_core.rotations import quat_to_mat
+from uniact_core.sim.fall import FallConfig, fall_reason
 
-from uniact_core.rotations import gravity_in_frame, quat_to_mat
-
-DECIMATION = 4
+PHYSICS_HZ = 200.0  # the model's timestep is 0.005 s
+DECIMATION = 4  # physics steps per control step: 50 Hz
 
 
 @dataclass
@@ -58,9 +48,7 @@ class RandomizationConfig:
 class SimConfig:
     decimation: int = DECIMATION
     randomization: RandomizationConfig = field(default_factory=RandomizationConfig)
-    gravity_z_threshold: float = 0.8  # BeyondMimic anchor orientation termination
-    allowed_contact_height: float = 0.15  # m, reference body origin height that allows contact
-    check_contacts: bool = True
+    fall: FallConfig = field(default_factory=FallConfig)
 
 
 class G1Sim:
@@ -79,12 +67,12 @@ class G1Sim:
         self.kinematics = G1Kinematics(model=build_model(scene=False))
         self._torso = self.model.body(TORSO_BODY).id
         self._torso_k = self.kinematics.index(TORSO_BODY)
-        self._floor = self.model.geom("floor").id
+        self.floor = self.model.geom("floor").id
         # kinematics body list == model bodies without the world body
         names = self.kinematics.body_names
-        self._body_of_k = np.array([self.model.body(n).id for n in names])
-        self._feet = {self.model.body(n).id for n in FOOT_BODIES}
-        self._base_friction = self.model.geom_friction[self._floor].copy()
+        self.body_of_k = np.array([self.model.body(n).id for n in names])
+        self.feet = {self.model.body(n).id for n in FOOT_BODIES}
+        self._base_friction = self.model.geom_friction[self.floor].copy()
         self._base_ipos = self.model.body_ipos[self._torso].copy()
         self.rng = np.random.default_rng(0)
         self.joint_offset = np.zeros(29)
@@ -116,6 +104,11 @@ class G1Sim:
         return self.data.xquat[self._torso].copy()
 
     # -- reset / step -----------------------------------------------------------------------
+    def set_gains(self, kp: np.ndarray | None = None, kd: np.ndarray | None = None) -> None:
+        """PD gains ``[29]`` (UniAct order); ``None``: the G1's own."""
+        self.kp = np.asarray(self.spec.kp if kp is None else kp, dtype=np.float64).reshape(29)
+        self.kd = np.asarray(self.spec.kd if kd is None else kd, dtype=np.float64).reshape(29)
+
     def reset(self, dof_pos: np.ndarray | None = None, seed: int | None = None) -> None:
         """Stand the robot on the floor in ``dof_pos`` (default pose), pelvis upright, at rest."""
         self.rng = np.random.default_rng(seed)
@@ -136,7 +129,7 @@ class G1Sim:
         friction = self._base_friction.copy()
         if r.friction is not None:
             friction[0] = rng.uniform(*r.friction)
-        self.model.geom_friction[self._floor] = friction
+        self.model.geom_friction[self.floor] = friction
         self.joint_offset = rng.uniform(-r.joint_offset, r.joint_offset, 29) if r.joint_offset > 0 else np.zeros(29)
         ipos = self._base_ipos.copy()
         if r.com_offset > 0:
@@ -151,10 +144,18 @@ class G1Sim:
     def step(self, target_dof_pos: np.ndarray) -> None:
         """One control step: ``decimation`` physics steps of PD towards ``target_dof_pos``."""
         target = np.asarray(target_dof_pos, dtype=np.float64) + self.joint_offset
+        d = self.data
+        self._physics(lambda: self.kp * (target - d.qpos[JOINT_QPOS]) - self.kd * d.qvel[JOINT_QVEL])
+
+    def step_torques(self, tau: np.ndarray) -> None:
+        """One control step holding joint torques ``tau [29]`` (clipped to the effort limits)."""
+        tau = np.asarray(tau, dtype=np.float64).reshape(29)
+        self._physics(lambda: tau)
+
+    def _physics(self, torque) -> None:
         d, m = self.data, self.model
         for _ in range(self.config.decimation):
-            tau = self.kp * (target - d.qpos[JOINT_QPOS]) - self.kd * d.qvel[JOINT_QVEL]
-            d.ctrl[:] = np.clip(tau, -self.effort, self.effort)
+            d.ctrl[:] = np.clip(torque(), -self.effort, self.effort)
             mujoco.mj_step(m, d)
         self.time += self.config.decimation * m.opt.timestep
         if self.time >= self._next_push:
@@ -174,25 +175,66 @@ class G1Sim:
         self._ref_cache = (key, frame)
         return frame
 
+    def floor_contacts(self) -> list[int]:
+        """Bodies (model ids) touching the floor now."""
+        d, bodies = self.data, []
+        for g1_, g2_ in d.contact.geom[: d.ncon]:
+            other = g2_ if g1_ == self.floor else g1_ if g2_ == self.floor else -1
+            if other >= 0:
+                bodies.append(int(self.model.geom_bodyid[other]))
+        return bodies
+
     def fallen(self, ref_dof_pos: np.ndarray) -> bool:
-        """The fall rule of the module docstring; sets :attr:`last_fall_reason`."""
-        frame = self.reference_frame(ref_dof_pos)
-        g_robot = gravity_in_frame(self.torso_quat())[2]
-        g_ref = gravity_in_frame(frame["torso_quat"])[2]
-        if abs(g_robot - g_ref) > self.config.gravity_z_threshold:
-            self.last_fall_reason = f"torso tilt: gravity z {g_robot:+.2f} vs reference {g_ref:+.2f}"
-            return True
-        if self.config.check_contacts:
-            d = self.data
-            allowed = set(self._feet)
-            allowed.update(self._body_of_k[frame["body_z"] < self.config.allowed_contact_height].tolist())
-            geoms = d.contact.geom[: d.ncon]
-            for g1_, g2_ in geoms:
-                other = g2_ if g1_ == self._floor else g1_ if g2_ == self._floor else -1
-                if other < 0:
-                    continue
-                body = int(self.model.geom_bodyid[other])
-                if body not in allowed:
-                    self.last_fall_reason = f"floor contact: {self.model.body(body).name}"
-                    return True
-        return False
+        """The fall rule (:mod:`uniact_core.sim.fall`) against ``ref_dof_pos``; sets
+        :attr:`last_fall_reason`."""
+        self.last_fall_reason = fall_reason(self, ref_dof_pos, self.config.fall)
+        return self.last_fall_reason is not None
+
+
+class RobotView:
+    """What a tracker may read of a :class:`G1Sim`: copies of its state and the FK of reference
+    frames, never the MuJoCo model or data (the judge's)."""
+
+    __slots__ = ("_sim",)
+
+    def __init__(self, sim: G1Sim) -> None:
+        self._sim = sim
+
+    def dof_pos(self) -> np.ndarray:
+        """Joint positions ``[29]`` (rad)."""
+        return self._sim.dof_pos()
+
+    def dof_vel(self) -> np.ndarray:
+        """Joint velocities ``[29]`` (rad/s)."""
+        return self._sim.dof_vel()
+
+    def root_pos(self) -> np.ndarray:
+        """Pelvis position ``[3]`` (world, m)."""
+        return self._sim.root_pos()
+
+    def root_quat(self) -> np.ndarray:
+        """Pelvis orientation ``[4]`` (world, wxyz)."""
+        return self._sim.root_quat()
+
+    def ang_vel_b(self) -> np.ndarray:
+        """Pelvis angular velocity ``[3]`` in the pelvis frame (an IMU's gyro)."""
+        return self._sim.ang_vel_b()
+
+    def lin_vel_b(self) -> np.ndarray:
+        """Pelvis linear velocity ``[3]`` in the pelvis frame."""
+        return self._sim.lin_vel_b()
+
+    def torso_quat(self) -> np.ndarray:
+        """``torso_link`` orientation ``[4]`` (world, wxyz): BeyondMimic's anchor body."""
+        return self._sim.torso_quat()
+
+    def reference_frame(self, ref_dof_pos: np.ndarray) -> dict:
+        """FK of a reference frame with an upright pelvis and the lowest sole on the floor:
+        ``{"torso_quat": [4], "body_z": [B]}`` (copies)."""
+        frame = self._sim.reference_frame(ref_dof_pos)
+        return {k: v.copy() for k, v in frame.items()}
+
+    @property
+    def time(self) -> float:
+        """Simulated seconds since reset."""
+        return self._sim.time

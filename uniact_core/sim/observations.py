@@ -1,26 +1,31 @@
-"""Observation terms as small functions of an :class:`ObsContext` (mjlab style).
+"""Observation terms as small functions of an :class:`ObsContext` (mjlab style), for trackers.
 
 A policy declares its observation as an ordered list of ``(term, dim, scale)``; the tracker
 builds the vector by calling :data:`TERMS` in that order. All joint vectors are in the
 policy's joint order (``ctx.perm`` maps UniAct's :func:`uniact_core.robot.g1` order to it).
+Terms read the robot only through the judge's :class:`~uniact_core.sim.g1.RobotView`.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
 from uniact_core.rotations import gravity_in_frame, quat_conj, quat_mul, quat_to_mat, yaw_of, yaw_quat
+
+if TYPE_CHECKING:
+    from uniact_core.sim.g1 import RobotView
+    from uniact_core.tracker import Observation
 
 
 @dataclass
 class ObsContext:
     """Everything an observation term may read at one control step (UniAct joint order inside)."""
 
-    sim: "G1Sim"  # noqa: F821 - uniact_beyondmimic.sim
+    robot: "RobotView"
     ref_dof_pos: np.ndarray  # [29]
     ref_dof_vel: np.ndarray  # [29]
     default_pos: np.ndarray  # [29] policy default pose, UniAct order
@@ -28,20 +33,25 @@ class ObsContext:
     perm: np.ndarray  # policy joint k = UniAct joint perm[k]
     cache: dict = field(default_factory=dict)
 
+    @classmethod
+    def of(cls, obs: "Observation", default_pos: np.ndarray, last_action: np.ndarray, perm: np.ndarray) -> "ObsContext":
+        """The context of one judge :class:`~uniact_core.tracker.Observation`."""
+        return cls(obs.robot, obs.ref_dof_pos, obs.ref_dof_vel, default_pos, last_action, perm)
+
     @cached_property
     def q(self) -> np.ndarray:
-        return self.sim.dof_pos()
+        return self.robot.dof_pos()
 
     @cached_property
     def dq(self) -> np.ndarray:
-        return self.sim.dof_vel()
+        return self.robot.dof_vel()
 
     @cached_property
     def ref_torso_quat(self) -> np.ndarray:
         """Reference torso orientation: FK of the reference with an upright pelvis, turned to the
         robot's current pelvis yaw (references carry no root)."""
-        local = self.sim.reference_frame(self.ref_dof_pos)["torso_quat"]
-        return quat_mul(yaw_quat(yaw_of(self.sim.root_quat())), local)
+        local = self.robot.reference_frame(self.ref_dof_pos)["torso_quat"]
+        return quat_mul(yaw_quat(yaw_of(self.robot.root_quat())), local)
 
 
 def _p(ctx: ObsContext, v: np.ndarray) -> np.ndarray:
@@ -53,15 +63,15 @@ def actions(ctx: ObsContext) -> np.ndarray:
 
 
 def base_ang_vel(ctx: ObsContext) -> np.ndarray:
-    return ctx.sim.ang_vel_b()
+    return ctx.robot.ang_vel_b()
 
 
 def base_lin_vel(ctx: ObsContext) -> np.ndarray:
-    return ctx.sim.lin_vel_b()
+    return ctx.robot.lin_vel_b()
 
 
 def projected_gravity(ctx: ObsContext) -> np.ndarray:
-    return gravity_in_frame(ctx.sim.root_quat())
+    return gravity_in_frame(ctx.robot.root_quat())
 
 
 def dof_pos(ctx: ObsContext) -> np.ndarray:
@@ -87,7 +97,7 @@ def ref_dof_vel(ctx: ObsContext) -> np.ndarray:
 
 def motion_ref_ori_b(ctx: ObsContext) -> np.ndarray:
     """First two columns (row-major) of R(conj(q_robot_torso) ⊗ q_ref_torso)."""
-    rel = quat_mul(quat_conj(ctx.sim.torso_quat()), ctx.ref_torso_quat)
+    rel = quat_mul(quat_conj(ctx.robot.torso_quat()), ctx.ref_torso_quat)
     return quat_to_mat(rel)[:, :2].reshape(-1)
 
 

@@ -1,4 +1,5 @@
-"""Tracking a clip and measuring it: joint error, joint velocity error, MPJPE (FK, root-relative)."""
+"""Measuring a judged run against its reference: joint error, joint velocity error, MPJPE (FK of
+all 30 bodies, root-relative, each in its own pelvis frame: BeyondMimic's convention)."""
 
 from __future__ import annotations
 
@@ -9,12 +10,15 @@ import numpy as np
 from uniact_core.atomic import save_npz
 from uniact_core.kinematics import G1Kinematics, mpjpe
 from uniact_core.motion import MotionClip
-from uniact_core.tracker import TrackResult, Tracker
+from uniact_core.rotations import quat_to_mat
+from uniact_core.tracker import TrackResult
 
 
-def track_clip(tracker: Tracker, clip: MotionClip, seed: int | None = 0) -> tuple[TrackResult, MotionClip]:
-    ref = clip.resample(tracker.control_hz)
-    return tracker.run(ref, seed=seed), ref
+def track_clip(judge, clip: MotionClip, seed: int | None = 0) -> tuple[TrackResult, MotionClip]:
+    """``(result, reference at the control rate)`` of ``judge`` (a :class:`~uniact_core.sim.Judge`,
+    e.g. ``registry.tracker(name)``) on ``clip``."""
+    ref = clip.resample(judge.control_hz)
+    return judge.run(ref, seed=seed), ref
 
 
 def metrics(result: TrackResult, ref: MotionClip) -> dict[str, np.ndarray | float]:
@@ -27,13 +31,20 @@ def metrics(result: TrackResult, ref: MotionClip) -> dict[str, np.ndarray | floa
     robot_pos, _ = kin.forward(result.dof_pos, result.root_pos, result.root_quat)
     ref_pos, _ = kin.forward(q_ref, on_floor=True)
     # root-relative positions in each one's pelvis frame (reference pelvis upright; robot: rotate back)
-    from uniact_core.rotations import quat_to_mat
-
     rel = robot_pos - robot_pos[:, :1]
     rot = np.stack([quat_to_mat(q) for q in result.root_quat])
     rel_local = np.einsum("nji,nbj->nbi", rot, rel)
-    per_frame = np.linalg.norm(rel_local - (ref_pos - ref_pos[:, :1]), axis=-1).mean(axis=1)
+    ref_rel = ref_pos - ref_pos[:, :1]
+    per_frame = np.linalg.norm(rel_local - ref_rel, axis=-1).mean(axis=1)
+    # body velocities (the unit of the paper's "Error vel."): finite differences of the same
+    # root-relative positions
+    if n > 1:
+        dt = 1.0 / fps
+        body_vel = np.linalg.norm(np.gradient(rel_local, dt, axis=0) - np.gradient(ref_rel, dt, axis=0), axis=-1).mean()
+    else:
+        body_vel = 0.0
     return {
+        "body_vel_error_cm_s": float(body_vel * 100),
         "joint_error": np.abs(result.dof_pos - q_ref).mean(axis=1),
         "joint_vel_error": np.abs(v - v_ref).mean(axis=1),
         "mpjpe_per_frame_cm": per_frame * 100,

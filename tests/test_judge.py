@@ -1,0 +1,161 @@
+"""The core's judge (uniact_core.sim): a tracker plugin provides a controller, the core steps the
+G1 and applies the one fall rule. The test plugin tests/plugins/uniact_liar goes limp and claims it
+never falls; it is still judged fallen, through the registry, `uniact track` and `uniact bench trackers`."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from uniact_core.errors import PluginError
+from uniact_core.motion import MotionClip
+from uniact_core.plugins import new_registry
+from uniact_core.robot import g1
+from uniact_core.sim import Judge, RobotView
+from uniact_core.tracker import Observation, Tracker
+
+from conftest import run_cli
+
+PLUGINS = Path(__file__).resolve().parent / "plugins"
+sys.path.insert(0, str(PLUGINS))
+
+import uniact_liar  # noqa: E402
+
+
+def standing(seconds: float = 3.0) -> MotionClip:
+    return MotionClip(np.tile(np.asarray(g1().default_pos, dtype=np.float64), (int(seconds * 50), 1)), 50.0)
+
+
+@pytest.fixture
+def registry():
+    import uniact_beyondmimic
+
+    reg = new_registry()
+    reg.add_plugin(uniact_beyondmimic, "beyondmimic")
+    reg.add_plugin(uniact_liar, "liar")
+    return reg
+
+
+def test_a_tracker_that_claims_never_to_fall_is_judged_fallen(registry):
+    judge = registry.tracker("liar")
+    assert isinstance(judge, Judge) and judge.name == "liar"
+    result = judge.run(standing(), seed=0)
+    assert judge.tracker.fell() is False  # what it claims ...
+    assert result.fell and result.fall_step is not None  # ... is not what the judge sees
+    assert result.root_pos[-1, 2] < 0.4, "the robot is on the floor"
+    assert "floor contact" in result.info["fall_reason"] or "tilt" in result.info["fall_reason"]
+    assert judge.tracker.steps == result.fall_step + 1  # the judge stopped the episode there
+
+
+def needs_student():
+    from uniact_beyondmimic.trackers import default_student_path
+
+    if not default_student_path().is_file():
+        pytest.skip(f"no shipped tracker at {default_student_path()}")
+
+
+def test_the_same_judge_keeps_a_tracked_robot_up(registry):
+    needs_student()
+    result = registry.tracker("beyondmimic").run(standing(), seed=0)
+    assert not result.fell, result.info
+    assert result.root_pos[:, 2].min() > 0.6
+
+
+def test_a_controller_sees_only_a_read_only_view():
+    seen: list[Observation] = []
+
+    class Spy(Tracker):
+        name = "spy"
+
+        def act(self, obs):
+            seen.append(obs)
+            return obs.ref_dof_pos
+
+    judge = Judge(Spy())
+    judge.run(standing(0.1), seed=0)
+    obs = seen[0]
+    assert isinstance(obs.robot, RobotView) and not hasattr(obs.robot, "data")
+    assert [o.step for o in seen] == list(range(5))
+    q = obs.robot.dof_pos()
+    q[:] = 99.0  # a copy: the controller cannot move the robot by writing to what it reads
+    assert np.abs(judge.sim.dof_pos()).max() < 5.0
+
+
+def test_gains_and_bad_actions_are_checked():
+    class Stiff(Tracker):
+        name = "stiff"
+
+        def gains(self):
+            return np.full(29, 10.0), np.full(29, 1.0)
+
+        def act(self, obs):
+            return np.zeros(3)
+
+    judge = Judge(Stiff())
+    judge.reset()
+    assert (judge.sim.kp == 10.0).all() and (judge.sim.kd == 1.0).all()
+    with pytest.raises(PluginError, match="29"):
+        judge.step(np.asarray(g1().default_pos))
+    with pytest.raises(PluginError, match="not a uniact_core.tracker.Tracker"):
+        Judge(object())  # type: ignore[arg-type]
+
+
+def test_a_factory_returning_no_tracker_is_a_plugin_error():
+    from uniact_core.hookspecs import hookimpl
+
+    class Old:
+        @hookimpl
+        def register_trackers(self, register):
+            register("old", lambda **options: object())
+
+    reg = new_registry()
+    reg.add_plugin(Old(), "old")
+    with pytest.raises(PluginError, match="not a uniact_core.tracker.Tracker"):
+        reg.tracker("old")
+
+
+def _liar_distribution(root: Path) -> dict:
+    """tests/plugins/uniact_liar installed as a distribution (an entry point on PYTHONPATH)."""
+    info = root / "uniact_liar-1.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: uniact-liar\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text("[uniact]\nliar = uniact_liar\n")
+    import os
+
+    return {"PYTHONPATH": os.pathsep.join([str(root), str(PLUGINS), os.environ.get("PYTHONPATH", "")])}
+
+
+def test_track_cli_judges_a_third_party_tracker(tmp_path):
+    env = _liar_distribution(tmp_path)
+    ref = tmp_path / "stand.npz"
+    standing(2.0).save(ref)
+    out = tmp_path / "result.npz"
+    proc = run_cli("track", str(ref), "--tracker", "liar", "--out", str(out), env=env)
+    assert proc.returncode == 0, proc.stderr
+    assert "fell=True" in proc.stdout and "floor contact" in proc.stdout
+    with np.load(out) as data:
+        assert bool(data["fell"]) and float(data["fall_time_s"]) < 2.0
+
+
+def test_bench_trackers_cli_judges_a_third_party_tracker(tmp_path):
+    needs_student()
+    from uniact_core.dataset.format import Sample, write_dataset
+
+    from conftest import wave
+
+    rng = np.random.default_rng(0)
+    samples = [Sample("text", f"{side}{i}", wave(side, 2.5, rng), texts=[f"wave the {side} hand"])
+               for i in range(3) for side in ("left", "right")]  # fmt: skip
+    data = write_dataset(tmp_path / "data", samples, {"name": "judge", "scale": "test"}, seed=0)
+    env = _liar_distribution(tmp_path)
+    out = tmp_path / "bench.json"
+    proc = run_cli("bench", "trackers", "--data", str(data), "--trackers", "liar,beyondmimic", "--settings", "reconstruction",
+                   "--clips", "2", "--seconds", "2", "--workers", "1", "--no-resume", "--json-out", str(out), env=env)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    rows = {row["tracker"]: row["reconstruction"] for row in json.loads(out.read_text())["table"]}
+    assert rows["liar"]["n"] == 2 and rows["liar"]["falls"] == 2 and rows["liar"]["success_rate"] == 0.0
+    assert rows["beyondmimic"]["falls"] == 0

@@ -1,0 +1,127 @@
+"""The judge: steps one tracker's controller in the core's G1 simulation and decides, by the one
+fall rule, whether the robot fell — whatever the tracker believes.
+
+    judge = Judge(registry_tracker)          # or registry.tracker("beyondmimic"), which wraps it
+    result = judge.run(clip, seed=0)         # TrackResult: executed joints, root, errors, fall
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from uniact_core.errors import PluginError
+from uniact_core.motion import MotionClip
+from uniact_core.sim.g1 import PHYSICS_HZ, G1Sim, RobotView, SimConfig
+from uniact_core.tracker import Observation, StepResult, Torques, Tracker, TrackResult
+
+
+def _decimation(tracker: Tracker) -> int:
+    ratio = PHYSICS_HZ / float(tracker.control_hz)
+    if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
+        raise PluginError(f"tracker {tracker.name!r}: control_hz {tracker.control_hz} does not divide {PHYSICS_HZ:g} Hz")
+    return int(round(ratio))
+
+
+class Judge:
+    """One simulated G1 driven by one :class:`~uniact_core.tracker.Tracker`.
+
+    :meth:`reset` and :meth:`step` are the step-wise API (a streaming client feeds one reference
+    frame per 50 Hz tick); :meth:`run` tracks a whole clip and stops at the first fall. The
+    fall verdict is :meth:`G1Sim.fallen`, never the tracker's."""
+
+    def __init__(self, tracker: Tracker, sim_config: SimConfig | None = None) -> None:
+        if not isinstance(tracker, Tracker):
+            raise PluginError(f"{tracker!r} is not a uniact_core.tracker.Tracker")
+        config = sim_config or SimConfig()
+        decimation = _decimation(tracker)
+        if config.decimation != decimation:
+            from dataclasses import replace
+
+            config = replace(config, decimation=decimation)
+        self.tracker = tracker
+        self.sim = G1Sim(config)
+        self.robot = RobotView(self.sim)
+        self._prev_ref: np.ndarray | None = None
+        self._step = 0
+
+    # the tracker's identity, so callers can treat a judged tracker as the tracker
+    @property
+    def name(self) -> str:
+        return self.tracker.name
+
+    @property
+    def control_hz(self) -> float:
+        return float(self.tracker.control_hz)
+
+    def weights(self) -> dict[str, str] | None:
+        return self.tracker.weights()
+
+    def _state(self, fell: bool) -> StepResult:
+        s = self.sim
+        return StepResult(s.dof_pos(), s.root_pos(), s.root_quat(), fell, s.last_fall_reason if fell else None)
+
+    def reset(self, initial_dof_pos: np.ndarray | None = None, seed: int | None = None) -> StepResult:
+        """Stand the robot on the floor in ``initial_dof_pos`` (default pose) and reset the tracker."""
+        gains = self.tracker.gains()
+        self.sim.set_gains(*(gains if gains is not None else (None, None)))
+        self.sim.reset(initial_dof_pos, seed=seed)
+        self.tracker.reset(seed)
+        self._prev_ref = None
+        self._step = 0
+        return self._state(False)
+
+    def _ref_vel(self, ref: np.ndarray, vel: np.ndarray | None) -> np.ndarray:
+        if vel is not None:
+            out = np.asarray(vel, dtype=np.float64)
+        elif self._prev_ref is None:
+            out = np.zeros(29)
+        else:
+            out = (ref - self._prev_ref) * self.control_hz
+        self._prev_ref = ref.copy()
+        return out
+
+    def step(self, reference_dof_pos: np.ndarray, reference_dof_vel: np.ndarray | None = None) -> StepResult:
+        """One control step towards one reference frame ``[29]`` (velocity by finite
+        differences when not given), then the fall rule."""
+        ref = np.asarray(reference_dof_pos, dtype=np.float64)
+        vel = self._ref_vel(ref, reference_dof_vel)
+        action = self.tracker.act(Observation(self.robot, ref, vel, self._step))
+        if isinstance(action, Torques):
+            self.sim.step_torques(action.tau)
+        else:
+            target = np.asarray(action, dtype=np.float64)
+            if target.shape != (29,) or not np.isfinite(target).all():
+                raise PluginError(f"tracker {self.name!r} returned PD targets of shape {target.shape} (need 29 finite values)")
+            self.sim.step(target)
+        self._step += 1
+        return self._state(self.sim.fallen(ref))
+
+    def run(self, reference: MotionClip, seed: int | None = None) -> TrackResult:
+        """Track a whole clip, resampled to ``control_hz``; stops at the first fall."""
+        ref = reference.resample(self.control_hz)
+        vel = ref.dof_vel()
+        self.reset(ref.dof_pos[0], seed=seed)
+        rows, errors = [], []
+        fall_step, reason = None, None
+        for t in range(ref.num_frames):
+            state = self.step(ref.dof_pos[t], vel[t])
+            rows.append(state)
+            errors.append(float(np.abs(state.dof_pos - ref.dof_pos[t]).mean()))
+            if state.fell:
+                fall_step, reason = t, state.reason
+                break
+        info = {"tracker": self.name} | ({"fall_reason": reason} if reason else {})
+        return TrackResult(
+            dof_pos=np.stack([r.dof_pos for r in rows]),
+            root_pos=np.stack([r.root_pos for r in rows]),
+            root_quat=np.stack([r.root_quat for r in rows]),
+            joint_error=np.asarray(errors),
+            fell=fall_step is not None,
+            fall_step=fall_step,
+            info=info,
+        )
+
+
+def track(tracker: Tracker, reference: MotionClip, seed: int | None = 0, sim_config: SimConfig | None = None) -> TrackResult:
+    """Judge ``tracker`` on one clip (a fresh simulation)."""
+    return Judge(tracker, sim_config).run(reference, seed=seed)
