@@ -120,8 +120,39 @@ SPLIT_PRIORITY = {"eval": 0, "test": 1, "train": 2}
 
 
 def pending_jobs(entries: Sequence[RealSource]) -> list[Job]:
-    ordered = sorted(entries, key=lambda e: SPLIT_PRIORITY[e.split])
+    ordered = sorted((e for e in entries if e.kind != "g1"), key=lambda e: SPLIT_PRIORITY[e.split])
     return [Job(e, a, b) for e in ordered for a, b in segments(e) if not piece_path(e, a, b).is_file()]
+
+
+def write_dance_pieces(entry: RealSource) -> None:
+    """The holosoma dance is G1 motion already: its pieces come from the policy file, not the IK.
+
+    It records joints and the torso's world orientation but no root position: the pelvis
+    orientation is the torso's composed with the inverse of the torso-in-pelvis rotation (FK),
+    the height puts the lower foot on the floor and the horizontal position stays at the origin."""
+    from uniact_core.kinematics import G1Kinematics
+    from uniact_core.rotations import quat_conj, quat_mul
+    from uniact_core.sim.references import dance_arrays
+
+    pieces = [(a, b) for a, b in segments(entry) if not piece_path(entry, a, b).is_file()]
+    if not pieces:
+        return
+    joints, _, torso_world = dance_arrays()
+    dance = MotionClip(joints, 50.0, root_pos=np.zeros((len(joints), 3)), root_quat=torso_world).resample(FPS)
+    kinematics = G1Kinematics()
+    identity = np.tile([1.0, 0.0, 0.0, 0.0], (dance.num_frames, 1))
+    _, torso_in_pelvis = kinematics.torso_pose(dance.dof_pos, np.zeros((dance.num_frames, 3)), identity)
+    pelvis = quat_mul(dance.root_quat.astype(np.float64), quat_conj(torso_in_pelvis))
+    pelvis /= np.linalg.norm(pelvis, axis=1, keepdims=True)
+    root = np.zeros((dance.num_frames, 3))
+    root[:, 2] = -kinematics.feet_heights(dance.dof_pos, root, pelvis).min(axis=1)
+    qpos = np.concatenate([root, pelvis, dance.dof_pos], axis=1)
+    for start, stop in pieces:
+        out = piece_path(entry, start, stop)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        partial = out.with_suffix(".partial.npz")
+        np.savez(partial, qpos=qpos[start:stop], joint_names=np.array(g1().joint_names))
+        os.replace(partial, out)
 
 
 def retarget(entries: Sequence[RealSource], workers: int, minutes: float | None, say: Callable[[str], None]) -> list[Job]:
@@ -241,6 +272,9 @@ def build(out: Path, names: Sequence[str] | None, workers: int, minutes: float |
         known = ", ".join(s.name for s in SOURCES)
         raise UniactInputError(f"unknown real source {error.args[0]!r} (known: {known})") from None
     if retarget_pieces:
+        for entry in entries:
+            if entry.kind == "g1":
+                write_dance_pieces(entry)
         left = retarget(entries, workers, minutes, say)
         if left:
             say(f"{len(left)} pieces still to retarget: run the same command again to continue")

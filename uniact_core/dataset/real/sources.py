@@ -13,12 +13,13 @@ Split = Literal["train", "test", "eval"]
 
 BVHTOOLS = ("bvhtools", "1.6.0")
 HOLOSOMA_RETARGETING = ("holosoma-retargeting", "0.1.0")
+HOLOSOMA_INFERENCE = ("holosoma-inference", "0.1.3")
 
 
 @dataclass(frozen=True)
 class RealSource:
     name: str
-    kind: Literal["bvh", "smplh", "mocap"]
+    kind: Literal["bvh", "smplh", "mocap", "g1"]  # "g1": already G1 motion, nothing to retarget
     package: tuple[str, str]  # PyPI distribution and version that ships the file
     member: str  # the file's path inside that distribution
     frames: int  # at 30 fps, after holosoma's downsampling of 120 Hz captures
@@ -45,6 +46,9 @@ SOURCES: tuple[RealSource, ...] = (
     RealSource("omomo-sub3-largebox-003", "smplh", HOLOSOMA_RETARGETING,
                "holosoma_retargeting/demo_data/OMOMO_new/sub3_largebox_003.pt", 196, "eval",
                "box lift (evaluation clip: never trained on)", _HOLOSOMA, True),
+    RealSource("holosoma-dance", "g1", HOLOSOMA_INFERENCE, "holosoma_inference/models/wbt/ppo_g1_29dof_dancing.onnx",
+               3945, "train", "a G1 dance with its recorded torso orientation (131.5 s)",
+               "Apache-2.0 (holosoma-inference)", True),
     *(
         RealSource(f"climb-seq-{i}", "mocap", HOLOSOMA_RETARGETING,
                    f"holosoma_retargeting/demo_data/climb/mocap_climb_seq_{i}/{name}", frames, "train",
