@@ -3,7 +3,7 @@
 After ``<SOM>`` only target-modality ids and ``<EOM>`` can be produced: the head is evaluated
 for those rows only (one matrix slice, computed once), which both enforces the grammar and
 saves work. Tokens are yielded as they are sampled; ``stream_frames`` decodes them through the
-causal :class:`~uniact_core.fsq_autoencoder.ChunkedDecoder` every ``chunk`` tokens.
+causal :class:`~uniact_fsq.autoencoder.ChunkedDecoder` every ``chunk`` tokens.
 """
 
 from __future__ import annotations
@@ -44,6 +44,8 @@ def prompt_ids(generator: MotionGenerator, conditions: dict[str, np.ndarray], hi
     """Global ids of the prompt: wrapped conditions, ``<SOM>``, then the motion history."""
     vocab = generator.vocab
     target = generator.spec.target_modality
+    for modality in conditions:
+        generator.condition_tokenizer(modality)  # refuses modalities the model was never trained with
     parts = [vocab.wrap(m, vocab.to_global(m, conditions[m])) for m in sorted(conditions, key=lambda m: vocab.range_of(m).start)]
     parts.append(np.array([vocab.special(SOM)]))
     if history is not None and len(history):
