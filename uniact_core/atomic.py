@@ -13,21 +13,56 @@ from typing import Iterator, Mapping
 
 import numpy as np
 
+from uniact_core.errors import UniactInputError
+
+
+def _read_only(path: Path) -> bool:
+    """No write bit at all. Mode bits, not ``os.access``: as root ``os.access`` says yes to
+    everything, and a file someone made read-only should not be replaced by any user."""
+    return not (path.stat().st_mode & 0o222)
+
+
+def check_output(target: str | os.PathLike, suffixes: tuple[str, ...] | None = None) -> Path:
+    """Refuse, before any work, an output path that cannot or should not be written: a wrong
+    suffix, an existing directory, a read-only file or folder, a parent that is a file or missing
+    on a read-only place (``/proc``)."""
+    target = Path(target)
+    if suffixes is not None and target.suffix.lower() not in suffixes:
+        raise UniactInputError(f"{target}: the output must end in {', '.join(suffixes)}")
+    if target.is_dir():
+        raise UniactInputError(f"{target} is a directory; give a file name")
+    if target.exists() and _read_only(target):
+        raise UniactInputError(f"{target} is read-only; not replacing it (chmod u+w it or choose another --out)")
+    parent = target.parent
+    while not parent.exists():  # the folders atomic_path would create: the first existing one decides
+        parent = parent.parent
+    if not parent.is_dir():
+        raise UniactInputError(f"cannot write {target}: {parent} is not a directory")
+    if _read_only(parent) or not os.access(parent, os.W_OK | os.X_OK):
+        raise UniactInputError(f"cannot write {target}: {parent} is read-only")
+    return target
+
 
 @contextlib.contextmanager
 def atomic_path(target: str | os.PathLike) -> Iterator[Path]:
     """Yield a temporary path beside ``target``; move it over ``target`` only if the block succeeds."""
-    target = Path(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp" + target.suffix, dir=target.parent)
+    target = check_output(target)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp" + target.suffix, dir=target.parent)
+    except OSError as exc:  # e.g. /proc, a read-only file system, a full disk
+        raise UniactInputError(f"cannot write {target}: {exc.strerror or exc}") from None
     os.close(fd)
     tmp_path = Path(tmp)
     try:
         yield tmp_path
-        with open(tmp_path, "rb+") as handle:
-            os.fsync(handle.fileno())
-        os.chmod(tmp_path, 0o644)  # mkstemp makes 0600 files; results are meant to be shared
-        os.replace(tmp_path, target)
+        try:
+            with open(tmp_path, "rb+") as handle:
+                os.fsync(handle.fileno())
+            os.chmod(tmp_path, 0o644)  # mkstemp makes 0600 files; results are meant to be shared
+            os.replace(tmp_path, target)
+        except OSError as exc:
+            raise UniactInputError(f"cannot write {target}: {exc.strerror or exc}") from None
     finally:
         tmp_path.unlink(missing_ok=True)
 

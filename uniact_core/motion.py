@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from uniact_core import limits
 from uniact_core.atomic import save_npz
 from uniact_core.errors import UniactInputError
 from uniact_core.robot import g1
@@ -40,9 +41,9 @@ class MotionClip:
             raise UniactInputError("motion clip is empty (0 frames)")
         if not np.isfinite(self.dof_pos).all():
             raise UniactInputError("dof_pos contains NaN or infinite values")
-        if not (np.isfinite(self.fps) and self.fps > 0):
-            raise UniactInputError(f"fps must be a positive number, got {self.fps}")
-        self.fps = float(self.fps)
+        # Bounded, not just positive: every consumer resamples (to 50 Hz, to a render rate), and a
+        # clip at 1e-3 fps would become millions of frames.
+        self.fps = limits.fps(self.fps, "motion fps")
         for name, width in (("root_pos", 3), ("root_quat", 4)):
             value = getattr(self, name)
             if value is None:
@@ -72,8 +73,9 @@ class MotionClip:
         """Linear resampling of joints and root position; root orientation by nearest frame."""
         if fps == self.fps:
             return self
+        fps = limits.number(fps, "fps", 0.0, limits.MAX_FPS, low_open=True)
         src_t = np.arange(self.num_frames) / self.fps
-        n_out = max(1, int(round(self.duration * fps)))
+        n_out = limits.resampled_frames(self.duration, fps)  # before allocating them
         dst_t = np.minimum(np.arange(n_out) / fps, src_t[-1])
         interp = lambda x: np.stack([np.interp(dst_t, src_t, x[:, j]) for j in range(x.shape[1])], axis=1)  # noqa: E731
         nearest = np.clip(np.round(dst_t * self.fps).astype(int), 0, self.num_frames - 1)
@@ -100,19 +102,27 @@ class MotionClip:
     @classmethod
     def load(cls, path: str | os.PathLike) -> "MotionClip":
         path = Path(path)
+        if not path.is_file():
+            raise UniactInputError(f"{path}: no such motion file" + (" (it is a directory)" if path.is_dir() else ""))
         try:
-            with np.load(path, allow_pickle=False) as data:
+            loaded = np.load(path, allow_pickle=False)
+            if not isinstance(loaded, np.lib.npyio.NpzFile):  # a bare .npy array: no fps, no joint order
+                raise UniactInputError(f"{path}: a .npy array, not a MotionClip .npz (dof_pos + fps)")
+            with loaded as data:
                 missing = {"dof_pos", "fps"} - set(data.files)
                 if missing:
                     raise UniactInputError(f"{path}: not a MotionClip file, missing {sorted(missing)}")
+                fps = data["fps"]
+                if fps.shape != () or fps.dtype.kind not in "iuf":
+                    raise UniactInputError(f"{path}: fps must be one number, got an array of shape {list(fps.shape)} ({fps.dtype})")
                 return cls(
                     dof_pos=data["dof_pos"],
-                    fps=float(data["fps"]),
+                    fps=float(fps),
                     root_pos=data["root_pos"] if "root_pos" in data.files else None,
                     root_quat=data["root_quat"] if "root_quat" in data.files else None,
-                    meta=json.loads(str(data["meta"])) if "meta" in data.files else {},
+                    meta=limits.loads_json(str(data["meta"]), f"{path} meta") if "meta" in data.files else {},
                 )
-        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
+        except (OSError, ValueError, TypeError, EOFError, KeyError, zipfile.BadZipFile) as exc:
             if isinstance(exc, UniactInputError):
                 raise
             raise UniactInputError(f"{path}: cannot read motion file ({exc})") from exc

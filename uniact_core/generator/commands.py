@@ -14,6 +14,11 @@ from uniact_core.options import name_values
 from uniact_core.paths import models_dir
 
 
+MAX_GENERATE_SECONDS = 600.0  # a 10-minute motion from one instruction is already far beyond the training windows
+MAX_TEMPERATURE = 10.0  # sampling at a higher temperature is uniform noise
+RENDER_SUFFIXES = (".mp4", ".gif", ".png")
+
+
 def default_generator_dir() -> Path:
     return models_dir() / "generator"
 
@@ -88,8 +93,18 @@ def generate_command(
     from uniact_core.dataset.compose import compose_body_parts
     from uniact_core.generator.model import MotionGenerator
     from uniact_core.generator.sampling import Sampling, Timing, generate_conditioned, stream_frames
+    from uniact_core import limits
+    from uniact_core.atomic import check_output
     from uniact_core.motion import MotionClip
 
+    # Every argument is checked before the model loads: a bad --render or --out found after
+    # generating wastes the run. 0, negative, NaN or infinite --seconds are refused, not "no limit".
+    if seconds is not None:
+        seconds = limits.number(seconds, "--seconds", 0.0, MAX_GENERATE_SECONDS, low_open=True)
+    temperature = limits.number(temperature, "--temperature", 0.0, MAX_TEMPERATURE)
+    check_output(out)
+    if render is not None:
+        check_output(render, RENDER_SUFFIXES)
     generator = MotionGenerator.load(model or default_generator_dir())
     vocab = generator.vocab
     target = vocab.tokenizer(generator.spec.target_modality)

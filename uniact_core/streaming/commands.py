@@ -18,11 +18,12 @@ def serve_command(
     allowed_root: Optional[Path] = typer.Option(None, "--allowed-root", help="Folder file paths in instructions may point into (default: none allowed)."),
     chunk: int = typer.Option(2, "--chunk", help="Motion tokens per decoder push."),
     lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Seconds of motion the server may run ahead of the client (inf: no pacing)."),
+    max_sessions: Optional[int] = typer.Option(None, "--max-sessions", help="Sessions served at once [default: measured, as many as stream in real time]."),
 ) -> None:
     """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md)."""
     from uniact_core.streaming.server import serve_command as run
 
-    run(host, port, model, token, allowed_root, chunk, lead)
+    run(host, port, model, token, allowed_root, chunk, lead, max_sessions)
 
 
 def client_command(

@@ -2,7 +2,7 @@
 
 One :class:`Session` per connection. Its worker thread tokenizes instructions, generates motion
 tokens (the shared model under one lock, token by token, so sessions interleave), decodes them
-with the session's own causal :class:`~uniact_core.fsq_autoencoder.ChunkedDecoder` every
+with the session's own causal :class:`~uniact_fsq.autoencoder.ChunkedDecoder` every
 ``chunk`` tokens and hands frames to the event loop through a bounded queue. A new instruction
 preempts the current one at the next token and starts from the last 10 generated motion tokens
 (``history``), pushed into the *same* decoder, so the joint stream stays continuous.
@@ -28,6 +28,7 @@ import json
 import logging
 import math
 import os
+import re
 import threading
 import time
 from collections import deque
@@ -37,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from uniact_core import limits
 from uniact_core.errors import UniactError, UniactInputError
 from uniact_core.streaming.protocol import DEFAULT_LEAD, FLAG_INSTRUCTION_START, pack_frame
 
@@ -44,6 +46,17 @@ log = logging.getLogger("uniact.streaming")
 
 LOOPBACK = {"127.0.0.1", "localhost", "::1"}
 HISTORY_TOKENS = 10
+MAX_SESSIONS_CEILING = 64  # never more, whatever the measurement says (threads, sockets, queues)
+# Share of the measured generation rate sessions may claim: the rest is the event loop sending
+# frames, JSON, the clients' own reports, and jitter (docs/STREAMING.md, "Admission control").
+CAPACITY_HEADROOM = 0.6
+# Cross-fade at an instruction's first frames (the seam): from the previous motion's continuation
+# to the new decoded motion over at least SEAM_MIN_FRAMES frames, more when they are far apart,
+# so the fade itself adds at most SEAM_STEP rad per frame.
+SEAM_MIN_FRAMES = 6
+SEAM_MAX_FRAMES = 30
+SEAM_STEP = 0.15
+SEAM_DAMPING = 0.7  # the previous velocity decays by this per frame in the continuation
 
 
 @dataclass
@@ -55,7 +68,7 @@ class ServerConfig:
     chunk: int = 2  # tokens per decoder push
     lead: float = DEFAULT_LEAD  # seconds of motion the server may run ahead of the client playhead
     queue_size: int = 64  # messages per session (frames + events)
-    max_sessions: int = 64
+    max_sessions: int | None = None  # None: as many as the measured generation rate serves in real time
     max_message_bytes: int = 16 * 2**20  # application limit -> error event
     max_text_chars: int = 1000
     max_audio_seconds: float = 120.0
@@ -76,10 +89,22 @@ class ServerConfig:
                 f"binding {self.host} exposes the server beyond this machine: give --token SECRET "
                 "(or set UNIACT_SERVE_TOKEN); clients must then present it"
             )
-        if self.chunk < 1:
-            raise UniactInputError("--chunk must be >= 1")
+        if isinstance(self.chunk, bool) or not isinstance(self.chunk, int) or not 1 <= self.chunk <= 64:
+            raise UniactInputError(f"--chunk must be an integer in [1, 64], got {self.chunk!r}")
+        # lead: NaN would silently disable pacing (every comparison false), a negative one stalls
+        # the stream after its first frame; inf is the documented "no pacing".
+        self.lead = limits.number(self.lead, "--lead", 0.0, None, allow_inf=True)
+        self.temperature = limits.number(self.temperature, "--temperature", 0.0, 10.0)
+        if self.max_sessions is not None and (isinstance(self.max_sessions, bool) or not isinstance(self.max_sessions, int)
+                                              or not 1 <= self.max_sessions <= MAX_SESSIONS_CEILING):  # fmt: skip
+            raise UniactInputError(f"--max-sessions must be an integer in [1, {MAX_SESSIONS_CEILING}], got {self.max_sessions!r}")
+        if not 1 <= self.queue_size <= 4096:
+            raise UniactInputError(f"queue_size must be in [1, 4096], got {self.queue_size}")
         if self.allowed_root is not None and not Path(self.allowed_root).is_dir():
             raise UniactInputError(f"--allowed-root {self.allowed_root} is not a directory")
+
+
+_ABSOLUTE_PATH = re.compile(r"(^|[\s'\"(=])(/[^\s'\":()]+/[^\s'\":()]+)")
 
 
 class Violation(UniactInputError):
@@ -117,6 +142,37 @@ class _Stop:
     id = None
 
 
+class _Seam:
+    """The joint-space seam at an instruction's start.
+
+    The new prompt continues from the last motion tokens through the same decoder, but the model
+    may still pick a first token far from where the motion was (measured: 0.8 rad in one frame,
+    within 2 frames of a switch). For ``frames`` frames the output is a cross-fade
+    ``(1 - w) * continuation + w * new`` with ``w`` rising linearly from 0: the continuation is the
+    last frame sent moving on with its (clipped) velocity, damped, so the first frame continues the
+    old motion and any early jump of the new one is scaled down by ``w``.
+    """
+
+    def __init__(self, last: np.ndarray, velocity: np.ndarray):
+        self.last, self.velocity = last.astype(np.float32), velocity.astype(np.float32)
+        self.frames = SEAM_MIN_FRAMES
+        self.k = 0
+
+    def continuation(self, k: int) -> np.ndarray:
+        reach = sum(SEAM_DAMPING**j for j in range(1, k + 2))  # damped velocity, k + 1 frames on
+        return self.last + reach * self.velocity
+
+    def apply(self, q: np.ndarray) -> np.ndarray:
+        w = self.k / self.frames
+        out = (1.0 - w) * self.continuation(self.k) + w * q
+        self.k += 1
+        return out.astype(np.float32)
+
+    @property
+    def done(self) -> bool:
+        return self.k >= self.frames
+
+
 STOP = _Stop()
 
 
@@ -141,6 +197,8 @@ class Session:
         self._est: float | None = None  # estimated client playhead (stream seconds)
         self._est_at = 0.0
         self._reported: tuple[float, float] | None = None  # (client playhead, monotonic time received)
+        self._last_two: tuple[np.ndarray, np.ndarray] | None = None  # the two newest frames sent (seam)
+        self._seam: _Seam | None = None
         self.thread = threading.Thread(target=self._run, name=f"uniact-session-{self.id}", daemon=True)
 
     # -- event loop side -------------------------------------------------------------------------
@@ -215,27 +273,55 @@ class Session:
         return self._est
 
     def _pace(self, frame_time: float) -> None:
+        """Wait until ``frame_time`` is within the lead of the client's playhead.
+
+        A waiting instruction does not lift the bound, it widens it by one chunk: the rest of a
+        decoded chunk must still go out (the decoder state has moved past it), but nothing more. So
+        the stream stays within lead + one chunk of real time however often instructions arrive
+        (skipping the wait on preemption let 10 instructions/s run 3.5 s ahead).
+        """
         lead = self.config.lead
         if not math.isfinite(lead):
             return
-        while not self._preempted():
+        while not self.closed.is_set():
             now = time.monotonic()
             if self._est is None:
                 self._est, self._est_at = frame_time, now
                 return
-            gap = frame_time - (self._playhead(now) + lead)
+            allowed = lead + (self.server.chunk_seconds if self._pending is not None else 0.0)
+            gap = frame_time - (self._playhead(now) + allowed)
             if gap <= 0:
                 return
             self.closed.wait(min(gap, 0.05))
 
+    def _start_seam(self, frames: np.ndarray) -> None:
+        """An instruction's first chunk: cross-fade from the previous motion (see :class:`_Seam`)."""
+        if self._last_two is None:
+            return
+        before, last = self._last_two
+        velocity = np.clip(last - before, -SEAM_STEP, SEAM_STEP)
+        seam = _Seam(last, velocity)
+        # Long enough that the fade's own contribution per frame, |new - continuation| / n, stays
+        # under SEAM_STEP for this chunk's frames.
+        gap = max(float(np.abs(frames[k] - seam.continuation(k)).max()) for k in range(len(frames)))
+        seam.frames = int(min(SEAM_MAX_FRAMES, max(SEAM_MIN_FRAMES, math.ceil(gap / SEAM_STEP))))
+        self._seam = seam
+
     def _emit(self, frames: np.ndarray, first: bool, timing: InstructionTiming) -> bool:
         fps = self.server.fps
+        if first:
+            self._start_seam(frames)
         for i, q in enumerate(frames):
             t = self.seq / fps
-            self._pace(t)  # after a preemption the rest of the chunk goes out at once (continuity)
+            self._pace(t)
+            if self._seam is not None:
+                q = self._seam.apply(q)
+                if self._seam.done:
+                    self._seam = None
             flags = FLAG_INSTRUCTION_START if (first and i == 0) else 0
             if not self._put(pack_frame(self.seq, t, q, flags)):
                 return False
+            self._last_two = (self._last_two[1] if self._last_two is not None else q, q)
             if timing.first_frame is None:
                 timing.first_frame = time.monotonic()
             self.seq += 1
@@ -263,9 +349,11 @@ class Session:
         server = self.server
         try:
             conditions, seconds, min_seconds, seed = server.prepare(instr.fields)
-        except (UniactError, ValueError, TypeError, KeyError, OverflowError) as exc:
+        except (UniactError, ValueError, TypeError, KeyError, OverflowError, MemoryError, RecursionError) as exc:
+            # MemoryError too: an input that slips past the size checks ends its instruction with
+            # an error, never the session's worker (which would leave the client unanswered).
             log.warning("session %s (%s): instruction %s refused: %s", self.id, self.peer, instr.id, exc)
-            self.event("error", id=instr.id, message=str(exc))
+            self.event("error", id=instr.id, message=server.public(str(exc) or type(exc).__name__))
             return
         if self.decoder is None:
             self.decoder = server.target.stream_decoder()
@@ -296,7 +384,7 @@ class Session:
                 self._decode_emit(pending, first, timing)
         except Exception as exc:  # a failed generation ends this instruction, not the session
             log.warning("session %s: instruction %s failed: %s", self.id, instr.id, exc, exc_info=not isinstance(exc, UniactError))
-            self.event("error", id=instr.id, message=f"generation failed: {exc}")
+            self.event("error", id=instr.id, message=server.public(f"generation failed: {exc}"))
             return
         finally:
             tokens.close()
@@ -314,6 +402,36 @@ class Session:
         return self._emit(np.asarray(frames, dtype=np.float32), first, timing)
 
 
+_CAPACITY_CACHE: dict[tuple[int, int], "Capacity"] = {}
+
+
+@dataclass
+class Capacity:
+    """How many sessions this server can stream in real time.
+
+    Sessions share one model under one lock, so their demands add up: each needs ``token_rate``
+    tokens per second of motion, the machine produces ``tokens_per_s`` in total. Only
+    ``CAPACITY_HEADROOM`` of that is handed out; the rest absorbs the event loop, the clients'
+    reports and jitter (without it every stream falls behind once the sum exceeds the rate:
+    20 clients fell 17-19 s behind over 45 s).
+    """
+
+    tokens_per_s: float
+    token_rate: float  # tokens per second of motion one session needs
+
+    @property
+    def realtime_factor(self) -> float:
+        return self.tokens_per_s / self.token_rate
+
+    @property
+    def sessions(self) -> int:
+        return int(max(1, min(MAX_SESSIONS_CEILING, math.floor(CAPACITY_HEADROOM * self.realtime_factor))))
+
+    def as_dict(self) -> dict[str, float | int]:
+        return {"tokens_per_s": round(self.tokens_per_s, 1), "token_rate": self.token_rate,
+                "realtime_factor": round(self.realtime_factor, 2), "sessions": self.sessions}  # fmt: skip
+
+
 class StreamServer:
     """The motion server. ``generator`` is shared by every session (inference under ``model_lock``)."""
 
@@ -327,6 +445,7 @@ class StreamServer:
         self.target = self.vocab.tokenizer(generator.spec.target_modality)
         self.fps = float(self.target.feature_fps)
         self.token_rate = float(self.target.token_rate)
+        self.chunk_seconds = self.config.chunk / self.token_rate  # motion in one decoder push
         self.rates = {m: self.vocab.tokenizer(m).token_rate for m in self.vocab.modalities}
         self.model_lock = threading.Lock()
         self.sessions: dict[int, Session] = {}
@@ -338,8 +457,59 @@ class StreamServer:
         self._thread: threading.Thread | None = None
         self._ready = threading.Event()
         self._root = Path(self.config.allowed_root).resolve() if self.config.allowed_root else None
+        self.capacity: Capacity | None = None  # measured on the first start (or set by a test)
+
+    # -- admission control -----------------------------------------------------------------------
+    def measure_capacity(self, seconds: float = 1.0) -> "Capacity":
+        """Generation rate of this machine for this model: one session's work (prompt, tokens,
+        decoder pushes, frame packing) run for ``seconds``; see :class:`Capacity`."""
+        from uniact_core.generator.sampling import Sampling, generate_tokens
+
+        text = self.vocab.tokenizer("text").encode("walk forward and wave") if "text" in self.vocab.modalities else None
+        conditions = {"text": text} if text is not None else {}
+        key = (id(self.generator), self.config.chunk)
+        if key in _CAPACITY_CACHE:  # one measurement per model and process (tests start many servers)
+            self.capacity = _CAPACITY_CACHE[key]
+            return self.capacity
+        decoder = self.target.stream_decoder()
+        warm = generate_tokens(self.generator, conditions, None, 4, 4, Sampling(self.config.temperature))
+        decoder.push(list(warm))  # first calls are slow (allocations, kernel selection): not the rate
+        tokens = 0
+        started = time.perf_counter()
+        seed = 0
+        while time.perf_counter() - started < seconds:
+            n = max(self.config.chunk, int(4 * self.token_rate))  # ~4 s of motion per prompt
+            stream = generate_tokens(self.generator, conditions, None, n, n, Sampling(self.config.temperature, seed=seed))
+            pending: list[int] = []
+            for token in stream:
+                tokens += 1
+                pending.append(token)
+                if len(pending) >= self.config.chunk:
+                    for q in decoder.push(pending):
+                        pack_frame(0, 0.0, q)
+                    pending = []
+                if time.perf_counter() - started >= seconds:
+                    break
+            stream.close()
+            seed += 1
+        elapsed = time.perf_counter() - started
+        self.capacity = _CAPACITY_CACHE[key] = Capacity(tokens / elapsed, self.token_rate)
+        return self.capacity
+
+    @property
+    def max_sessions(self) -> int:
+        if self.config.max_sessions is not None:
+            return self.config.max_sessions
+        return self.capacity.sessions if self.capacity is not None else MAX_SESSIONS_CEILING
 
     # -- instruction parsing (worker thread) ------------------------------------------------------
+    def public(self, message: str) -> str:
+        """An error message without this machine's absolute paths: the allowed root becomes
+        relative, any other absolute path its file name."""
+        if self._root is not None:
+            message = message.replace(str(self._root) + os.sep, "")
+        return _ABSOLUTE_PATH.sub(lambda m: m.group(1) + Path(m.group(2)).name, message)
+
     def _path(self, value: Any, what: str) -> Path:
         if not isinstance(value, str) or not value:
             raise Violation(f"{what}.path must be a non-empty string")
@@ -406,10 +576,12 @@ class StreamServer:
             if not isinstance(points, list) or len(points) > limit:
                 raise Violation(f"trajectory.{key} must be a list of at most {limit} [x, y] points")
             array = np.asarray(points, dtype=np.float64)
+            # Numbers as sent (JSON true is not fps 1); the waypoint walk's length is checked
+            # against the limit before it is resampled.
             if key == "positions":
-                traj = Trajectory(array, float(spec.get("fps", 0)), spec.get("heading"))
+                traj = Trajectory(array, limits.fps(spec.get("fps"), "trajectory.fps") if "fps" in spec else None, spec.get("heading"))
             else:
-                traj = Trajectory.from_waypoints(array, float(spec.get("speed", 0)), spec.get("heading"))
+                traj = Trajectory.from_waypoints(array, spec.get("speed"), spec.get("heading"), max_points=limit)
         if len(traj.positions) > limit:
             raise Violation(f"trajectory has {len(traj.positions)} points; the limit is {limit}")
         return tokenizer.encode(traj)
@@ -510,8 +682,12 @@ class StreamServer:
         import websockets
 
         self.stats["connections"] += 1
-        if len(self.sessions) >= self.config.max_sessions:
-            await self._refuse(websocket, f"server full ({self.config.max_sessions} sessions)", 1013)
+        if len(self.sessions) >= self.max_sessions:
+            self.stats["refused_full"] = self.stats.get("refused_full", 0) + 1
+            why = "--max-sessions" if self.config.max_sessions is not None else (
+                f"the most it streams in real time: {self.capacity.tokens_per_s:.0f} tokens/s measured, "
+                f"{self.capacity.token_rate:g} per session")  # fmt: skip
+            await self._refuse(websocket, f"server full: {self.max_sessions} sessions ({why}); try again later", 1013)
             return
         try:
             if not await self._authenticate(websocket):
@@ -539,6 +715,8 @@ class StreamServer:
             self.stats["max_queue"] = max(self.stats["max_queue"], session.max_queue)
             self.sessions.pop(session.id, None)
             log.info("session %s closed (%s)", session.id, session.peer)
+            if not self.sessions:
+                asyncio.get_running_loop().run_in_executor(None, _release_memory, session)
 
     def _error(self, session: Session, message: str, **extra: Any) -> dict[str, Any]:
         self.stats["errors"] += 1
@@ -552,9 +730,9 @@ class StreamServer:
         if len(message) > cfg.max_message_bytes:
             return self._error(session, f"message of {len(message)} bytes exceeds the limit of {cfg.max_message_bytes}")
         try:
-            data = json.loads(message)
-        except ValueError as exc:
-            return self._error(session, f"malformed JSON: {exc}")
+            data = limits.loads_json(message, "message")  # nesting checked on the raw text first
+        except UniactInputError as exc:
+            return self._error(session, str(exc))
         if not isinstance(data, dict) or not isinstance(data.get("type"), str):
             return self._error(session, 'a message must be a JSON object with a "type"')
         kind = data["type"]
@@ -584,6 +762,11 @@ class StreamServer:
         from websockets.asyncio.server import serve
 
         cfg = self.config
+        if cfg.max_sessions is None and self.capacity is None:
+            with self.model_lock:
+                capacity = self.measure_capacity()
+            log.info("capacity: %.0f tokens/s = %.1fx real time -> at most %d sessions", capacity.tokens_per_s,
+                     capacity.realtime_factor, capacity.sessions)  # fmt: skip
         self._loop = asyncio.get_running_loop()
         self._stop = stop or asyncio.Event()
         async with serve(self._handler, cfg.host, cfg.port, max_size=cfg.transport_max_size, max_queue=16,
@@ -624,6 +807,24 @@ class StreamServer:
         return f"ws://{self.config.host}:{self.port}"
 
 
+def _release_memory(session: Session) -> None:
+    """After the last session leaves: wait for its worker, then hand freed heap back to the OS.
+
+    Every session thread gets its own glibc malloc arena; what its KV caches and decoder state
+    freed stays mapped in that arena (RSS 595 -> 909 MB after two 20-client runs).
+    ``malloc_trim(0)`` returns the free pages of every arena.
+    """
+    import ctypes
+    import ctypes.util
+
+    session.thread.join(2.0)
+    name = ctypes.util.find_library("c")
+    if name is None:  # not glibc (musl, macOS): nothing to trim
+        return
+    with contextlib.suppress(OSError, AttributeError):
+        ctypes.CDLL(name).malloc_trim(0)
+
+
 def load_server(model: Path | None, config: ServerConfig) -> StreamServer:
     from uniact_core.generator.commands import default_generator_dir
     from uniact_core.generator.model import MotionGenerator
@@ -641,6 +842,7 @@ def serve_command(
     allowed_root: Path | None = None,
     chunk: int = 2,
     lead: float = DEFAULT_LEAD,
+    max_sessions: int | None = None,
 ) -> None:
     import typer
 
@@ -649,8 +851,12 @@ def serve_command(
     torch.set_num_threads(1)  # inference is serialized under one lock: one thread avoids oversubscription
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     config = ServerConfig(host=host, port=port, token=token or os.environ.get("UNIACT_SERVE_TOKEN") or None,
-                          allowed_root=allowed_root, chunk=chunk, lead=lead)  # fmt: skip
+                          allowed_root=allowed_root, chunk=chunk, lead=lead, max_sessions=max_sessions)  # fmt: skip
     server = load_server(model, config)
+    if max_sessions is None:
+        capacity = server.measure_capacity()
+        typer.echo(f"capacity: {capacity.tokens_per_s:.0f} tokens/s = {capacity.realtime_factor:.1f}x real time per "
+                   f"session -> at most {capacity.sessions} sessions (--max-sessions to override)")  # fmt: skip
     typer.echo(f"uniact serve on ws://{host}:{port} (Ctrl-C to stop)")
     try:
         asyncio.run(server.serve())

@@ -11,7 +11,6 @@ from a given step length.
 from __future__ import annotations
 
 import csv
-import json
 import math
 import os
 from dataclasses import dataclass
@@ -20,6 +19,7 @@ from typing import Any, Iterable, Iterator
 
 import numpy as np
 
+from uniact_core import limits
 from uniact_core.errors import UniactInputError
 from uniact_core.rotations import yaw_of
 from uniact_core.tokenizer import ModalityTokenizer
@@ -27,7 +27,28 @@ from uniact_core.tokenizer import ModalityTokenizer
 TOKEN_FPS = 5.0
 BIN_DEGREES = 6.0
 NUM_BINS = int(round(360.0 / BIN_DEGREES))
-MAX_POINTS = 10_000_000  # a path this long (~3 days at 30 Hz) is a mistake, not a walk
+MAX_POINTS = 1_000_000  # a path this long (~9 h at 30 Hz) is a mistake, not a walk; also bounds the 5 FPS resampling
+
+
+def _check_coordinates(points: np.ndarray, what: str) -> None:
+    """Finite and within a few km of the origin: 1e300 m is a unit mistake, not a walk."""
+    bad = ~np.isfinite(points).all(axis=1)
+    if bad.any():
+        raise UniactInputError(f"{what} has NaN or infinite values (first at point {int(np.argmax(bad))})")
+    far = np.abs(points[:, :2]).max(axis=1) > limits.MAX_COORDINATE_M
+    if far.any():
+        raise UniactInputError(
+            f"{what} point {int(np.argmax(far))} is more than {limits.MAX_COORDINATE_M:g} m from the origin "
+            "(positions are metres)"
+        )
+
+
+def _samples_at_token_rate(duration: float, what: str, limit: int = MAX_POINTS) -> int:
+    """5 FPS samples the tokenizer will allocate for ``duration`` s; checked before allocating."""
+    n = duration * TOKEN_FPS
+    if not math.isfinite(n) or n > limit:
+        raise UniactInputError(f"{what} lasts {duration:.4g} s: {n:.3g} points at {TOKEN_FPS:g} FPS; the limit is {limit:,}")
+    return int(n)
 
 
 @dataclass
@@ -50,13 +71,11 @@ class Trajectory:
             raise UniactInputError(f"trajectory needs at least 2 points, got {len(positions)}")
         if len(positions) > MAX_POINTS:
             raise UniactInputError(f"trajectory has {len(positions)} points; the limit is {MAX_POINTS}")
-        bad = ~np.isfinite(positions).all(axis=1)
-        if bad.any():
-            raise UniactInputError(f"trajectory has NaN or infinite positions (first at point {int(np.argmax(bad))})")
-        if not (isinstance(self.fps, (int, float)) and math.isfinite(self.fps) and self.fps > 0):
-            raise UniactInputError(f"trajectory fps must be a positive number, got {self.fps!r}")
-        if self.heading is not None and not math.isfinite(self.heading):
-            raise UniactInputError("trajectory heading is NaN")
+        _check_coordinates(positions, "trajectory")
+        self.fps = limits.number(self.fps, "trajectory fps", 0.0, limits.MAX_FPS, low_open=True)
+        _samples_at_token_rate((len(positions) - 1) / self.fps, "trajectory")
+        if self.heading is not None:
+            self.heading = limits.number(self.heading, "trajectory heading")
         self.positions = positions[:, :2]
 
     @property
@@ -64,19 +83,23 @@ class Trajectory:
         return (len(self.positions) - 1) / self.fps
 
     @classmethod
-    def from_waypoints(cls, waypoints: np.ndarray, speed: float, heading: float | None = None) -> "Trajectory":
-        """Walk the polyline through ``waypoints`` at constant ``speed`` (m/s), sampled at 5 FPS."""
+    def from_waypoints(cls, waypoints: np.ndarray, speed: float, heading: float | None = None,
+                       max_points: int = MAX_POINTS) -> "Trajectory":  # fmt: skip
+        """Walk the polyline through ``waypoints`` at constant ``speed`` (m/s), sampled at 5 FPS
+        (at most ``max_points`` samples, checked before they are allocated)."""
         points = np.asarray(waypoints, dtype=np.float64)
         if points.ndim != 2 or points.shape[1] not in (2, 3) or len(points) < 2:
             raise UniactInputError(f"waypoints must have shape [N>=2, 2|3], got {list(points.shape)}")
-        if not np.isfinite(points).all():
-            raise UniactInputError("waypoints contain NaN or infinite values")
-        if not (math.isfinite(speed) and speed > 0):
-            raise UniactInputError(f"speed must be a positive number of m/s, got {speed!r}")
+        if len(points) > max_points:
+            raise UniactInputError(f"trajectory has {len(points)} waypoints; the limit is {max_points:,}")
+        _check_coordinates(points, "waypoints")
+        speed = limits.number(speed, "speed (m/s)", limits.MIN_SPEED, limits.MAX_SPEED)
         points = points[:, :2]
         arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
         if arc[-1] <= 0:
             raise UniactInputError("waypoints do not move: the path has zero length")
+        # The resampled path's size follows from length / speed: check it before np.arange allocates it.
+        _samples_at_token_rate(arc[-1] / speed, "the walk through these waypoints", max_points)
         steps = np.arange(0.0, arc[-1] + 1e-9, speed / TOKEN_FPS)
         if steps[-1] < arc[-1]:
             steps = np.append(steps, arc[-1])
@@ -211,9 +234,15 @@ class TrajectoryTokenizer(ModalityTokenizer):
         path = Path(path)
         if not path.is_file():
             raise UniactInputError(f"{path}: trajectory file not found")
+        if path.stat().st_size > limits.MAX_FILE_BYTES:
+            raise UniactInputError(f"{path}: {path.stat().st_size:,} bytes; a trajectory file is at most {limits.MAX_FILE_BYTES:,}")
         try:
             if path.suffix.lower() == ".json":
-                return self._from_mapping(json.loads(path.read_text()), path)
+                try:
+                    spec = limits.loads_json(path.read_bytes(), "the file")
+                except UniactInputError as exc:
+                    raise UniactInputError(f"{path}: cannot read trajectory ({exc})") from None
+                return self._from_mapping(spec, path)
             if path.suffix.lower() == ".csv":
                 return self._from_csv(path)
         except (ValueError, KeyError, TypeError) as exc:
@@ -223,12 +252,14 @@ class TrajectoryTokenizer(ModalityTokenizer):
         raise UniactInputError(f"{path}: unknown trajectory format {path.suffix!r}; use .json or .csv")
 
     @staticmethod
-    def _from_mapping(spec: dict, path: Path) -> Trajectory:
+    def _from_mapping(spec: Any, path: Path) -> Trajectory:
+        if not isinstance(spec, dict):
+            raise UniactInputError(f"{path}: expected a JSON object with 'positions'+'fps' or 'waypoints'+'speed', got {type(spec).__name__}")
         heading = spec.get("heading")
         if "positions" in spec:
-            return Trajectory(np.asarray(spec["positions"], dtype=np.float64), float(spec["fps"]), heading)
+            return Trajectory(_points(spec["positions"], path), spec.get("fps"), heading)
         if "waypoints" in spec:
-            return Trajectory.from_waypoints(np.asarray(spec["waypoints"], dtype=np.float64), float(spec["speed"]), heading)
+            return Trajectory.from_waypoints(_points(spec["waypoints"], path), spec.get("speed"), heading)
         raise UniactInputError(f"{path}: expected keys 'positions'+'fps' or 'waypoints'+'speed'")
 
     @staticmethod
@@ -245,10 +276,21 @@ class TrajectoryTokenizer(ModalityTokenizer):
             t = np.array([float(r["t"]) for r in rows])
             if not np.isfinite(t).all() or np.any(np.diff(t) <= 0):
                 raise UniactInputError(f"{path}: timestamps must increase strictly")
+            _check_coordinates(xy, f"{path}")
+            _samples_at_token_rate(t[-1] - t[0], f"{path}")  # before the uniform grid is allocated
             # Arbitrary timestamps: resample onto a uniform 5 FPS grid before tokenizing.
             grid = np.arange(t[0], t[-1] + 1e-9, 1.0 / TOKEN_FPS)
             uniform = np.stack([np.interp(grid, t, xy[:, k]) for k in range(2)], axis=1)
             return Trajectory(uniform, TOKEN_FPS)
         if "speed" in columns:
-            return Trajectory.from_waypoints(xy, float(rows[0]["speed"]))
+            return Trajectory.from_waypoints(xy, float(rows[0]["speed"]))  # from_waypoints bounds it
         raise UniactInputError(f"{path}: needs a 't' column (timestamps) or a 'speed' column (waypoints)")
+
+
+def _points(value: Any, path: Path) -> np.ndarray:
+    """A JSON list of [x, y] points as an array, its length checked before converting."""
+    if not isinstance(value, list):
+        raise UniactInputError(f"{path}: points must be a list of [x, y], got {type(value).__name__}")
+    if len(value) > MAX_POINTS:
+        raise UniactInputError(f"{path}: {len(value)} points; the limit is {MAX_POINTS}")
+    return np.asarray(value, dtype=np.float64)
