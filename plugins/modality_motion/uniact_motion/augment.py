@@ -1,0 +1,71 @@
+"""Augmentation real robots need, for training the motion tokenizer on few real sources: left/right
+mirroring with the G1's joint sign conventions, speed warping and amplitude scaling.
+
+Everything works on joint-position windows ``[B, T, 29]`` in :func:`uniact_core.robot.g1` order."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from uniact_core.robot import g1
+
+
+@lru_cache(maxsize=1)
+def mirror_map() -> tuple[np.ndarray, np.ndarray]:
+    """``(source_column, sign)`` per joint: mirrored[:, j] = sign[j] * q[:, source_column[j]].
+
+    Mirroring in the sagittal plane swaps left and right and negates rotations about the x (roll)
+    and z (yaw) axes; pitch (about y, normal to that plane) keeps its sign. The G1's limits obey
+    exactly this (left hip roll [-0.52, 2.97] ↔ right [-2.97, 0.52]): the tests check it."""
+    names = list(g1().joint_names)
+    source = np.empty(len(names), dtype=np.int64)
+    sign = np.ones(len(names))
+    for j, name in enumerate(names):
+        twin = name.replace("left_", "\0").replace("right_", "left_").replace("\0", "right_")
+        source[j] = names.index(twin)
+        if "_roll_" in name or "_yaw_" in name:
+            sign[j] = -1.0
+    return source, sign
+
+
+def mirror(dof_pos: np.ndarray) -> np.ndarray:
+    source, sign = mirror_map()
+    return dof_pos[..., source] * sign
+
+
+@dataclass(frozen=True)
+class MotionAugmentation:
+    """Per training window: mirror with probability ``mirror``; play at a speed uniform in
+    ``speed`` (the window is cut longer or shorter and resampled); scale the deviation from the
+    window's mean pose by a factor uniform in ``amplitude``. Results stay inside the joint limits."""
+
+    mirror: float = 0.5
+    speed: tuple[float, float] = (0.8, 1.25)
+    amplitude: tuple[float, float] = (0.8, 1.2)
+
+    @property
+    def max_source_frames_per_frame(self) -> float:
+        return self.speed[1]
+
+    def __call__(self, windows: np.ndarray, length: int, rng: np.random.Generator) -> np.ndarray:
+        """``windows [B, T_in, 29]`` with ``T_in ≥ length · speed[1]`` → ``[B, length, 29]``."""
+        spec = g1()
+        out = np.empty((len(windows), length, windows.shape[2]), dtype=np.float32)
+        for row, window in enumerate(windows):
+            speed = float(rng.uniform(*self.speed))
+            span = min(len(window) - 1, (length - 1) * speed)
+            start = float(rng.uniform(0.0, len(window) - 1 - span))
+            t = start + np.linspace(0.0, span, length)
+            base = np.floor(t).astype(np.int64)
+            frac = (t - base)[:, None]
+            upper = np.minimum(base + 1, len(window) - 1)
+            piece = window[base] * (1.0 - frac) + window[upper] * frac
+            if rng.random() < self.mirror:
+                piece = mirror(piece)
+            mean = piece.mean(axis=0, keepdims=True)
+            piece = mean + float(rng.uniform(*self.amplitude)) * (piece - mean)
+            out[row] = np.clip(piece, spec.lower, spec.upper)
+        return out
