@@ -694,6 +694,11 @@ class StreamServer:
                 return
         except websockets.ConnectionClosed:
             return
+        if websocket.request is not None and websocket.request.path.split("?", 1)[0] == "/track":
+            from uniact_core.viewer.tracked import handle_tracked  # the viewer's tracked-robot mode
+
+            await handle_tracked(self, websocket)
+            return
         session = Session(self, websocket, asyncio.get_running_loop())
         self.sessions[session.id] = session
         session.thread.start()
@@ -758,6 +763,12 @@ class StreamServer:
             return None
         return self._error(session, f"unknown message type {kind!r} (expected instruct, stop, playhead, ping or auth)")
 
+    async def _process_request(self, connection, request):
+        """Plain HTTP on the WebSocket port: the live viewer page and its files (same token rules)."""
+        from uniact_core.viewer.http import process_request
+
+        return await process_request(self.config.token, connection, request)
+
     async def serve(self, stop: asyncio.Event | None = None) -> None:
         from websockets.asyncio.server import serve
 
@@ -770,9 +781,11 @@ class StreamServer:
         self._loop = asyncio.get_running_loop()
         self._stop = stop or asyncio.Event()
         async with serve(self._handler, cfg.host, cfg.port, max_size=cfg.transport_max_size, max_queue=16,
-                         compression=None, ping_interval=20, ping_timeout=20, close_timeout=1) as server:  # fmt: skip
+                         compression=None, ping_interval=20, ping_timeout=20, close_timeout=1,
+                         process_request=self._process_request) as server:  # fmt: skip
             self.port = server.sockets[0].getsockname()[1]
-            log.info("uniact serve: ws://%s:%s (chunk %s, lead %.2f s)", cfg.host, self.port, cfg.chunk, cfg.lead)
+            log.info("uniact serve: ws://%s:%s (chunk %s, lead %.2f s); viewer http://%s:%s/", cfg.host, self.port,
+                     cfg.chunk, cfg.lead, cfg.host, self.port)  # fmt: skip
             self._ready.set()
             await self._stop.wait()
             for session in list(self.sessions.values()):
@@ -858,6 +871,7 @@ def serve_command(
         typer.echo(f"capacity: {capacity.tokens_per_s:.0f} tokens/s = {capacity.realtime_factor:.1f}x real time per "
                    f"session -> at most {capacity.sessions} sessions (--max-sessions to override)")  # fmt: skip
     typer.echo(f"uniact serve on ws://{host}:{port} (Ctrl-C to stop)")
+    typer.echo(f"live viewer: http://{host}:{port}/" + ("?token=YOUR_TOKEN" if config.token else ""))
     try:
         asyncio.run(server.serve())
     except KeyboardInterrupt:
