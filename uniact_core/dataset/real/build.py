@@ -115,13 +115,30 @@ class Job:
     stop: int
 
 
-#: Held-out pieces first: a partial build can already be evaluated on.
+#: Held-out pieces first within a round, so a partial build can already be evaluated on.
 SPLIT_PRIORITY = {"eval": 0, "test": 1, "train": 2}
 
 
 def pending_jobs(entries: Sequence[RealSource]) -> list[Job]:
+    """Round robin over sources (piece 0 of every source, then piece 1, ...): a build stopped
+    early still holds every kind of motion, not all of one source."""
     ordered = sorted((e for e in entries if e.kind != "g1"), key=lambda e: SPLIT_PRIORITY[e.split])
-    return [Job(e, a, b) for e in ordered for a, b in segments(e) if not piece_path(e, a, b).is_file()]
+    jobs = [(k, SPLIT_PRIORITY[e.split], Job(e, a, b)) for e in ordered for k, (a, b) in enumerate(segments(e))]
+    jobs.sort(key=lambda item: item[:2])
+    return [job for _, _, job in jobs if not piece_path(job.entry, job.start, job.stop).is_file() and not _running(job)]
+
+
+def _pid_file(job: Job) -> Path:
+    return piece_path(job.entry, job.start, job.stop).with_suffix(".running")
+
+
+def _running(job: Job) -> bool:
+    """Another build (or an earlier one whose workers outlived it) is retargeting this piece."""
+    try:
+        os.kill(int(_pid_file(job).read_text()), 0)
+    except (OSError, ValueError):
+        return False
+    return True
 
 
 def write_dance_pieces(entry: RealSource) -> None:
@@ -185,7 +202,8 @@ def retarget(entries: Sequence[RealSource], workers: int, minutes: float | None,
                        "--input", str(input_file(job.entry, package)), "--start", str(job.start),
                        "--stop", str(job.stop), "--out", str(out)]  # fmt: skip
             # Niced: a build runs for hours in the background beside interactive work.
-            process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, preexec_fn=lambda: os.nice(10))
+            process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, preexec_fn=lambda: os.nice(5))
+            _pid_file(job).write_text(str(process.pid))
             running.append((job, process, time.monotonic()))
             log.close()
         time.sleep(1.0)
@@ -194,6 +212,7 @@ def retarget(entries: Sequence[RealSource], workers: int, minutes: float | None,
             if process.poll() is None:
                 continue
             running.remove(item)
+            _pid_file(job).unlink(missing_ok=True)
             if process.returncode != 0:
                 say(f"retargeting {job.entry.name} [{job.start}, {job.stop}) failed (exit {process.returncode}); "
                     f"see {logs / f'{job.entry.name}-{job.start:06d}.log'}")  # fmt: skip
