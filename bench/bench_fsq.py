@@ -1,4 +1,4 @@
-"""Benchmark uniact_core.fsq.FSQ against vector_quantize_pytorch.FSQ, and streaming decode latency.
+"""Benchmark uniact_fsq.fsq.FSQ against vector_quantize_pytorch.FSQ, and streaming decode latency.
 
 Usage::
 
@@ -22,8 +22,8 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from uniact_core.fsq import FSQ  # noqa: E402
-from uniact_core.fsq_autoencoder import ChunkedDecoder, FSQAutoencoder, FSQConfig  # noqa: E402
+from uniact_fsq.fsq import FSQ  # noqa: E402
+from uniact_fsq.autoencoder import ChunkedDecoder, FSQAutoencoder, FSQConfig  # noqa: E402
 
 LEVELS = [8, 8, 8, 6, 5]
 
@@ -48,7 +48,7 @@ def bench_quantizer(n_tokens: int, repeats: int) -> None:
     torch.manual_seed(0)
     z = torch.randn(1, n_tokens, len(LEVELS)) * 2.0
     ours = FSQ(LEVELS)
-    impls: dict[str, Callable[[], object]] = {"uniact_core.fsq.FSQ": lambda: ours(z)}
+    impls: dict[str, Callable[[], object]] = {"uniact_fsq.fsq.FSQ": lambda: ours(z)}
     try:
         from vector_quantize_pytorch import FSQ as PeerFSQ
     except ImportError:

@@ -74,7 +74,7 @@ def tiny_world(tmp_path_factory):
     """A 2-instruction dataset, a tiny motion tokenizer, and a registry that sees it."""
     import os
 
-    from uniact_core.fsq_training import train_tokenizer, training_config
+    from uniact_fsq.training import train_tokenizer, training_config
     from uniact_core.plugins import load_entry_points, new_registry
 
     root = tmp_path_factory.mktemp("world")

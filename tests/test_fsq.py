@@ -1,4 +1,4 @@
-"""Tests of uniact_core.fsq (quantizer) and uniact_core.fsq_autoencoder (tokenizer network)."""
+"""Tests of uniact_fsq.fsq (quantizer) and uniact_fsq.autoencoder (tokenizer network)."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import pytest
 import torch
 import torch.nn.functional as F
 
-from uniact_core.fsq import FSQ
-from uniact_core.fsq_autoencoder import ChunkedDecoder, FSQAutoencoder, FSQConfig, StreamingEncoder
+from uniact_fsq.fsq import FSQ
+from uniact_fsq.autoencoder import ChunkedDecoder, FSQAutoencoder, FSQConfig, StreamingEncoder
 
 MOTION_LEVELS = [8, 8, 8, 6, 5]
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from uniact_core.errors import MissingCheckpointError, UniactInputError
-from uniact_core.fsq_training import train_tokenizer, training_config
+from uniact_fsq.training import train_tokenizer, training_config
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
 from uniact_motion import MotionTokenizer

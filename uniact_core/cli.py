@@ -176,60 +176,6 @@ def substitute_note(vocab) -> str:
             f"the {delimiters} delimiters follow them, so {vocab.size:,} ids in all")
 
 
-def train_tokenizer_command(
-    modality: str = typer.Argument(..., help="A registered FSQ modality: motion or music."),
-    data: Path = typer.Option(..., "--data", help="Dataset directory (uniact data synth)."),
-    out: Optional[Path] = typer.Option(None, "--out", help="Checkpoint directory [default: models/tokenizers/MODALITY]."),
-    steps: int = typer.Option(3000, "--steps"),
-    seed: int = typer.Option(0, "--seed"),
-    levels: Optional[str] = typer.Option(None, "--levels", help="FSQ levels, e.g. 8,8,8,6,5 [default: the plugin's]."),
-    downsample: Optional[int] = typer.Option(None, "--downsample", help="Frames per token: 1, 2 or 4."),
-    hidden: int = typer.Option(256, "--hidden"),
-    batch_size: int = typer.Option(32, "--batch-size"),
-    window: int = typer.Option(64, "--window", help="Training window in frames."),
-    causal_encoder: bool = typer.Option(False, "--causal-encoder", help="Left-padded encoder, for live reference motion."),
-    denoise: float = typer.Option(0.0, "--denoise", help="Share of windows corrupted by the paper's noise model (motion)."),
-) -> None:
-    """Train an FSQ tokenizer on a dataset; resumable (run the same command again)."""
-    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
-
-    from uniact_core.dataset import Dataset
-    from uniact_core.fsq_tokenizer import FSQTokenizer
-    from uniact_core.fsq_training import train_tokenizer, training_config
-    from uniact_core.paths import tokenizer_checkpoint
-    from uniact_core.plugins import get_registry
-
-    tokenizer = get_registry().modality(modality)
-    if not isinstance(tokenizer, FSQTokenizer):
-        raise UniactInputError(f"modality {modality!r} has no FSQ tokenizer to train")
-    dataset = Dataset(data)
-    out = out or tokenizer_checkpoint(modality)
-    level_list = tuple(int(x) for x in levels.split(",")) if levels else tuple(tokenizer.default_levels)
-    config = training_config(
-        levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
-        seed=seed, batch_size=batch_size, window=window, causal_encoder=causal_encoder, denoise=denoise,
-        extra={"data": str(data), "dataset_scale": dataset.info.get("scale"), "dataset_seed": dataset.info.get("seed")},
-    )  # fmt: skip
-    with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                  TimeRemainingColumn(), console=console) as bar:  # fmt: skip
-        records = {split: tokenizer.training_clips(dataset, split) for split in ("train", "test")}
-        task = bar.add_task(f"{modality} features", total=sum(len(r) for r in records.values()))
-        features = {}
-        for split, recs in records.items():
-            features[split] = []
-            for record in recs:
-                features[split].append(tokenizer.clip_features(dataset, record))
-                bar.advance(task)
-        task = bar.add_task(f"training {modality}", total=steps)
-
-        def progress(step: int, metrics: dict) -> None:
-            shown = " ".join(f"{k}={v:.4g}" for k, v in metrics.items())
-            bar.update(task, completed=step, description=f"training {modality} {shown}")
-
-        final = train_tokenizer(modality, features["train"], features["test"], tokenizer.feature_fps, config, out, progress)
-    console.print(f"{modality} tokenizer → {out}: " + ", ".join(f"{k} {v:.4g}" for k, v in final.items()))
-
-
 def data_synth_command(
     out: Path = typer.Option(..., "--out", help="Dataset directory to write (replaced atomically)."),
     scale: str = typer.Option("demo", "--scale", help="tiny, demo or full."),
@@ -363,7 +309,6 @@ def build_app() -> typer.Typer:
     data.command("import")(import_command)
     data.command("export")(export_command)
     train = sub("train", "Train tokenizers, generators, evaluators and trackers.")
-    train.command("tokenizer")(train_tokenizer_command)
     train.command("generator")(train_generator_command)
     train.command("evaluator")(train_evaluator_command)
     bench = sub("bench", "Benchmarks: latency, trackers.")

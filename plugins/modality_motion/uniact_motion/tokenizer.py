@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from uniact_core.errors import UniactInputError
-from uniact_core.fsq_tokenizer import FSQTokenizer
+from uniact_fsq.tokenizer import FSQTokenizer
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
 

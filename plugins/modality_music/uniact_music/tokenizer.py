@@ -14,7 +14,7 @@ import numpy as np
 
 from uniact_core.atomic import atomic_path
 from uniact_core.errors import UniactInputError
-from uniact_core.fsq_tokenizer import FSQTokenizer
+from uniact_fsq.tokenizer import FSQTokenizer
 from uniact_core.paths import cache_root
 from uniact_music.features import FEATURE_DIM, FPS, load_audio, music_features, SAMPLE_RATE
 

@@ -27,7 +27,7 @@ import torch
 
 from uniact_core.atomic import atomic_path
 from uniact_core.errors import UniactInputError
-from uniact_core.fsq_autoencoder import FSQAutoencoder, FSQConfig
+from uniact_fsq.autoencoder import FSQAutoencoder, FSQConfig
 
 
 @dataclass

@@ -90,7 +90,7 @@ class FSQTokenizer(ModalityTokenizer):
         """``(model, mean, std)`` from the checkpoint; the error names the training command."""
         import torch
 
-        from uniact_core.fsq_autoencoder import FSQAutoencoder, FSQConfig
+        from uniact_fsq.autoencoder import FSQAutoencoder, FSQConfig
 
         if self.saved_config is None:
             raise MissingCheckpointError(
@@ -154,7 +154,7 @@ class FSQTokenizer(ModalityTokenizer):
 
     def stream_decoder(self) -> "FeatureStream":
         """A causal decoder that turns codes into features chunk by chunk (same as one offline decode)."""
-        from uniact_core.fsq_autoencoder import ChunkedDecoder
+        from uniact_fsq.autoencoder import ChunkedDecoder
 
         model, mean, std = self.loaded
         return FeatureStream(ChunkedDecoder(model), mean, std, self)

@@ -40,7 +40,7 @@ import torch
 import torch.nn.functional as F
 from torch import Tensor, nn
 
-from uniact_core.fsq import FSQ
+from uniact_fsq.fsq import FSQ
 
 __all__ = [
     "FSQConfig",
