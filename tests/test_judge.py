@@ -159,3 +159,33 @@ def test_bench_trackers_cli_judges_a_third_party_tracker(tmp_path):
     rows = {row["tracker"]: row["reconstruction"] for row in json.loads(out.read_text())["table"]}
     assert rows["liar"]["n"] == 2 and rows["liar"]["falls"] == 2 and rows["liar"]["success_rate"] == 0.0
     assert rows["beyondmimic"]["falls"] == 0
+
+
+def test_tutorial_tracker_installed_beside_ours_is_judged_like_ours(tmp_path):
+    """examples/uniact-tracker-onnx (written from docs/plugins/tracker-tutorial.md, core imports
+    only), installed for real: `uniact track` runs it through the same judge as `beyondmimic`;
+    on the shipped policy both give the same robot motion."""
+    import os
+    import subprocess
+
+    needs_student()
+    root = Path(__file__).resolve().parent.parent
+    target = tmp_path / "site"
+    subprocess.run(
+        [sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--no-build-isolation",
+         "--target", str(target), str(root / "examples" / "uniact-tracker-onnx")],
+        check=True, capture_output=True, timeout=300,
+    )  # fmt: skip
+    env = {"PYTHONPATH": os.pathsep.join([str(target), os.environ.get("PYTHONPATH", "")])}
+    listed = json.loads(run_cli("plugins", "--json", env=env).stdout)
+    assert {p["name"]: p for p in listed["plugins"]}["onnx_tracker"]["trackers"][0]["name"] == "my-policy"
+    ref = tmp_path / "stand.npz"
+    standing(2.0).save(ref)
+    outputs = {}
+    for name in ("my-policy", "beyondmimic"):
+        outputs[name] = tmp_path / f"{name}.npz"
+        proc = run_cli("track", str(ref), "--tracker", name, "--out", str(outputs[name]), env=env)
+        assert proc.returncode == 0, proc.stderr
+        assert "fell=False" in proc.stdout
+    with np.load(outputs["my-policy"]) as mine, np.load(outputs["beyondmimic"]) as ours:
+        np.testing.assert_array_equal(mine["dof_pos"], ours["dof_pos"])

@@ -36,8 +36,10 @@ def register_trackers(register):
     """Register motion trackers.
 
     Call ``register(name, factory, description="")`` once per tracker: ``factory(**options)``
-    returns a :class:`uniact_core.tracker.Tracker`. Register only trackers that can run with what
-    your distribution installs; the name must be unique across all plugins.
+    returns a :class:`uniact_core.tracker.Tracker`, a controller (observation → PD targets or
+    torques); the core's judge (:class:`uniact_core.sim.Judge`) steps the G1 and decides falls.
+    Register only trackers that can run with what your distribution installs; the name must be
+    unique across all plugins.
     """
 
 
