@@ -61,7 +61,7 @@ const floor = new THREE.Mesh(new THREE.PlaneGeometry(60, 60), new THREE.MeshStan
 floor.rotation.x = -Math.PI / 2;
 floor.receiveShadow = true;
 scene.add(floor);
-const grid = new THREE.GridHelper(60, 120, 0x9a9a9a, 0xb5b5b5);
+const grid = new THREE.GridHelper(60, 120, 0x7a7a7a, 0x9c9c9c);
 grid.position.y = 0.001;
 scene.add(grid);
 

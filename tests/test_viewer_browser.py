@@ -1,0 +1,105 @@
+"""The live viewer in a real browser: headless Chromium (Debian's, driven by Playwright) loads the
+page from ``uniact serve``, types an instruction, and the page's own state must show frames
+arriving and the G1's joints moving. Skips only where Chromium (or Playwright) is absent; CI
+installs both (Makefile system-deps, pyproject test extra). Writes docs/img/viewer.png."""
+
+import shutil
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if Path("/usr/bin/chromium").exists() else None)
+# The flags CI needs: no sandbox (root in a container), no GPU (WebGL then runs on SwiftShader), nothing
+# fetched in the background.
+ARGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run",
+        "--disable-dev-shm-usage"]
+
+pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (apt-get install chromium)")
+
+
+def _meshes_cached() -> bool:
+    from uniact_core.g1_meshes import meshes_wheel
+    from uniact_core.holosoma_assets import AssetUnavailableError
+
+    try:
+        meshes_wheel(download=False)
+        return True
+    except AssetUnavailableError:
+        return False
+
+
+@pytest.fixture(scope="module")
+def server():
+    from uniact_core.streaming.server import ServerConfig, load_server
+
+    if not _meshes_cached():
+        pytest.skip("holosoma-retargeting wheel not cached (make install)")
+    instance = load_server(None, ServerConfig(port=0, token="browser-token", max_sessions=4))
+    instance.start_in_thread(timeout=60)
+    yield instance
+    instance.shutdown()
+
+
+@pytest.fixture(scope="module")
+def page(server):
+    sync_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
+    with sync_api.sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS, headless=True)
+        # bypass_csp: the page forbids eval, which Playwright's string predicates use (the page itself never does).
+        page = browser.new_page(viewport={"width": 960, "height": 600}, bypass_csp=True)
+        errors = []
+        page.on("pageerror", lambda error: errors.append(str(error)))
+        page.goto(f"http://127.0.0.1:{server.port}/?token=browser-token")
+        page.wait_for_function("window.uniact && window.uniact.robotLoaded && window.uniact.connected", timeout=120_000)
+        page.errors = errors
+        yield page
+        browser.close()
+
+
+def test_typed_instruction_moves_the_robot(page):
+    before = page.evaluate("window.uniact.joints")
+    page.fill("#text", "wave the right hand twice")
+    page.fill("#seconds", "4")
+    sent = time.monotonic()
+    page.click("#send")
+    page.wait_for_function("window.uniact.framesReceived > 0", timeout=60_000)
+    first_frame_s = time.monotonic() - sent
+    # Let it play a while, then read how the joints moved from what the page drew.
+    samples = []
+    for _ in range(12):
+        page.wait_for_timeout(250)
+        samples.append(page.evaluate("window.uniact.joints"))
+    state = page.evaluate("({received: window.uniact.framesReceived, shown: window.uniact.framesShown, "
+                          "latency: window.uniact.latency, error: window.uniact.error})")
+    assert state["error"] is None and not page.errors, (state, page.errors)
+    # Software WebGL draws a few frames a second here: the page shows fewer poses than it receives
+    # (playback keeps real time and interpolates), so only a handful of redraws is required.
+    assert state["received"] >= 30 and state["shown"] >= 8, state
+    import numpy as np
+
+    moved = np.abs(np.array(samples) - np.array(before)).max()
+    spread = np.ptp(np.array(samples), axis=0).max()
+    assert moved > 0.1 and spread > 0.05, (moved, spread)  # radians: the robot moved, and kept moving
+    assert state["latency"]["first_frame_received_ms"] > 0 and first_frame_s < 30
+    out = ROOT / "docs" / "img" / "viewer.png"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(out))
+
+
+def test_tracked_mode_streams_the_simulated_robot(page):
+    page.check("#tracked")
+    page.wait_for_function("window.uniact.mode === 'tracked' && window.uniact.connected", timeout=30_000)
+    page.fill("#text", "raise the left arm and wave")
+    page.click("#send")
+    page.wait_for_function("window.uniact.posesReceived > 50", timeout=60_000)
+    samples = []
+    for _ in range(6):
+        page.wait_for_timeout(250)
+        samples.append(page.evaluate("window.uniact.joints"))
+    import numpy as np
+
+    assert np.ptp(np.array(samples), axis=0).max() > 0.02  # the simulated joints move
+    assert page.evaluate("window.uniact.error") is None and not page.errors
