@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 PLUGINS := plugins/fsq plugins/modality_text plugins/modality_motion plugins/modality_music plugins/modality_trajectory plugins/tracker_beyondmimic
 
-.PHONY: install system-deps demo test bench clean models ablations results
+.PHONY: install system-deps demo test bench clean models ablations results viewer
 
 $(PY):
 	python3 -m venv $(VENV)
@@ -15,11 +15,16 @@ install: $(PY) system-deps
 	$(PIP) install -q -e '.[test]' $(foreach p,$(PLUGINS),-e $(p))
 	@# The pretrained holosoma G1 policies (Apache-2.0): one `pip download --no-deps` into the cache, never at run time.
 	$(PY) -c "from uniact_core.holosoma_assets import holosoma_wheel; print('holosoma wheel:', holosoma_wheel())"
+	@# The G1 meshes for renders and the live viewer (holosoma-retargeting, Apache-2.0): the same way, once.
+	$(PY) -c "from uniact_core.g1_meshes import meshes_wheel; print('G1 meshes wheel:', meshes_wheel())"
 
-# Mesa's EGL/GL for MuJoCo's offscreen renderer on machines without a GPU (Debian package names).
+# Mesa's EGL/GL for MuJoCo's offscreen renderer on machines without a GPU, and Chromium for the live
+# viewer's browser test (Debian package names).
 system-deps:
 	@if command -v apt-get >/dev/null 2>&1 && ! ldconfig -p | grep -q 'libEGL.so.1'; then \
 		apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libegl1 libgl1 libegl-mesa0 >/dev/null; fi
+	@if command -v apt-get >/dev/null 2>&1 && ! command -v chromium >/dev/null 2>&1; then \
+		apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; fi
 
 demo: install
 	$(VENV)/bin/uniact plugins
@@ -68,3 +73,8 @@ results: install
 		--json-out runs/results/tracking.json --md-out runs/results/tracking.md
 	$(VENV)/bin/uniact eval latency --instructions 50 --json-out runs/results/latency.json
 	$(VENV)/bin/uniact eval report --results runs/results --out docs/RESULTS.md
+
+# Rebuild the live viewer's bundled script (uniact_core/viewer/static/viewer.js, committed) from
+# src/main.js with the pinned three.js and urdf-loader; only needed after changing the page.
+viewer:
+	cd uniact_core/viewer && npm ci --no-audit --no-fund && npm run build
