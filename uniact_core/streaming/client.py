@@ -27,7 +27,7 @@ from typing import Any, Callable
 import numpy as np
 
 from uniact_core.errors import UniactError, UniactInputError
-from uniact_core.streaming.protocol import FPS, unpack_frame
+from uniact_core.streaming.protocol import DEFAULT_URL, FPS, unpack_frame
 
 log = logging.getLogger("uniact.streaming.client")
 
@@ -211,7 +211,7 @@ class StreamClient:
     Runs its own event loop in a background thread; every public method is thread-safe.
     """
 
-    def __init__(self, url: str = "ws://127.0.0.1:8765", token: str | None = None, cache: MotionCache | None = None,
+    def __init__(self, url: str = DEFAULT_URL, token: str | None = None, cache: MotionCache | None = None,
                  reconnect: bool = True, max_retries: int = 5, connect_timeout: float = 5.0,
                  on_event: Callable[[dict[str, Any]], None] | None = None, report_playhead: bool = True):  # fmt: skip
         self.url, self.token = url, token
@@ -419,7 +419,7 @@ def client_command(
     record: Path | None = None,
     track: str | None = None,
     seconds: float = 10.0,
-    url: str = "ws://127.0.0.1:8765",
+    url: str = DEFAULT_URL,
     token: str | None = None,
     seed: int = 0,
 ) -> None:

@@ -7,12 +7,12 @@ from typing import Optional
 
 import typer
 
-from uniact_core.streaming.protocol import DEFAULT_LEAD
+from uniact_core.streaming.protocol import DEFAULT_HOST, DEFAULT_LEAD, DEFAULT_PORT, DEFAULT_URL
 
 
 def serve_command(
-    host: str = typer.Option("127.0.0.1", "--host", help="Bind address; anything but loopback needs --token."),
-    port: int = typer.Option(8765, "--port"),
+    host: str = typer.Option(DEFAULT_HOST, "--host", help="Bind address; anything but loopback needs --token."),
+    port: int = typer.Option(DEFAULT_PORT, "--port"),
     model: Optional[Path] = typer.Option(None, "--model", help="Generator directory (default: models/generator)."),
     token: Optional[str] = typer.Option(None, "--token", help="Shared secret clients must present (env UNIACT_SERVE_TOKEN)."),
     allowed_root: Optional[Path] = typer.Option(None, "--allowed-root", help="Folder file paths in instructions may point into (default: none allowed)."),
@@ -33,7 +33,7 @@ def client_command(
     record: Optional[Path] = typer.Option(None, "--record", help="Write the executed 50 Hz reference (.npz MotionClip)."),
     track: Optional[str] = typer.Option(None, "--track", help="Feed every tick to this tracker (e.g. pd, beyondmimic)."),
     seconds: float = typer.Option(10.0, "--seconds", help="Motion length to ask for and the longest the client runs."),
-    url: str = typer.Option("ws://127.0.0.1:8765", "--url"),
+    url: str = typer.Option(DEFAULT_URL, "--url"),
     token: Optional[str] = typer.Option(None, "--token", help="Server token (env UNIACT_SERVE_TOKEN)."),
     seed: int = typer.Option(0, "--seed"),
 ) -> None:

@@ -29,6 +29,10 @@ FPS = 30.0
 #: underrun on the 2-core machine even with a CPU hog beside it (0.1 s did); every new instruction
 #: waits behind it, so it is most of the total delay (docs/STREAMING.md).
 DEFAULT_LEAD = 0.15
+#: Where `uniact serve` listens and `uniact client` connects by default (loopback: no token needed).
+DEFAULT_HOST = "127.0.0.1"
+DEFAULT_PORT = 8765
+DEFAULT_URL = f"ws://{DEFAULT_HOST}:{DEFAULT_PORT}"
 
 
 @dataclass

@@ -40,12 +40,12 @@ import numpy as np
 
 from uniact_core import limits
 from uniact_core.errors import UniactError, UniactInputError
-from uniact_core.streaming.protocol import DEFAULT_LEAD, FLAG_INSTRUCTION_START, pack_frame
+from uniact_core.generator.sequences import HISTORY_TOKENS
+from uniact_core.streaming.protocol import DEFAULT_HOST, DEFAULT_LEAD, DEFAULT_PORT, FLAG_INSTRUCTION_START, pack_frame
 
 log = logging.getLogger("uniact.streaming")
 
 LOOPBACK = {"127.0.0.1", "localhost", "::1"}
-HISTORY_TOKENS = 10
 MAX_SESSIONS_CEILING = 64  # never more, whatever the measurement says (threads, sockets, queues)
 # Share of the measured generation rate sessions may claim: the rest is the event loop sending
 # frames, JSON, the clients' own reports, and jitter (docs/STREAMING.md, "Admission control").
@@ -61,8 +61,8 @@ SEAM_DAMPING = 0.7  # the previous velocity decays by this per frame in the cont
 
 @dataclass
 class ServerConfig:
-    host: str = "127.0.0.1"
-    port: int = 8765
+    host: str = DEFAULT_HOST
+    port: int = DEFAULT_PORT
     token: str | None = None
     allowed_root: Path | None = None  # None: file paths are refused
     chunk: int = 2  # tokens per decoder push
@@ -848,8 +848,8 @@ def load_server(model: Path | None, config: ServerConfig) -> StreamServer:
 
 
 def serve_command(
-    host: str = "127.0.0.1",
-    port: int = 8765,
+    host: str = DEFAULT_HOST,
+    port: int = DEFAULT_PORT,
     model: Path | None = None,
     token: str | None = None,
     allowed_root: Path | None = None,
