@@ -14,6 +14,10 @@ def track_command(
     policy: Optional[Path] = typer.Option(None, "--policy", help="ONNX policy file for policy trackers."),
     seed: int = typer.Option(0, "--seed"),
     out: Path = typer.Option(Path("result.npz"), "--out", help="Where to write the result .npz."),
+    render: Optional[Path] = typer.Option(None, "--render", help="Reference beside the tracked robot (.mp4, .gif or .png)."),
+    size: str = typer.Option("640x480", "--size", help="--render: size of each panel, WIDTHxHEIGHT."),
+    camera: str = typer.Option("follow", "--camera", help="--render: follow, side or front."),
+    trajectory: Optional[Path] = typer.Option(None, "--trajectory", help="--render: target path drawn on the floor."),
 ) -> None:
     """Track a reference in MuJoCo (the core's G1 judge) and write what the robot did."""
     from uniact_core.motion import MotionClip
@@ -31,3 +35,10 @@ def track_command(
         f"fell={summary['fell']}{fall}, "
         f"joint error {summary['mean_joint_error']:.3f} rad, MPJPE {summary['mpjpe_cm']:.1f} cm -> {out}"
     )
+    if render is not None:
+        from uniact_core.render import parse_size, render_side_by_side, trajectory_points
+
+        target = trajectory_points(trajectory) if trajectory else None
+        render_side_by_side(ref, result.as_clip(ref.fps), render, size=parse_size(size), camera=camera,
+                            target_path=target, labels=("reference", f"tracked: {tracker}"))  # fmt: skip
+        typer.echo(f"rendered {render}")
