@@ -1,4 +1,5 @@
-"""UniAct core: interfaces (tokenizer, vocabulary, tracker), the plugin registry and shared tools.
+"""UniAct core: interfaces (tokenizer, vocabulary, tracker), plugin registry, MotionClip/RobotSpec,
+rotations, the simulation judge and the runtime. Imports third-party libraries only, never a plugin.
 
 The core knows no modality: every modality and tracker is a plugin (see ``docs/plugins``).
 """
@@ -13,7 +14,7 @@ from uniact_core.errors import MissingCheckpointError, PluginError, UniactError,
 from uniact_core.motion import MotionClip
 from uniact_core.robot import RobotSpec, g1
 from uniact_core.tokenizer import ModalityTokenizer, TextTokenizer
-from uniact_core.tracker import StepResult, Tracker, TrackResult
+from uniact_core.tracker import Observation, StepResult, Torques, Tracker, TrackResult
 
 __version__ = "0.1.0"
 
@@ -21,6 +22,8 @@ __all__ = [
     "ModalityTokenizer",
     "TextTokenizer",
     "Tracker",
+    "Observation",
+    "Torques",
     "TrackResult",
     "StepResult",
     "MotionClip",

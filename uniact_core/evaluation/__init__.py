@@ -1,5 +1,5 @@
-"""Evaluation: HumanML3D-protocol metrics (:mod:`.metrics`) and the TMR-style feature extractor
-(:mod:`.evaluator`). See ``docs/EVALUATION.md``.
+"""Evaluation: metrics, the TMR-style evaluator, the paper's three tables (generation, tracking, latency).
+Imports the core (generator, judge, registry, dataset), never a plugin. See ``docs/EVALUATION.md``.
 
 Names resolve lazily so that the CLI, which imports the command modules, does not pay for torch.
 """

@@ -1,4 +1,5 @@
-"""Real-time motion streaming (paper §"Real-time motion streaming").
+"""Real-time motion streaming (paper §"Real-time motion streaming"): protocol, server, client, cache.
+Imports the core (generator, registry, judge) and websockets, never a plugin.
 
 * :mod:`.protocol` — the wire format (JSON control messages, binary motion frames).
 * :mod:`.server` — ``uniact serve``: a WebSocket server generating motion per session.

@@ -1,4 +1,5 @@
-"""UniAct motion modality: G1 joint positions at 30 fps as FSQ tokens (levels [8,8,8,6,5])."""
+"""UniAct motion modality: G1 joint positions at 30 fps as FSQ tokens (levels [8,8,8,6,5]).
+Imports the core and the uniact_fsq library, never another plugin."""
 
 from uniact_core.hookspecs import hookimpl
 

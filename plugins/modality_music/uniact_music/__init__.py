@@ -1,4 +1,5 @@
-"""UniAct music modality: 35-D AIST++ librosa features at 30 Hz as FSQ tokens (6,144 codes)."""
+"""UniAct music modality: the 35-D AIST++ librosa feature extractor and its FSQ tokens (6,144 codes).
+Imports the core, the uniact_fsq library and librosa, never another plugin."""
 
 from uniact_core.hookspecs import hookimpl
 

@@ -1,4 +1,5 @@
-"""UniAct text modality: the Qwen2.5 byte-level BPE vocabulary (151,643 ranks), offline."""
+"""UniAct text modality: the Qwen2.5 byte-level BPE vocabulary (151,643 ranks), offline.
+Imports the core and tiktoken / transformers' tokenizers, never another plugin."""
 
 from uniact_core.hookspecs import hookimpl
 

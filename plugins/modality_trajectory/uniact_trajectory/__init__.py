@@ -1,4 +1,5 @@
-"""UniAct trajectory modality (paper §3.2): a root path as heading changes at 5 FPS."""
+"""UniAct trajectory modality (paper §3.2): root paths, waypoint files, heading-change binning at 5 FPS.
+Imports the core only, never another plugin."""
 
 from uniact_core.hookspecs import hookimpl
 
