@@ -26,12 +26,32 @@ from typing import Any, Callable
 
 import numpy as np
 
+from uniact_core import limits
+from uniact_core.atomic import check_output
 from uniact_core.errors import UniactError, UniactInputError
 from uniact_core.streaming.protocol import DEFAULT_URL, FPS, unpack_frame
 
 log = logging.getLogger("uniact.streaming.client")
 
 CONTROL_PERIOD = 0.02  # 50 Hz
+MAX_CLIENT_SECONDS = 3600.0
+# Server errors after which reconnecting cannot help: stop and report them.
+FATAL_ERRORS = ("authentication", "server full")
+
+
+def check_url(url: str) -> str:
+    """A ``ws://`` or ``wss://`` URL with a host and a valid port, else one line (before any thread starts)."""
+    from urllib.parse import urlsplit
+
+    try:
+        parts = urlsplit(url)
+        port = parts.port  # raises ValueError for a port that is not a number in range
+    except ValueError as exc:
+        raise UniactInputError(f"--url {url!r} is not a valid URL ({exc})") from None
+    if parts.scheme not in ("ws", "wss") or not parts.hostname:
+        raise UniactInputError(f"--url {url!r} is not a WebSocket URL; expected ws://HOST:PORT (e.g. ws://127.0.0.1:8765)")
+    del port
+    return url
 PLAYHEAD_PERIOD = 0.1  # s between playhead reports: the server paces its lead on them
 
 
@@ -292,9 +312,12 @@ class StreamClient:
                     if self._closing or not self.reconnect:
                         return
                 except (OSError, asyncio.TimeoutError, websockets.InvalidHandshake, websockets.ConnectionClosed) as exc:
-                    self.error = f"{type(exc).__name__}: {exc}"
+                    self.error = self.error if not self.reconnect else f"{type(exc).__name__}: {exc}"
                     if self._closing or not self.reconnect:
                         return
+                except Exception as exc:  # a bad URL and the like: retrying cannot help
+                    self.error = f"{type(exc).__name__}: {exc}"
+                    return
                 finally:
                     self._ws = None
                 attempt += 1
@@ -340,7 +363,7 @@ class StreamClient:
         event["_recv"] = now
         if event.get("type") == "done" and self._last_instruction is not None:
             self._active_done = True
-        if event.get("type") == "error" and event.get("message", "").startswith("authentication"):
+        if event.get("type") == "error" and str(event.get("message", "")).startswith(FATAL_ERRORS):
             self.error = event["message"]
             self.reconnect = False
         with self._cond:
@@ -355,8 +378,13 @@ class StreamClient:
         loop, ws = self._loop, self._ws
         if loop is None or ws is None:
             raise UniactError(f"not connected to {self.url}")
+        import websockets
+
         sent = time.monotonic()
-        asyncio.run_coroutine_threadsafe(ws.send(json.dumps(message)), loop).result(timeout)
+        try:
+            asyncio.run_coroutine_threadsafe(ws.send(json.dumps(message)), loop).result(timeout)
+        except (websockets.ConnectionClosed, OSError, RuntimeError) as exc:  # closed by the server (wrong token, full)
+            raise UniactError(f"connection to {self.url} closed: {self.error or exc}") from None
         return sent
 
     def instruct(self, text: str | None = None, music: Any = None, trajectory: Any = None, motion: Any = None,
@@ -431,8 +459,10 @@ def client_command(
 
     if text is None and music is None and trajectory is None:
         raise UniactInputError("give at least one instruction: --text, --music or --trajectory")
-    if not (seconds > 0):
-        raise UniactInputError("--seconds must be positive")
+    seconds = limits.number(seconds, "--seconds", 0.0, MAX_CLIENT_SECONDS, low_open=True)  # NaN, inf, <= 0: refused
+    check_url(url)
+    if record is not None:
+        check_output(record)  # before connecting: a bad --record must not cost a whole run
     token = token or os.environ.get("UNIACT_SERVE_TOKEN") or None
     fields = {"text": text, "seconds": min(seconds, 60.0), "seed": seed,
               "music": music_message(music) if music else None,
@@ -458,7 +488,7 @@ def client_command(
             robot.append(result)
             state["fell"] = state["fell"] or result.fell
 
-    client = StreamClient(url, token)
+    client = StreamClient(url, token, max_retries=2)
     client.start()
     player = Player(client.cache, on_tick)
     done = {"flag": False}
@@ -477,9 +507,9 @@ def client_command(
     finally:
         player.stop()
         client.close()
-    for event in client.events:
-        if event.get("type") == "error":
-            typer.echo(f"server error: {event.get('message')}", err=True)
+    errors = [str(e.get("message")) for e in client.events if e.get("type") == "error"]
+    for message in errors[1:]:
+        typer.echo(f"server error: {message}", err=True)
     stats = client.cache.stats()
     typer.echo(f"executed {len(executed)} ticks ({len(executed) * CONTROL_PERIOD:.2f} s), received {stats['received']} frames, "
                f"underruns {stats['underruns']}, gaps {stats['gaps']}, mean tick {1000 * player.mean_period():.2f} ms"
@@ -496,3 +526,9 @@ def client_command(
             typer.echo(f"recorded robot joints {robot_path}")
     if interrupted:
         raise KeyboardInterrupt
+    # Every failure exits non-zero with one line (the CLI turns UniactError into exit 2): the
+    # server refused the instruction or the connection, or the connection broke before the end.
+    if errors:
+        raise UniactError(f"server error: {errors[0]}")
+    if not done["flag"] and client.error and client.finished.is_set():
+        raise UniactError(f"connection to {url} lost: {client.error}")
