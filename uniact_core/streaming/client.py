@@ -322,7 +322,7 @@ class StreamClient:
                     self._ws = None
                 attempt += 1
                 if attempt > self.max_retries:
-                    log.warning("giving up on %s after %d attempts (%s)", self.url, attempt, self.error)
+                    log.info("giving up on %s after %d attempts (%s)", self.url, attempt, self.error)  # the caller reports it
                     return
                 await asyncio.sleep(delay)
                 delay = min(delay * 2, 5.0)
@@ -496,7 +496,8 @@ def client_command(
     def finished() -> bool:
         if not done["flag"]:
             done["flag"] = any(e.get("type") in ("done", "error") for e in list(client.events))
-        return (done["flag"] and client.cache.drained()) or (client.finished.is_set() and client.cache.drained())
+        idle = len(client.cache) == 0 or client.cache.drained()  # nothing (more) to play
+        return (done["flag"] or client.finished.is_set()) and idle
 
     interrupted = False
     try:
@@ -511,6 +512,8 @@ def client_command(
     for message in errors[1:]:
         typer.echo(f"server error: {message}", err=True)
     stats = client.cache.stats()
+    if errors and not executed:  # nothing ran: the error line below is the whole story
+        raise UniactError(f"server error: {errors[0]}")
     typer.echo(f"executed {len(executed)} ticks ({len(executed) * CONTROL_PERIOD:.2f} s), received {stats['received']} frames, "
                f"underruns {stats['underruns']}, gaps {stats['gaps']}, mean tick {1000 * player.mean_period():.2f} ms"
                + (", interrupted" if interrupted else "") + (f", robot fell" if state["fell"] else ""))  # fmt: skip
