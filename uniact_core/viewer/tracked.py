@@ -160,7 +160,8 @@ async def handle_tracked(server, websocket) -> None:
     query = parse_qs(urlsplit(websocket.request.path).query)
     name = (query.get("tracker") or [DEFAULT_TRACKER])[0]
     try:
-        session = TrackedSession(server, websocket, name, asyncio.get_running_loop())
+        # Building a tracker may load an ONNX policy: off the event loop, which serves everyone.
+        session = await asyncio.to_thread(TrackedSession, server, websocket, name, asyncio.get_running_loop())
     except UniactError as exc:
         with contextlib.suppress(Exception):
             await websocket.send(json.dumps({"type": "error", "message": f"tracked mode: {exc}"}))
