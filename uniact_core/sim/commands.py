@@ -22,8 +22,13 @@ def track_command(
     """Track a reference in MuJoCo (the core's G1 judge) and write what the robot did."""
     from uniact_core.motion import MotionClip
     from uniact_core.plugins import get_registry
+    from uniact_core.atomic import check_output
     from uniact_core.sim.metrics import save_result, track_clip
 
+    # Outputs first: a read-only or directory --out found after a whole simulation wastes it.
+    check_output(out)
+    if render is not None:
+        check_output(render, (".mp4", ".gif", ".png"))
     clip = MotionClip.load(reference)
     options = {"policy": str(policy)} if policy is not None else {}
     judge = get_registry().tracker(tracker, **options)

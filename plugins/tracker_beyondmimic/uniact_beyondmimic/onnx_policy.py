@@ -138,12 +138,20 @@ class OnnxPolicy:
     def __init__(self, source: str | os.PathLike | bytes, spec: PolicySpec | None = None, threads: int = 1) -> None:
         import onnxruntime as ort
 
-        data = source if isinstance(source, bytes) else Path(source).read_bytes()
+        what = "policy bytes" if isinstance(source, bytes) else Path(source).name
+        try:
+            data = source if isinstance(source, bytes) else Path(source).read_bytes()
+        except OSError as exc:
+            raise PolicyFormatError(f"cannot read policy {source}: {exc.strerror or exc}") from None
         self.sha256 = hashlib.sha256(data).hexdigest()
         options = ort.SessionOptions()
         options.intra_op_num_threads = threads
         options.inter_op_num_threads = threads
-        self.session = ort.InferenceSession(data, options, providers=["CPUExecutionProvider"])
+        try:
+            self.session = ort.InferenceSession(data, options, providers=["CPUExecutionProvider"])
+        except Exception as exc:  # onnxruntime raises InvalidProtobuf, Fail, ... for a file that is not a model
+            reason = str(exc).split(" : ")[-1].strip() or type(exc).__name__
+            raise PolicyFormatError(f"{what} is not a loadable ONNX model ({reason})") from None
         self.metadata = {k: _value(v) for k, v in self.session.get_modelmeta().custom_metadata_map.items()}
         self.spec = spec if spec is not None else spec_from_metadata(self.metadata)
         inputs = self.session.get_inputs()
