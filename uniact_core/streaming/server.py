@@ -50,6 +50,8 @@ MAX_SESSIONS_CEILING = 64  # never more, whatever the measurement says (threads,
 # Share of the measured generation rate sessions may claim: the rest is the event loop sending
 # frames, JSON, the clients' own reports, and jitter (docs/STREAMING.md, "Admission control").
 CAPACITY_HEADROOM = 0.6
+LIVE_WINDOW_TOKENS = 60  # tokens of served work per live capacity update
+LIVE_WEIGHT = 0.3  # weight of the newest window in the live capacity
 # Cross-fade at an instruction's first frames (the seam): from the previous motion's continuation
 # to the new decoded motion over at least SEAM_MIN_FRAMES frames, more when they are far apart,
 # so the fade itself adds at most SEAM_STEP rad per frame.
@@ -368,7 +370,9 @@ class Session:
                     reason = "stopped" if self._pending is STOP else "preempted"
                     break
                 with server.model_lock:
+                    step_started = time.perf_counter()
                     token = next(tokens, None)
+                    server.observe(time.perf_counter() - step_started, token is not None)
                 if token is None:
                     break
                 if timing.first_token is None:
@@ -397,7 +401,9 @@ class Session:
     def _decode_emit(self, codes: list[int], first: bool, timing: InstructionTiming) -> bool:
         started = time.perf_counter()
         with self.server.model_lock:
+            push_started = time.perf_counter()
             frames = self.decoder.push(codes)
+            self.server.observe(time.perf_counter() - push_started, False)
         timing.decode_s.append(time.perf_counter() - started)
         return self._emit(np.asarray(frames, dtype=np.float32), first, timing)
 
@@ -457,7 +463,8 @@ class StreamServer:
         self._thread: threading.Thread | None = None
         self._ready = threading.Event()
         self._root = Path(self.config.allowed_root).resolve() if self.config.allowed_root else None
-        self.capacity: Capacity | None = None  # measured on the first start (or set by a test)
+        self.capacity: Capacity | None = None  # measured on the first start (or set by a test), then live
+        self._work_s, self._work_tokens = 0.0, 0
 
     # -- admission control -----------------------------------------------------------------------
     def measure_capacity(self, seconds: float = 1.0) -> "Capacity":
@@ -495,6 +502,18 @@ class StreamServer:
         elapsed = time.perf_counter() - started
         self.capacity = _CAPACITY_CACHE[key] = Capacity(tokens / elapsed, self.token_rate)
         return self.capacity
+
+    def observe(self, seconds: float, token: bool) -> None:
+        """Work done under the model lock (a token, a prompt's prefill, a decoder push), so the
+        capacity follows the machine while it serves: a CPU-hungry neighbour slows every step and
+        fewer new sessions are admitted. Caller holds ``model_lock``."""
+        self._work_s += seconds
+        self._work_tokens += int(token)
+        if self._work_tokens >= LIVE_WINDOW_TOKENS and self.capacity is not None:
+            rate = self._work_tokens / self._work_s
+            smoothed = (1 - LIVE_WEIGHT) * self.capacity.tokens_per_s + LIVE_WEIGHT * rate
+            self.capacity = Capacity(smoothed, self.token_rate)
+            self._work_s, self._work_tokens = 0.0, 0
 
     @property
     def max_sessions(self) -> int:
