@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from uniact_core.motion import MotionClip
+from uniact_core.sim.metrics import PERFORMED_MPJPE_CM
 
 from uniact_core.evaluation.tracking import (
     CATEGORIES,
@@ -93,7 +94,9 @@ def test_numbers_are_sane(table):
     runs = table["runs"]
     assert all(0 < r["frames"] <= 100 for r in runs)  # 2 s at 50 Hz
     assert all((r["fall_time_s"] > 0) == r["fell"] for r in runs)
-    assert all(r["success"] == (not r["fell"] and r["mpjpe_cm"] < 80) for r in runs)
+    # success means the motion was performed: up, and close to the clean reference
+    assert all(r["success"] == (not r["fell"] and r["mpjpe_cm"] < PERFORMED_MPJPE_CM) for r in runs)
+    assert all(r["no_fall"] == (not r["fell"]) for r in runs)
     # the learned tracker keeps the robot up on clean training clips, the PD baseline does not
     row = {r["method"]: r for r in table["table"]}
     assert row["beyondmimic"]["reconstruction"]["success_rate"] > row["pd"]["reconstruction"]["success_rate"]
@@ -102,7 +105,7 @@ def test_numbers_are_sane(table):
     noisy, clean = scale["beyondmimic", "raw", 8.0], scale["beyondmimic", "raw", 0.0]
     assert noisy["joint_vel_err_rad_s"] > 2 * clean["joint_vel_err_rad_s"]
     text = markdown(table)
-    for piece in ("Table 2 analog", "beyondmimic + FSQ", "(a) MPJPE cm", "(c) Suc. %", "×8", "rad/s"):
+    for piece in ("Table 2 analog", "beyondmimic + FSQ", "(a) MPJPE cm", "(c) Suc. %", "(c) no fall %", "×8", "rad/s"):
         assert piece in text
 
 

@@ -19,7 +19,8 @@ the tracker is fed), at the 50 Hz control rate, over the frames tracked before a
 * joint velocity error (rad/s): mean |q̇ − q̇_ref| over joints and frames;
 * body velocity error (cm/s): mean ‖v − v_ref‖ of the root-relative body positions above (the
   unit of the paper's "Error vel.");
-* success: no fall, and for text clips MPJPE < 80 cm.
+* success: the motion was *performed*: no fall and MPJPE against the clean reference below
+  :data:`uniact_core.sim.metrics.PERFORMED_MPJPE_CM` (8 cm); "no fall" is reported beside it.
 
 Every (clip, noise scale) gets its own seeded noise, shared by both routes and all trackers, so
 results are paired and do not depend on the number of workers.
@@ -54,8 +55,6 @@ SETTING_TITLES = {
     "unseen": "Unseen motions",
     "reconstruction": "Reconstruction",
 }
-#: A text clip also fails when the robot's pose is this far off (MPJPE, cm).
-TEXT_MPJPE_LIMIT_CM = 80.0
 REF_FPS = 30.0  # dataset and tokenizer rate; noise bursts are counted in these frames
 METRICS = ("mpjpe_cm", "joint_vel_err_rad_s", "body_vel_err_cm_s")
 #: The modality whose tokenizer the "+FSQ" route goes through (found in the plugin registry).
@@ -173,6 +172,12 @@ def _tracker(name: str, options: dict | None):
     return _TRACKERS[key]
 
 
+def _performed_limit() -> float:
+    from uniact_core.sim.metrics import PERFORMED_MPJPE_CM  # lazy: MuJoCo stays out of CLI start-up
+
+    return PERFORMED_MPJPE_CM
+
+
 def _worker_init() -> None:
     for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
         os.environ[var] = "1"
@@ -180,7 +185,7 @@ def _worker_init() -> None:
 
 def measure(result, clean: MotionClip, category: str) -> dict[str, Any]:
     """Metrics of one tracked run against the clean reference (both at the control rate)."""
-    from uniact_core.sim.metrics import metrics
+    from uniact_core.sim.metrics import metrics, performed
     from uniact_core.tracker import TrackResult
 
     n = min(len(result.dof_pos), clean.num_frames)
@@ -188,12 +193,12 @@ def measure(result, clean: MotionClip, category: str) -> dict[str, Any]:
                          result.fell, result.fall_step, result.info)  # fmt: skip
     m = metrics(result, MotionClip(clean.dof_pos[:n], clean.fps))
     mpjpe_cm = float(m["mpjpe_cm"])
-    success = (not result.fell) and (category != "text" or mpjpe_cm < TEXT_MPJPE_LIMIT_CM)
     return {
         "frames": int(n),
         "fell": bool(result.fell),
+        "no_fall": not result.fell,
         "fall_time_s": float((result.fall_step + 1) / clean.fps) if result.fell else -1.0,
-        "success": bool(success),
+        "success": performed(result.fell, mpjpe_cm),
         "mpjpe_cm": mpjpe_cm,
         "joint_vel_err_rad_s": float(m["joint_vel_error"].mean()),
         "body_vel_err_cm_s": m["body_vel_error_cm_s"],
@@ -224,6 +229,7 @@ def summarize(runs: list[dict]) -> dict[str, Any]:
     return {
         "n": n,
         "success_rate": 100.0 * sum(r["success"] for r in runs) / n if n else None,
+        "no_fall_rate": 100.0 * sum(not r["fell"] for r in runs) / n if n else None,
         "falls": sum(r["fell"] for r in runs),
         **{k: _mean(r[k] for r in runs) for k in METRICS},
     }
@@ -337,7 +343,7 @@ def tracking_table(
         "split": split, "train_split": train_split, "clips": clips, "seconds": seconds,
         "unseen_dir": str(unseen_dir) if unseen_dir else None, "unseen_dance": unseen_dance,
         "unseen_clips": unseen_clips, "settings": list(settings), "categories": list(categories), "seed": seed,
-        "text_mpjpe_limit_cm": TEXT_MPJPE_LIMIT_CM,
+        "performed_mpjpe_cm": _performed_limit(),
     }  # fmt: skip
     inputs = hashlib.sha256()  # the references themselves: a re-made dataset never reuses old runs
     for name, options, fed_dof, clean_dof, category, run_seed in tasks:
@@ -436,8 +442,9 @@ def _f(value, digits: int = 2) -> str:
 
 def _cells(s: dict) -> list[str]:
     if not s or not s.get("n"):
-        return ["–"] * 4
-    return [_f(s["mpjpe_cm"]), _f(s["joint_vel_err_rad_s"]), _f(s["body_vel_err_cm_s"], 1), _f(s["success_rate"], 1)]
+        return ["–"] * 5
+    return [_f(s["mpjpe_cm"]), _f(s["joint_vel_err_rad_s"]), _f(s["body_vel_err_cm_s"], 1), _f(s["success_rate"], 1),
+            _f(s.get("no_fall_rate"), 1)]  # fmt: skip
 
 
 def method_name(tracker: str, route: str) -> str:
@@ -457,7 +464,7 @@ def _table(header: list[str], rows: list[list[str]]) -> list[str]:
     return lines + ["| " + " | ".join(row) + " |" for row in rows] + [""]
 
 
-METRIC_HEADER = ["MPJPE cm ↓", "vel. rad/s ↓", "vel. cm/s ↓", "Suc. % ↑"]
+METRIC_HEADER = ["MPJPE cm ↓", "vel. rad/s ↓", "vel. cm/s ↓", "Suc. % ↑", "no fall % ↑"]
 
 
 def markdown(result: dict[str, Any]) -> str:
@@ -475,8 +482,8 @@ def markdown(result: dict[str, Any]) -> str:
         f"Data `{cfg['data']}`, {cfg['clips']} clips per category, {cfg['seconds']:g} s each, seed {cfg['seed']}; "
         f"{tok}. MPJPE (cm; FK of 30 bodies, root-relative, each in its pelvis frame), joint velocity error "
         "(rad/s), body velocity error (cm/s; the same root-relative bodies), all against the clean reference "
-        "over the frames before a fall; success = no fall "
-        f"(text clips: also MPJPE < {cfg['text_mpjpe_limit_cm']:g} cm).",
+        "over the frames before a fall; success = the motion was performed: no fall **and** MPJPE against "
+        f"the clean reference < {cfg.get('performed_mpjpe_cm', _performed_limit()):g} cm; no fall alone beside it.",
         "",
     ]  # fmt: skip
     scales = [s for s in cfg["noise_scales"] if s > 0]

@@ -14,6 +14,18 @@ from uniact_core.rotations import quat_to_mat
 from uniact_core.tracker import TrackResult
 
 
+#: A run *performed* its reference when it did not fall and its MPJPE against the original (clean)
+#: reference stays below this. Tracking clean references meets it (3.5 cm on UA-Net-mini, 5.3 cm on
+#: the holosoma dance before a fall); a reference replaced by a smaller motion (the old FSQ route on
+#: the dance: 12.9 cm) does not. A robot that stays up doing something else is not a success.
+PERFORMED_MPJPE_CM = 8.0
+
+
+def performed(fell: bool, mpjpe_cm: float) -> bool:
+    """The success rule of every tracking table: no fall and MPJPE < :data:`PERFORMED_MPJPE_CM`."""
+    return (not fell) and bool(mpjpe_cm < PERFORMED_MPJPE_CM)
+
+
 def track_clip(judge, clip: MotionClip, seed: int | None = 0) -> tuple[TrackResult, MotionClip]:
     """``(result, reference at the control rate)`` of ``judge`` (a :class:`~uniact_core.sim.Judge`,
     e.g. ``registry.tracker(name)``) on ``clip``."""
