@@ -238,10 +238,32 @@ def _write(images: list[np.ndarray], out: Path, fps: float, strip: bool) -> Path
 
 
 def _check_out(out: str | os.PathLike) -> Path:
+    from uniact_core.atomic import check_output
+
     out = Path(out)
     if out.suffix.lower() not in (".mp4", ".gif", ".png"):
         raise UniactInputError(f"{out}: render to .mp4, .gif or .png")
-    return out
+    return check_output(out)
+
+
+MAX_RENDER_FPS = 120.0  # beyond any video player
+MAX_RENDER_BYTES = 2**30  # the frames of a video are held in memory until written: at most 1 GiB of them
+
+
+def _check_rate(clip: MotionClip, fps: float, size: tuple[int, int], panels: int = 1) -> float:
+    """Refuse, before rendering, a rate or a length whose frames would not fit the memory budget
+    (``render --fps 1e9`` grew to 22.7 GB before being killed)."""
+    from uniact_core import limits
+
+    fps = limits.number(fps, "--fps", 1.0, MAX_RENDER_FPS)
+    frames = limits.resampled_frames(clip.duration, fps, "the clip")
+    need = frames * size[0] * size[1] * 3 * panels
+    if need > MAX_RENDER_BYTES:
+        raise UniactInputError(
+            f"{frames} frames of {size[0]}x{size[1]} ({clip.duration:.1f} s at {fps:g} fps) need {need / 2**30:.1f} GiB; "
+            f"the limit is {MAX_RENDER_BYTES / 2**30:.0f} GiB: lower --fps or --size, or render a .png"
+        )
+    return fps
 
 
 def render_clip(
@@ -256,6 +278,7 @@ def render_clip(
     """Write ``.mp4``, ``.gif`` or ``.png`` (a strip of ``strip`` frames spread over the clip; 1: one
     frame from the middle)."""
     out = _check_out(out)
+    fps = _check_rate(clip, fps, size if out.suffix.lower() != ".png" else (1, 1))  # a .png renders a few frames only
     picks = None
     if out.suffix.lower() == ".png":
         n = clip.resample(fps).num_frames
@@ -277,6 +300,7 @@ def render_side_by_side(
     """Reference (left) and tracked robot (right), each panel ``size``, same camera mode; the
     tracked panel's video stops where the tracked clip does (e.g. a fall that ended the run)."""
     out = _check_out(out)
+    fps = _check_rate(reference, fps, size if out.suffix.lower() != ".png" else (1, 1), panels=2)
     n = min(reference.resample(fps).num_frames, tracked.resample(fps).num_frames)
     picks = np.arange(n)
     if out.suffix.lower() == ".png":
