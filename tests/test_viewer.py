@@ -4,12 +4,13 @@ One server with a token, on the shipped generator; requests go through urllib li
 
 import struct
 import urllib.error
+import urllib.parse
 import urllib.request
 
 import numpy as np
 import pytest
 
-TOKEN = "s3cret-viewer"
+TOKEN = "s3cret viewer;token"  # characters a cookie value cannot hold as such
 
 
 def _meshes_cached() -> bool:
@@ -47,7 +48,7 @@ def test_token_rules(server):
     assert status == 401 and b"token" in body
     assert get(server, "/static/viewer.js")[0] == 401
     assert get(server, "/?token=wrong")[0] == 401
-    status, headers, body = get(server, f"/?token={TOKEN}")
+    status, headers, body = get(server, "/?token=" + urllib.parse.quote(TOKEN))
     assert status == 200 and b"static/viewer.js" in body and headers["Content-Type"].startswith("text/html")
     cookie = headers["Set-Cookie"].split(";")[0]
     assert "HttpOnly" in headers["Set-Cookie"] and "default-src 'self'" in headers["Content-Security-Policy"]

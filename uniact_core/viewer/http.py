@@ -23,7 +23,7 @@ import logging
 from functools import lru_cache
 from http import HTTPStatus
 from pathlib import Path
-from urllib.parse import parse_qs, urlsplit
+from urllib.parse import parse_qs, quote, unquote, urlsplit
 
 log = logging.getLogger("uniact.viewer")
 
@@ -48,7 +48,7 @@ def _cookie_token(header: str | None) -> str | None:
     for part in (header or "").split(";"):
         name, _, value = part.strip().partition("=")
         if name == COOKIE:
-            return value
+            return unquote(value)
     return None
 
 
@@ -117,7 +117,8 @@ async def process_request(token: str | None, connection, request):
         extra = {"Content-Security-Policy": CSP}
         offered = _query_token(request.path)
         if token and offered is not None:
-            extra["Set-Cookie"] = f"{COOKIE}={offered}; HttpOnly; SameSite=Strict; Path=/"
+            # Quoted: a token may hold characters a cookie value cannot (";", spaces, ...).
+            extra["Set-Cookie"] = f"{COOKIE}={quote(offered, safe='')}; HttpOnly; SameSite=Strict; Path=/"
         return _response(connection, HTTPStatus.OK, (STATIC / "index.html").read_bytes(), "text/html; charset=utf-8", extra)
     if path.startswith("/static/"):
         name = path[len("/static/"):]

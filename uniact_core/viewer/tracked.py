@@ -94,10 +94,16 @@ class TrackedSession:
     def _on_tick(self, q: np.ndarray | None, info) -> None:
         if q is None:
             return
-        if self._reset_needed:
-            self.tracker.reset(q)
-            self._reset_needed = False
-        result = self.tracker.step(q)
+        try:
+            if self._reset_needed:
+                self.tracker.reset(q)
+                self._reset_needed = False
+            result = self.tracker.step(q)
+        except Exception as exc:  # a failing tracker must not silently end the player thread
+            log.warning("tracked viewer: %s failed: %s", self.tracker_name, exc, exc_info=True)
+            self._send_threadsafe(json.dumps({"type": "error", "message": f"tracker {self.tracker_name} failed: {exc}"}))
+            self._reset_needed = True
+            return
         flags = 0
         if self._first_pending:
             flags, self._first_pending = flags | FLAG_FIRST, False
@@ -116,7 +122,13 @@ class TrackedSession:
 
         from uniact_core.streaming.client import Player
 
-        await asyncio.to_thread(self.client.start)
+        from uniact_core.errors import UniactError
+
+        try:
+            await asyncio.to_thread(self.client.start)
+        except UniactError as exc:  # e.g. the server is full: the page shows why
+            await self.ws.send(json.dumps({"type": "error", "message": f"tracked mode: {exc}"}))
+            return
         self.player = Player(self.client.cache, self._on_tick)
         thread = threading.Thread(target=self.player.run, name="uniact-viewer-track", daemon=True)
         thread.start()

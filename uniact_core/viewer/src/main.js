@@ -247,6 +247,10 @@ function connect(mode) {
   };
   socket.onclose = (event) => {
     state.connected = false;
+    clearInterval(reportTimer);
+    clearInterval(pingTimer);
+    // 1008: the server refused us (token); retrying would only be refused again.
+    if (event.code === 1008) { setStatus(`refused by the server: ${event.reason || 'policy'}`, true); return; }
     setStatus(`disconnected (${event.code}${event.reason ? ': ' + event.reason : ''}); reconnecting…`, true);
     setTimeout(() => connect(state.mode), 1500);
   };
