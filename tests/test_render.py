@@ -106,3 +106,26 @@ def test_bad_arguments(tmp_path):
     assert parse_size("641x480") == (640, 480)
     with pytest.raises(UniactInputError, match="640x480"):
         parse_size("big")
+
+
+@needs_meshes
+def test_cli_render_and_track_render(tmp_path):
+    from PIL import Image
+
+    from conftest import run_cli, wheel_available
+
+    clip = tmp_path / "arm.npz"
+    raise_arm(30).save(clip)
+    out = tmp_path / "arm.png"
+    done = run_cli("render", str(clip), "--out", str(out), "--size", "160x120", "--camera", "front", "--strip", "1")
+    assert done.returncode == 0, done.stderr
+    assert np.asarray(Image.open(out)).shape == (120, 160, 3)
+    bad = run_cli("render", str(clip), "--out", str(out), "--camera", "top")
+    assert bad.returncode == 2 and "follow, side, front" in bad.stderr + bad.stdout
+    if not wheel_available():
+        return
+    side = tmp_path / "side.png"
+    done = run_cli("track", str(clip), "--tracker", "pd", "--out", str(tmp_path / "r.npz"),
+                   "--render", str(side), "--size", "160x120")
+    assert done.returncode == 0, done.stderr
+    assert np.asarray(Image.open(side)).shape == (120, 320, 3)  # reference | tracked
