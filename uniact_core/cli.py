@@ -268,8 +268,11 @@ def group(app: typer.Typer, name: str) -> typer.Typer:
     raise UniactError(f"no command group {name!r}")
 
 
-def build_app() -> typer.Typer:
-    """The core commands, without plugin commands (plugins add theirs in ``main``)."""
+def build_app(registry=None) -> typer.Typer:
+    """The core commands, without plugin commands (plugins add theirs in ``main``). ``generate`` and
+    ``client`` get one option per instruction modality of ``registry`` (default: the loaded plugins)."""
+    from uniact_core.instructions import with_instruction_options
+    from uniact_core.plugins import get_registry
     from uniact_core.dataset.formats import export_command, import_command
     from uniact_core.dataset.real.command import data_real_command
     from uniact_core.evaluation.commands import eval_generation_command, eval_report_command, train_evaluator_command
@@ -295,10 +298,11 @@ def build_app() -> typer.Typer:
 
     app.command("plugins")(plugins_command)
     app.command("vocab")(vocab_command)
-    app.command("generate")(generate_command)
+    registry = registry or get_registry()
+    app.command("generate")(with_instruction_options(generate_command, registry))
     app.command("render")(render_command)
     app.command("serve")(serve_command)
-    app.command("client")(client_command)
+    app.command("client")(with_instruction_options(client_command, registry))
     app.command("track")(track_command)
     app.command("tokenize")(tokenize_command)
     app.command("detokenize")(detokenize_command)

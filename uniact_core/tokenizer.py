@@ -8,12 +8,44 @@ codes into the one id space the language model uses.
 from __future__ import annotations
 
 import abc
+import base64
+import binascii
 import os
-from typing import Any, ClassVar
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, ClassVar, Literal
 
 import numpy as np
 
 from uniact_core.errors import UniactInputError
+
+
+@dataclass(frozen=True)
+class Instruction:
+    """How a user gives a condition modality. The core builds ``uniact generate --{option}``,
+    ``uniact client --{option}``, the ``{field}`` of a streaming ``instruct`` message and the
+    evaluation rows from it; it never names a modality itself."""
+
+    option: str  #: CLI option without the dashes, e.g. ``"music"`` → ``--music``
+    help: str  #: one line for ``--help``
+    takes: Literal["text", "file"] = "file"  #: the option's value is the input itself, or a path :meth:`ModalityTokenizer.load` reads
+    field: str = ""  #: field of the streaming message [default: the option]
+
+    def __post_init__(self):
+        if not self.field:
+            object.__setattr__(self, "field", self.option)
+
+
+@dataclass(frozen=True)
+class MessageContext:
+    """What ``uniact serve`` hands :meth:`ModalityTokenizer.from_message` for one message field."""
+
+    field: str
+    #: ``{"path": p}`` → the file under the server's ``--allowed-root`` (raises when paths are off or outside it)
+    resolve: Callable[[Any, str], Path]
+    #: the server's limits (``max_text_chars``, ``max_audio_seconds``, ``max_trajectory_points``, ``max_file_bytes``)
+    limits: Any
 
 
 class ModalityTokenizer(abc.ABC):
@@ -50,6 +82,69 @@ class ModalityTokenizer(abc.ABC):
     def load(self, path: str | os.PathLike) -> Any:
         """Read the user's file format into the raw input :meth:`encode` takes."""
         raise UniactInputError(f"modality {self.name!r} has no file loader")
+
+    # -- how a user gives it (generate, client, serve, eval build their surfaces from these) ------
+    def instruction(self) -> Instruction | None:
+        """How a user gives this modality, or ``None`` if it cannot be given (not a condition).
+        Default: option and field named after the modality; text takes the string, others a file."""
+        if not self.is_condition:
+            return None
+        if self.is_text:
+            return Instruction(self.name, f"A {self.name} instruction.", "text")
+        return Instruction(self.name, f"A {self.name} file (read by the {self.name} plugin).", "file")
+
+    def read_instruction(self, value: str) -> Any:
+        """The CLI option's value → the raw input :meth:`encode` takes (the text, or :meth:`load`)."""
+        instruction = self.instruction()
+        return value if instruction is not None and instruction.takes == "text" else self.load(value)
+
+    def to_message(self, value: str) -> Any:
+        """``uniact client``: the CLI option's value → the JSON value of its message field. Default:
+        the text itself, or the file's bytes as ``{"base64", "name"}`` (a server never reads a
+        client's paths)."""
+        instruction = self.instruction()
+        if instruction is not None and instruction.takes == "text":
+            return value
+        path = Path(value)
+        if not path.is_file():
+            raise UniactInputError(f"{path}: {self.name} file not found")
+        return {"base64": base64.b64encode(path.read_bytes()).decode("ascii"), "name": path.name}
+
+    def from_message(self, value: Any, context: MessageContext) -> Any:
+        """``uniact serve``: a message field's JSON value → the raw input :meth:`encode` takes.
+        Default: a non-empty string for text; for files ``{"path"}`` under the allowed root or
+        ``{"base64", "name"}`` (written to a private temporary file and read with :meth:`load`).
+        Raise :class:`UniactInputError` for anything else: the client gets it as one line."""
+        field = context.field
+        instruction = self.instruction()
+        if instruction is not None and instruction.takes == "text":
+            if not isinstance(value, str) or not value.strip():
+                raise UniactInputError(f"{field} must be a non-empty string")
+            limit = getattr(context.limits, "max_text_chars", None)
+            if limit is not None and len(value) > limit:
+                raise UniactInputError(f"{field} has {len(value)} characters; the limit is {limit}")
+            return value
+        if isinstance(value, dict) and "path" in value:
+            return self.load(context.resolve(value["path"], field))
+        if not isinstance(value, dict) or not isinstance(value.get("base64"), str):
+            raise UniactInputError(f'{field} must be {{"path": ...}} or {{"base64": "<file bytes>", "name": "x.ext"}}')
+        limit = getattr(context.limits, "max_file_bytes", None)
+        if limit is not None and len(value["base64"]) > limit * 4 // 3 + 4:
+            raise UniactInputError(f"{field}: the file is larger than {limit:,} bytes")
+        try:
+            data = base64.b64decode(value["base64"], validate=True)
+        except (binascii.Error, ValueError) as exc:
+            raise UniactInputError(f"{field}: invalid base64 ({exc})") from None
+        suffix = Path(str(value.get("name") or "")).suffix[:16]
+        with tempfile.TemporaryDirectory(prefix="uniact-") as tmp:
+            path = Path(tmp) / f"{field}{suffix}"
+            path.write_bytes(data)
+            return self.load(path)
+
+    def target_path(self, raw: Any) -> np.ndarray | None:
+        """A root path ``[N, 2]`` (m) this input asks the robot to follow, if it asks for one:
+        drawn on the floor by ``generate --render`` and scored by ``eval generation``."""
+        return None
 
     def dataset_inputs(self, dataset: Any, record: Any) -> list[Any]:
         """What this modality contributes for one dataset clip, as raw inputs for :meth:`encode`

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Optional
+from typing import Any, Optional
 
 import numpy as np
 import typer
@@ -57,17 +57,19 @@ def train_generator_command(
     train_generator(vocab, data, out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
 
 
-def load_conditions(vocab, text, music, trajectory, motion) -> dict[str, np.ndarray]:
-    conditions = {}
-    for modality, raw in (("text", text), ("music", music), ("trajectory", trajectory), ("motion", motion)):
-        if raw is None:
-            continue
-        tokenizer = vocab.tokenizer(modality)
-        value = raw if modality == "text" else tokenizer.load(raw)
-        conditions[modality] = tokenizer.encode(value)
-    if not conditions:
-        raise UniactInputError("give at least one instruction: --text, --music, --trajectory or --motion")
-    return conditions
+def read_instructions(generator, instructions: dict[str, str]) -> dict[str, Any]:
+    """Modality → raw input for each given option, read the way its plugin declares (the text
+    itself, or its file loader); a modality the model was not trained with is refused by name."""
+    from uniact_core.instructions import option_list
+    from uniact_core.plugins import get_registry
+
+    if not instructions:
+        raise UniactInputError(f"give at least one instruction: {option_list(get_registry())}")
+    return {m: generator.condition_tokenizer(m).read_instruction(v) for m, v in instructions.items()}
+
+
+def encode_instructions(generator, raws: dict[str, Any]) -> dict[str, np.ndarray]:
+    return {m: generator.vocab.tokenizer(m).encode(raw) for m, raw in raws.items()}
 
 
 def unseen_share(generator, text: str) -> float:
@@ -77,11 +79,8 @@ def unseen_share(generator, text: str) -> float:
 
 
 def generate_command(
-    text: Optional[str] = typer.Option(None, "--text", help="A text instruction."),
-    music: Optional[Path] = typer.Option(None, "--music", help="Audio file (WAV/FLAC/OGG/MP3)."),
-    trajectory: Optional[Path] = typer.Option(None, "--trajectory", help="Root path, CSV or JSON."),
-    motion: Optional[Path] = typer.Option(None, "--motion", help="Reference motion (.npz) to refine."),
-    compose: bool = typer.Option(False, "--compose", help="Upper body from --text, lower body from --trajectory."),
+    instructions: dict[str, str],
+    compose: bool = typer.Option(False, "--compose", help="Upper body from the text instruction, lower body from the others (e.g. --trajectory)."),
     model: Optional[Path] = typer.Option(None, "--model", help="Generator directory [default: the shipped demo model]."),
     seconds: Optional[float] = typer.Option(None, "--seconds", help="Maximum duration."),
     seed: int = typer.Option(0, "--seed"),
@@ -89,7 +88,10 @@ def generate_command(
     out: Path = typer.Option(..., "--out", help="Where to write the MotionClip (.npz, 30 fps)."),
     render: Optional[Path] = typer.Option(None, "--render", help="Also render it (.mp4, .gif or .png)."),
 ) -> None:
-    """Generate a G1 motion from any subset of text, music, trajectory and reference motion."""
+    """Generate a G1 motion from any subset of the instructions the installed modalities offer.
+
+    Every condition modality a plugin registers adds its own option here.
+    """
     from uniact_core.dataset.compose import compose_body_parts
     from uniact_core.generator.model import MotionGenerator
     from uniact_core.generator.sampling import Sampling, Timing, generate_conditioned, stream_frames
@@ -110,6 +112,8 @@ def generate_command(
     target = vocab.tokenizer(generator.spec.target_modality)
     rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
     sampling = Sampling(temperature=temperature, seed=seed)
+    raws = read_instructions(generator, instructions)
+    text = next((raw for m, raw in raws.items() if vocab.tokenizer(m).is_text), None)
     if text and unseen_share(generator, text) > 0.5:
         typer.echo("warning: most of this instruction is unknown to the model's vocabulary; expect a generic motion", err=True)
 
@@ -124,14 +128,17 @@ def generate_command(
         return MotionClip(dof, target.feature_fps, meta={"conditions": sorted(conditions)}), timing, timing.tokens
 
     started = time.perf_counter()
+    conditions = encode_instructions(generator, raws)
     if compose:
-        if not (text and trajectory):
-            raise UniactInputError("--compose needs both --text and --trajectory")
-        upper, t1, n1 = run(load_conditions(vocab, text, None, None, None))
-        lower, t2, n2 = run(load_conditions(vocab, None, None, trajectory, None))
+        upper_part = {m: c for m, c in conditions.items() if vocab.tokenizer(m).is_text}
+        lower_part = {m: c for m, c in conditions.items() if m not in upper_part}
+        if not (upper_part and lower_part):
+            raise UniactInputError("--compose needs a text instruction and another one (e.g. --trajectory) for the lower body")
+        upper, t1, n1 = run(upper_part)
+        lower, t2, n2 = run(lower_part)
         clip, timing, n = compose_body_parts(upper, lower), t1, n1 + n2
     else:
-        clip, timing, n = run(load_conditions(vocab, text, music, trajectory, motion))
+        clip, timing, n = run(conditions)
     wall = time.perf_counter() - started
     clip.meta.update({"text": text, "seed": seed})
     clip.save(out)
@@ -141,8 +148,9 @@ def generate_command(
         f"{timing.tokens_per_s:.0f} tokens/s, {rtf:.1f}x real time"
     )
     if render:
-        from uniact_core.render import render_clip, trajectory_points
+        from uniact_core.render import render_clip
 
-        # A trajectory instruction: its path on the floor, and the walk its stance feet imply.
-        render_clip(clip, render, target_path=trajectory_points(trajectory) if trajectory else None)
+        # An instruction with a path to follow (a trajectory): drawn on the floor beside the walk.
+        paths = [p for m, raw in raws.items() if (p := vocab.tokenizer(m).target_path(raw)) is not None]
+        render_clip(clip, render, target_path=paths[0] if paths else None)
         typer.echo(f"rendered {render}")

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import contextlib
 import asyncio
-import base64
 import json
 import logging
 import threading
@@ -387,10 +386,11 @@ class StreamClient:
             raise UniactError(f"connection to {self.url} closed: {self.error or exc}") from None
         return sent
 
-    def instruct(self, text: str | None = None, music: Any = None, trajectory: Any = None, motion: Any = None,
-                 seconds: float | None = None, seed: int = 0, **extra: Any) -> float:  # fmt: skip
-        message: dict[str, Any] = {"type": "instruct", "seed": seed, **extra}
-        for key, value in (("text", text), ("music", music), ("trajectory", trajectory), ("motion", motion), ("seconds", seconds)):
+    def instruct(self, seconds: float | None = None, seed: int = 0, **fields: Any) -> float:
+        """Send an ``instruct`` message; ``fields`` are its instruction fields (``text="..."``, or
+        whatever field a modality declares) and options such as ``min_seconds``; ``None`` ones are left out."""
+        message: dict[str, Any] = {"type": "instruct", "seed": seed}
+        for key, value in (*fields.items(), ("seconds", seconds)):
             if value is not None:
                 message[key] = value
         self._last_instruction, self._active_done = message, False
@@ -422,28 +422,24 @@ class StreamClient:
 # -- CLI helpers --------------------------------------------------------------------------------
 
 
-def music_message(path: Path) -> dict[str, str]:
-    """A local audio file as a base64 ``music`` field (the server never reads client paths)."""
-    path = Path(path)
-    if not path.is_file():
-        raise UniactInputError(f"{path}: audio file not found")
-    return {"base64": base64.b64encode(path.read_bytes()).decode("ascii")}
-
-
-def trajectory_message(path: Path) -> dict[str, Any]:
+def instruction_fields(instructions: dict[str, str], registry=None) -> dict[str, Any]:
+    """Modality → CLI value, as the message fields each modality's plugin declares (its
+    ``to_message``: the text itself, file bytes, points, ...)."""
+    from uniact_core.instructions import option_list
     from uniact_core.plugins import get_registry
 
-    traj = get_registry().modality("trajectory").load(path)
-    message: dict[str, Any] = {"positions": np.asarray(traj.positions).tolist(), "fps": float(traj.fps)}
-    if traj.heading is not None:
-        message["heading"] = float(traj.heading)
-    return message
+    registry = registry or get_registry()
+    if not instructions:
+        raise UniactInputError(f"give at least one instruction: {option_list(registry)}")
+    fields = {}
+    for modality, value in instructions.items():
+        tokenizer = registry.modality(modality)
+        fields[tokenizer.instruction().field] = tokenizer.to_message(value)
+    return fields
 
 
 def client_command(
-    text: str | None = None,
-    music: Path | None = None,
-    trajectory: Path | None = None,
+    instructions: dict[str, str],
     record: Path | None = None,
     track: str | None = None,
     seconds: float = 10.0,
@@ -457,16 +453,12 @@ def client_command(
 
     from uniact_core.motion import MotionClip
 
-    if text is None and music is None and trajectory is None:
-        raise UniactInputError("give at least one instruction: --text, --music or --trajectory")
     seconds = limits.number(seconds, "--seconds", 0.0, MAX_CLIENT_SECONDS, low_open=True)  # NaN, inf, <= 0: refused
     check_url(url)
     if record is not None:
         check_output(record)  # before connecting: a bad --record must not cost a whole run
     token = token or os.environ.get("UNIACT_SERVE_TOKEN") or None
-    fields = {"text": text, "seconds": min(seconds, 60.0), "seed": seed,
-              "music": music_message(music) if music else None,
-              "trajectory": trajectory_message(trajectory) if trajectory else None}  # fmt: skip
+    fields = {**instruction_fields(instructions), "seconds": min(seconds, 60.0), "seed": seed}
     tracker = None
     if track:
         from uniact_core.plugins import get_registry
@@ -518,7 +510,7 @@ def client_command(
                f"underruns {stats['underruns']}, gaps {stats['gaps']}, mean tick {1000 * player.mean_period():.2f} ms"
                + (", interrupted" if interrupted else "") + (f", robot fell" if state["fell"] else ""))  # fmt: skip
     if record is not None and executed:
-        meta = {"source": url, "text": text, "tracker": track, **stats}
+        meta = {"source": url, "instructions": dict(instructions), "tracker": track, **stats}
         MotionClip(np.stack(executed), 1.0 / CONTROL_PERIOD, meta=meta).save(record)
         typer.echo(f"recorded {record}")
         if robot:

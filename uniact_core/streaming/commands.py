@@ -27,9 +27,7 @@ def serve_command(
 
 
 def client_command(
-    text: Optional[str] = typer.Option(None, "--text", help="A text instruction."),
-    music: Optional[Path] = typer.Option(None, "--music", help="Local audio file, sent as bytes."),
-    trajectory: Optional[Path] = typer.Option(None, "--trajectory", help="Local trajectory .json/.csv, sent as points."),
+    instructions: dict[str, str],
     record: Optional[Path] = typer.Option(None, "--record", help="Write the executed 50 Hz reference (.npz MotionClip)."),
     track: Optional[str] = typer.Option(None, "--track", help="Feed every tick to this tracker (e.g. pd, beyondmimic)."),
     seconds: float = typer.Option(10.0, "--seconds", help="Motion length to ask for and the longest the client runs."),
@@ -37,10 +35,14 @@ def client_command(
     token: Optional[str] = typer.Option(None, "--token", help="Server token (env UNIACT_SERVE_TOKEN)."),
     seed: int = typer.Option(0, "--seed"),
 ) -> None:
-    """Stream an instruction's motion from `uniact serve` through a 50 Hz cache (optionally into a tracker)."""
+    """Stream an instruction's motion from `uniact serve` through a 50 Hz cache (optionally into a tracker).
+
+    Every condition modality a plugin registers adds its own option here; local files are sent
+    as the plugin encodes them (bytes, points), never as paths.
+    """
     from uniact_core.streaming.client import client_command as run
 
-    run(text, music, trajectory, record, track, seconds, url, token, seed)
+    run(instructions, record, track, seconds, url, token, seed)
 
 
 def bench_latency_command(

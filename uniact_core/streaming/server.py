@@ -19,10 +19,8 @@ from __future__ import annotations
 
 import contextlib
 import asyncio
-import base64
 import concurrent.futures
 import hmac
-import io
 import itertools
 import json
 import logging
@@ -42,6 +40,7 @@ from uniact_core import limits
 from uniact_core.errors import UniactError, UniactInputError
 from uniact_core.generator.sequences import HISTORY_TOKENS
 from uniact_core.streaming.protocol import DEFAULT_HOST, DEFAULT_LEAD, DEFAULT_PORT, FLAG_INSTRUCTION_START, pack_frame
+from uniact_core.tokenizer import MessageContext
 
 log = logging.getLogger("uniact.streaming")
 
@@ -453,6 +452,8 @@ class StreamServer:
         self.token_rate = float(self.target.token_rate)
         self.chunk_seconds = self.config.chunk / self.token_rate  # motion in one decoder push
         self.rates = {m: self.vocab.tokenizer(m).token_rate for m in self.vocab.modalities}
+        # Message field → modality, as each condition's plugin declares it (the core names none).
+        self.instruction_fields = {i.field: m for m in self.vocab.conditions if (i := self.vocab.tokenizer(m).instruction())}
         self.model_lock = threading.Lock()
         self.sessions: dict[int, Session] = {}
         self.port: int | None = None
@@ -541,93 +542,24 @@ class StreamServer:
             raise Violation(f"{what}: no file {value!r} under the allowed root")
         return path
 
-    def _music(self, spec: Any) -> Any:
-        import soundfile as sf
-
-        cfg = self.config
-        tokenizer = self.vocab.tokenizer("music")
-        if isinstance(spec, dict) and "path" in spec:
-            path = self._path(spec["path"], "music")
-            # Check the length before decoding; a format libsndfile cannot read (e.g. mp3) is left to
-            # the loader, which reports a broken file, and its length is checked after decoding.
-            duration = None
-            with contextlib.suppress(RuntimeError, sf.LibsndfileError):
-                duration = sf.info(str(path)).duration
-            if duration is not None and duration > cfg.max_audio_seconds:
-                raise Violation(f"music lasts {duration:.0f} s; the limit is {cfg.max_audio_seconds:.0f} s")
-            audio, sr = tokenizer.load(path)
-        else:
-            data = spec.get("base64") if isinstance(spec, dict) else spec
-            if not isinstance(data, str):
-                raise Violation('music must be {"path": ...} or {"base64": "<audio file bytes>"}')
-            try:
-                raw = base64.b64decode(data, validate=True)
-            except (ValueError, TypeError) as exc:
-                raise Violation(f"music: invalid base64 ({exc})") from None
-            try:
-                info = sf.info(io.BytesIO(raw))
-                if info.duration > cfg.max_audio_seconds:
-                    raise Violation(f"music lasts {info.duration:.0f} s; the limit is {cfg.max_audio_seconds:.0f} s")
-                audio, sr = sf.read(io.BytesIO(raw), dtype="float32", always_2d=True)
-            except Violation:
-                raise
-            except Exception as exc:  # libsndfile raises several types for garbage
-                raise Violation(f"music: cannot decode the audio bytes (WAV/FLAC/OGG expected): {exc}") from None
-            audio = audio.mean(axis=1)
-        if len(audio) / sr > cfg.max_audio_seconds:
-            raise Violation(f"music lasts {len(audio) / sr:.0f} s; the limit is {cfg.max_audio_seconds:.0f} s")
-        return tokenizer.encode((audio, sr))
-
-    def _trajectory(self, spec: Any) -> Any:
-        tokenizer = self.vocab.tokenizer("trajectory")
-        limit = self.config.max_trajectory_points
-        if not isinstance(spec, dict):
-            raise Violation('trajectory must be an object: {"positions", "fps"}, {"waypoints", "speed"} or {"path"}')
-        if "path" in spec:
-            traj = tokenizer.load(self._path(spec["path"], "trajectory"))
-        else:
-            from uniact_trajectory.tokenizer import Trajectory
-
-            key = "positions" if "positions" in spec else "waypoints" if "waypoints" in spec else None
-            if key is None:
-                raise Violation("trajectory needs positions+fps, waypoints+speed or path")
-            points = spec[key]
-            if not isinstance(points, list) or len(points) > limit:
-                raise Violation(f"trajectory.{key} must be a list of at most {limit} [x, y] points")
-            array = np.asarray(points, dtype=np.float64)
-            # Numbers as sent (JSON true is not fps 1); the waypoint walk's length is checked
-            # against the limit before it is resampled.
-            if key == "positions":
-                traj = Trajectory(array, limits.fps(spec.get("fps"), "trajectory.fps") if "fps" in spec else None, spec.get("heading"))
-            else:
-                traj = Trajectory.from_waypoints(array, spec.get("speed"), spec.get("heading"), max_points=limit)
-        if len(traj.positions) > limit:
-            raise Violation(f"trajectory has {len(traj.positions)} points; the limit is {limit}")
-        return tokenizer.encode(traj)
-
     def prepare(self, fields: dict[str, Any]) -> tuple[dict[str, np.ndarray], float, float, int]:
+        """An ``instruct`` message → conditions: each field a modality declares is read by that
+        modality's plugin (``from_message``), which refuses what it cannot take in one line."""
         cfg = self.config
         conditions: dict[str, np.ndarray] = {}
-        text = fields.get("text")
-        if text is not None:
-            if not isinstance(text, str) or not text.strip():
-                raise Violation("text must be a non-empty string")
-            if len(text) > cfg.max_text_chars:
-                raise Violation(f"text has {len(text)} characters; the limit is {cfg.max_text_chars}")
-            with self.model_lock:
-                conditions["text"] = self.vocab.tokenizer("text").encode(text)
-        if fields.get("music") is not None:
-            conditions["music"] = self._music(fields["music"])
-        if fields.get("trajectory") is not None:
-            conditions["trajectory"] = self._trajectory(fields["trajectory"])
-        if fields.get("motion") is not None:
-            spec = fields["motion"]
-            if not isinstance(spec, dict) or "path" not in spec:
-                raise Violation('motion must be {"path": ...}')
-            tokenizer = self.vocab.tokenizer("motion")
-            conditions["motion"] = tokenizer.encode(tokenizer.load(self._path(spec["path"], "motion")))
+        for field_name, modality in self.instruction_fields.items():
+            value = fields.get(field_name)
+            if value is None:
+                continue
+            tokenizer = self.generator.condition_tokenizer(modality)
+            raw = tokenizer.from_message(value, MessageContext(field_name, self._path, cfg))
+            if tokenizer.is_text:  # text encoding shares the model's thread budget (as generation)
+                with self.model_lock:
+                    conditions[modality] = tokenizer.encode(raw)
+            else:
+                conditions[modality] = tokenizer.encode(raw)
         if not conditions:
-            raise Violation("instruct needs at least one of text, music, trajectory, motion")
+            raise Violation(f"instruct needs at least one of {', '.join(self.instruction_fields) or '(no modality loaded)'}")
         seconds = self._seconds(fields.get("seconds", cfg.default_seconds), "seconds")
         min_seconds = min(self._seconds(fields.get("min_seconds", 0.0), "min_seconds", allow_zero=True), seconds)
         seed = fields.get("seed", 0)

@@ -13,6 +13,7 @@ from uniact_core.errors import UniactInputError
 from uniact_fsq.tokenizer import FSQTokenizer
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
+from uniact_core.tokenizer import Instruction
 
 MOTION_FPS = 30.0
 
@@ -36,6 +37,9 @@ class MotionTokenizer(FSQTokenizer):
     def decode(self, codes: np.ndarray) -> MotionClip:
         dof_pos = self.decode_features(codes)
         return MotionClip(dof_pos, MOTION_FPS, meta={"source": "motion tokens"})
+
+    def instruction(self) -> Instruction:
+        return Instruction("motion", "Reference motion (.npz MotionClip) to refine.")
 
     def load(self, path: str | os.PathLike) -> MotionClip:
         path = Path(path)

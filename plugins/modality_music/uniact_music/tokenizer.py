@@ -16,6 +16,7 @@ from uniact_core.atomic import atomic_path
 from uniact_core.errors import UniactInputError
 from uniact_fsq.tokenizer import FSQTokenizer
 from uniact_core.paths import cache_root
+from uniact_core.tokenizer import Instruction, MessageContext
 from uniact_music.features import FEATURE_DIM, FPS, load_audio, music_features, SAMPLE_RATE
 
 
@@ -54,6 +55,14 @@ class MusicTokenizer(FSQTokenizer):
 
     def load(self, path: str | os.PathLike) -> tuple[np.ndarray, int]:
         return load_audio(path), SAMPLE_RATE
+
+    def instruction(self) -> Instruction:
+        return Instruction("music", "Audio file (WAV/FLAC/OGG/MP3); `uniact client` sends its bytes.")
+
+    def from_message(self, value: Any, context: MessageContext) -> tuple[np.ndarray, int]:
+        from uniact_music.instruction import from_message
+
+        return from_message(self, value, context)
 
     def features(self, raw: Any) -> np.ndarray:
         if isinstance(raw, (str, os.PathLike)):

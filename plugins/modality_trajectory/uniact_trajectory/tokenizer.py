@@ -22,7 +22,7 @@ import numpy as np
 from uniact_core import limits
 from uniact_core.errors import UniactInputError
 from uniact_core.rotations import yaw_of
-from uniact_core.tokenizer import ModalityTokenizer
+from uniact_core.tokenizer import Instruction, MessageContext, ModalityTokenizer
 
 TOKEN_FPS = 5.0
 BIN_DEGREES = 6.0
@@ -227,6 +227,22 @@ class TrajectoryTokenizer(ModalityTokenizer):
         if clip.root_quat is not None:
             heading = float(yaw_of(clip.root_quat[0]))
         return [Trajectory(clip.root_pos[:, :2], clip.fps, heading)]
+
+    def instruction(self) -> Instruction:
+        return Instruction("trajectory", "Root path to walk: JSON ({positions, fps} or {waypoints, speed}) or CSV.")
+
+    def to_message(self, value: str) -> dict[str, Any]:
+        from uniact_trajectory.instruction import to_message
+
+        return to_message(self.load(value))
+
+    def from_message(self, value: Any, context: MessageContext) -> Trajectory:
+        from uniact_trajectory.instruction import from_message
+
+        return from_message(self, value, context)
+
+    def target_path(self, raw: Any) -> np.ndarray:
+        return np.asarray(self._coerce(raw).positions, dtype=np.float64)[:, :2]
 
     def load(self, path: str | os.PathLike) -> Trajectory:
         """Read ``.json`` (``{"fps", "positions"}`` or ``{"waypoints", "speed"}``) or ``.csv``
