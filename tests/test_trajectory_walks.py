@@ -6,7 +6,7 @@ import pytest
 from uniact_core.dataset import trajectory_walks as tw
 from uniact_core.kinematics import G1Kinematics
 from uniact_core.robot import g1
-from uniact_core.rotations import yaw_quat
+from uniact_core.rotations import rotate_xy, yaw_quat
 
 BASE_SECONDS, TOTAL_SECONDS = 60.0, 100.0
 
@@ -35,7 +35,7 @@ def _contact_slides(world: np.ndarray, threshold: float = tw.CONTACT_HEIGHT) -> 
 def test_numpy_leg_kinematics_match_mujoco(feet):
     seq = tw.generate_base_gait(np.random.default_rng(0), 8.0)
     pos, _ = feet.forward(seq.dof, seq.root_pos, yaw_quat(seq.yaw))
-    world = np.concatenate([tw._rot2(seq.yaw[:, None], seq.feet_rel[..., :2]), seq.feet_rel[..., 2:]], axis=-1)
+    world = np.concatenate([rotate_xy(seq.yaw[:, None], seq.feet_rel[..., :2]), seq.feet_rel[..., 2:]], axis=-1)
     assert np.abs(pos - (world + seq.root_pos[:, None])).max() < 1e-6
 
 

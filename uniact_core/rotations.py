@@ -57,6 +57,12 @@ def yaw_quat(yaw: np.ndarray | float) -> np.ndarray:
     return np.stack([np.cos(yaw / 2), zero, zero, np.sin(yaw / 2)], axis=-1)
 
 
+def rotate_xy(yaw: np.ndarray | float, v: np.ndarray) -> np.ndarray:
+    """Planar vectors ``v [..., 2]`` turned by ``yaw`` (rad) about z."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.stack([c * v[..., 0] - s * v[..., 1], s * v[..., 0] + c * v[..., 1]], axis=-1)
+
+
 def gravity_in_frame(q: np.ndarray) -> np.ndarray:
     """World gravity direction (0, 0, -1) expressed in the frame of orientation ``q``."""
     return np.swapaxes(quat_to_mat(q), -1, -2) @ GRAVITY

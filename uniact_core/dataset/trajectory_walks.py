@@ -37,7 +37,8 @@ import numpy as np
 from uniact_core.dataset.format import FPS, Sample
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
-from uniact_core.rotations import quat_to_mat, yaw_quat
+from uniact_core.odometry import lower_foot, root_from_stance
+from uniact_core.rotations import quat_to_mat, rotate_xy, yaw_quat
 
 # base gait seconds, output seconds per scale (``full`` is the paper's 20 min -> 10 h).
 SCALES = {"tiny": (90.0, 60.0), "demo": (240.0, 1200.0), "full": (1200.0, 36000.0)}
@@ -142,53 +143,6 @@ class LegKinematics:
         q[:, 5] = -np.arcsin(np.clip(u[:, 1], -1, 1))
         q[:, 4] = np.arctan2(u[:, 0], u[:, 2])
         return q
-
-
-def _rot2(yaw: np.ndarray, v: np.ndarray) -> np.ndarray:
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.stack([c * v[..., 0] - s * v[..., 1], s * v[..., 0] + c * v[..., 1]], axis=-1)
-
-
-def lower_foot(feet_rel: np.ndarray, hysteresis: float = 1e-3) -> np.ndarray:
-    z = feet_rel[:, :, 2]
-    stance = np.empty(len(z), dtype=np.int64)
-    cur = int(np.argmin(z[0]))
-    for i, (zl, zr) in enumerate(z.tolist()):
-        if cur == 0 and zr < zl - hysteresis:
-            cur = 1
-        elif cur == 1 and zl < zr - hysteresis:
-            cur = 0
-        stance[i] = cur
-    return stance
-
-
-def root_from_stance(feet_rel: np.ndarray, yaw: np.ndarray, stance: np.ndarray, start=(0.0, 0.0),
-                     soles: np.ndarray | None = None) -> np.ndarray:
-    """Root positions ``[N, 3]`` that keep the stance foot fixed in the world and on the floor.
-
-    ``feet_rel`` are the foot sites in the (upright, yaw-only) pelvis frame; at each stance
-    change the new stance foot is anchored where it is at that frame. With ``soles`` (lowest sole points, pelvis
-    frame, ``[N, 2]``) the root is raised where a tilted foot would otherwise dip below the floor.
-    """
-    world = np.concatenate([_rot2(yaw[:, None], feet_rel[..., :2]), feet_rel[..., 2:]], axis=-1)
-    n = len(yaw)
-    root = np.empty((n, 3))
-    change = np.flatnonzero(np.diff(stance)) + 1
-    starts = np.concatenate([[0], change])
-    ends = np.concatenate([change, [n]])
-    anchor = np.asarray(start, dtype=np.float64) + world[0, stance[0], :2]
-    prev = stance[0]
-    for a, b in zip(starts.tolist(), ends.tolist()):
-        leg = stance[a]
-        if a > 0:
-            root_a = anchor - world[a, prev, :2]
-            anchor = root_a + world[a, leg, :2]
-        root[a:b, :2] = anchor - world[a:b, leg, :2]
-        root[a:b, 2] = -world[a:b, leg, 2]
-        prev = leg
-    if soles is not None:
-        root[:, 2] = np.maximum(root[:, 2], -soles.min(axis=1))
-    return root
 
 
 def _smoothstep(s):
@@ -359,22 +313,22 @@ def _features(seq: BaseSequence) -> dict[str, np.ndarray]:
     n = len(seq.yaw)
     idx = np.arange(n)
     yaw, root = seq.yaw, seq.root_pos
-    feet_world = np.concatenate([_rot2(yaw[:, None], seq.feet_rel[..., :2]), seq.feet_rel[..., 2:]], axis=-1)
+    feet_world = np.concatenate([rotate_xy(yaw[:, None], seq.feet_rel[..., :2]), seq.feet_rel[..., 2:]], axis=-1)
     feet_world = feet_world + root[:, None]
     root_vel = np.gradient(root, axis=0) * FPS
     yaw_rate = np.gradient(np.unwrap(yaw)) * FPS
     foot_vel = np.gradient(feet_world, axis=0) * FPS
     vel = np.concatenate(
-        [_rot2(-yaw, root_vel[:, :2]), yaw_rate[:, None],
-         _rot2(-yaw[:, None], foot_vel[..., :2]).reshape(n, 4), foot_vel[..., 2]], axis=1)
+        [rotate_xy(-yaw, root_vel[:, :2]), yaw_rate[:, None],
+         rotate_xy(-yaw[:, None], foot_vel[..., :2]).reshape(n, 4), foot_vel[..., 2]], axis=1)
     fut = []
     for h in FUTURE:
         j = np.minimum(idx + h, n - 1)
-        fut.append(_rot2(-yaw, root[j, :2] - root[:, :2]))
+        fut.append(rotate_xy(-yaw, root[j, :2] - root[:, :2]))
     dyaw = np.stack([_wrap(yaw[np.minimum(idx + h, n - 1)] - yaw) for h in FUTURE], axis=1)
     ph = _phase(seq.stance) * 2 * math.pi
     delta = np.zeros((n, 3))
-    delta[1:, :2] = _rot2(-yaw[:-1], np.diff(root[:, :2], axis=0))
+    delta[1:, :2] = rotate_xy(-yaw[:-1], np.diff(root[:, :2], axis=0))
     delta[1:, 2] = _wrap(np.diff(yaw))
     return {
         "pose": seq.feet_rel.reshape(n, 6),
@@ -492,8 +446,8 @@ def _desired(target: np.ndarray, t: int, pose: np.ndarray, pull: float = 0.3) ->
     pts, dy = [], []
     for h in FUTURE:
         fut = target[min(t + h, len(target) - 1)]
-        own = _rot2(np.array(-now[2]), fut[:2] - now[:2])
-        toward = _rot2(np.array(-pose[2]), fut[:2] - pose[:2])
+        own = rotate_xy(np.array(-now[2]), fut[:2] - now[:2])
+        toward = rotate_xy(np.array(-pose[2]), fut[:2] - pose[:2])
         pts.append((1 - pull) * own + pull * toward)
         dy.append(_wrap((1 - pull) * _wrap(fut[2] - now[2]) + pull * _wrap(fut[2] - pose[2])))
     dy = np.array(dy)
@@ -520,7 +474,7 @@ def _synthesize(db: MotionDatabase, target: np.ndarray, n: int, rng: np.random.G
         delta[count : count + k] = rows_delta
         seg_used[count : count + k] = seg
         for d in rows_delta:  # online root pose from local deltas
-            pose[:2] += _rot2(np.array(pose[2]), d[:2])
+            pose[:2] += rotate_xy(np.array(pose[2]), d[:2])
             pose[2] += d[2]
         count += k
 
@@ -545,7 +499,7 @@ def _synthesize(db: MotionDatabase, target: np.ndarray, n: int, rng: np.random.G
 
 def clip_quality(dof: np.ndarray, root: np.ndarray, yaw: np.ndarray, feet_rel: np.ndarray) -> dict[str, float]:
     """Foot slide per contact phase (max, m), lowest sole (m), peak joint acceleration (rad/s^2)."""
-    world = np.concatenate([_rot2(yaw[:, None], feet_rel[..., :2]), feet_rel[..., 2:]], axis=-1) + root[:, None]
+    world = np.concatenate([rotate_xy(yaw[:, None], feet_rel[..., :2]), feet_rel[..., 2:]], axis=-1) + root[:, None]
     slide = 0.0
     for side in (0, 1):
         contact = world[:, side, 2] < CONTACT_HEIGHT
