@@ -134,8 +134,17 @@ def root_error(clip: MotionClip, case: Case) -> float:
 
 
 def tracked_success(modality: str, case: Case, motion: MotionClip, tracker) -> bool:
-    """The paper's success criterion for one motion run through ``tracker`` in MuJoCo."""
-    result = tracker.run(motion)
+    """The paper's success criterion for one motion run through ``tracker`` in MuJoCo, and the
+    robot must have *performed* the generated motion (:func:`uniact_core.sim.metrics.performed`:
+    no fall, MPJPE against it < 8 cm), not merely stayed up."""
+    from uniact_core.sim.metrics import metrics as tracking_metrics
+    from uniact_core.sim.metrics import performed
+
+    ref = motion.resample(tracker.control_hz)
+    result = tracker.run(ref)
+    fidelity = float(tracking_metrics(result, ref)["mpjpe_cm"])  # over the frames it tracked
+    if not performed(result.fell, fidelity):
+        return False
     mpjpe = metrics.mpjpe_clips(result.as_clip(50.0), motion) if modality == "text" else None
     rmse = None
     if modality == "trajectory":  # the robot's path, started where the target starts
