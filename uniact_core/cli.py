@@ -8,6 +8,7 @@ shows the traceback).
 from __future__ import annotations
 
 import contextlib
+import importlib
 import json
 import os
 import sys
@@ -337,21 +338,21 @@ def _usage_line(exc: Exception) -> str:
 def main(argv: Optional[list[str]] = None) -> None:
     """Entry point of the ``uniact`` script: every failure a user can act on is one line on stderr
     and exit code 2 (``--debug`` or ``UNIACT_DEBUG=1`` re-raises for the traceback); Ctrl-C is 130."""
-    import click
-
     from uniact_core.plugins import get_registry
 
     args = argv if argv is not None else sys.argv[1:]
     _debug["on"] = _debug["on"] or "--debug" in args  # usage errors happen before the callback runs
-    # typer ≥ 0.24 vendors click (typer._click): catch its exceptions and a real click's alike.
-    exceptions = [click.exceptions]
-    with contextlib.suppress(ImportError):
-        import typer._click.exceptions as vendored
-
-        exceptions.append(vendored)
+    # typer ≥ 0.24 vendors click (typer._click) and no longer installs click; older typer uses click.
+    # Catch whichever exception classes exist.
+    exceptions = []
+    for name in ("typer._click.exceptions", "click.exceptions"):
+        with contextlib.suppress(ImportError):
+            exceptions.append(importlib.import_module(name))
     click_errors = (typer.TyperException, *(m.ClickException for m in exceptions))
     usage_errors = tuple(m.UsageError for m in exceptions)
     no_args_help = tuple(m.NoArgsIsHelpError for m in exceptions if hasattr(m, "NoArgsIsHelpError"))
+    exits = (typer.Exit, *(m.Exit for m in exceptions if hasattr(m, "Exit")))
+    aborts = (typer.Abort, KeyboardInterrupt, *(m.Abort for m in exceptions if hasattr(m, "Abort")))
     try:
         app = build_app()
         get_registry().register_commands(app)
@@ -362,9 +363,9 @@ def main(argv: Optional[list[str]] = None) -> None:
             raise
         typer.echo(f"error: {' '.join(str(exc).split())}", err=True)
         raise SystemExit(2) from None
-    except (click.exceptions.Exit, typer.Exit) as exc:
+    except exits as exc:
         raise SystemExit(exc.exit_code) from None
-    except (click.exceptions.Abort, typer.Abort, KeyboardInterrupt):
+    except aborts:
         typer.echo("interrupted", err=True)
         raise SystemExit(130) from None
     except click_errors as exc:
