@@ -102,7 +102,7 @@ def turn_check(generator, seeds) -> dict:
 
 
 def tempo_check(generator, seeds) -> dict:
-    from uniact_core.dataset.music_dance import GENRES, synthesize_clip
+    from uniact_ua_net_mini.music_dance import GENRES, synthesize_clip
     from uniact_music.features import SAMPLE_RATE
 
     vocab = generator.vocab

@@ -34,7 +34,7 @@ DANCE = _wheel_available()
 def bench_inputs(tmp_path_factory):
     """A tiny 3-category dataset, one imported unseen clip and a barely trained 48-code tokenizer
     (the route's plumbing is under test, not the tokenizer's quality)."""
-    from uniact_core.dataset.synth import synthesize
+    from uniact_ua_net_mini.synth import synthesize
     from uniact_fsq.training import train_tokenizer, training_config
 
     root = tmp_path_factory.mktemp("bench")

@@ -63,7 +63,7 @@ def test_kinematic_root_follows_the_dataset_walks(tmp_path):
     """The stance-foot odometry used for root error stays within a metre (RMS) of the synthesized
     root paths: its error on ground truth is the floor of the root-error column."""
     from uniact_core.dataset import Dataset
-    from uniact_core.dataset.synth import synthesize
+    from uniact_ua_net_mini.synth import synthesize
     from uniact_core.evaluation.generation import Case, root_error
     from uniact_core.rotations import yaw_of
 

@@ -22,7 +22,7 @@ SMALL = dict(d_model=64, layers=2, heads=4, ff_dim=128, latent_dim=64, text_hidd
 
 @pytest.fixture(scope="session")
 def tiny_dataset(tmp_path_factory):
-    from uniact_core.dataset.synth import synthesize
+    from uniact_ua_net_mini.synth import synthesize
 
     return synthesize(tmp_path_factory.mktemp("eval") / "tiny", "tiny", 0, log=lambda *a, **k: None)
 

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from uniact_core.dataset.music_dance import GENRE_NAMES, GENRES, SAMPLE_RATE, generate_music_samples, synthesize_clip
+from uniact_ua_net_mini.music_dance import GENRE_NAMES, GENRES, SAMPLE_RATE, generate_music_samples, synthesize_clip
 from uniact_core.robot import g1
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "plugins" / "modality_music"))

@@ -8,7 +8,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from uniact_core.dataset.text_motions import FPS, VERBS, _safe_build, generate_text_samples
+from uniact_ua_net_mini.text_motions import FPS, VERBS, _safe_build, generate_text_samples
 from uniact_core.kinematics import G1Kinematics
 from uniact_core.robot import g1
 

@@ -177,21 +177,6 @@ def substitute_note(vocab) -> str:
             f"the {delimiters} delimiters follow them, so {vocab.size:,} ids in all")
 
 
-def data_synth_command(
-    out: Path = typer.Option(..., "--out", help="Dataset directory to write (replaced atomically)."),
-    scale: str = typer.Option("demo", "--scale", help="tiny, demo or full."),
-    seed: int = typer.Option(0, "--seed"),
-) -> None:
-    """Build UA-Net-mini, the embedded procedural benchmark (same seed → byte-identical files)."""
-    import time
-
-    from uniact_core.dataset.synth import synthesize
-
-    started = time.perf_counter()
-    path = synthesize(out, scale, seed, log=console.print)
-    console.print(f"wrote {path} in {time.perf_counter() - started:.1f} s")
-
-
 def dataset_summary(data: Path) -> dict[str, Any]:
     from collections import Counter
 
@@ -308,7 +293,6 @@ def build_app(registry=None) -> typer.Typer:
     app.command("tokenize")(tokenize_command)
     app.command("detokenize")(detokenize_command)
     data = sub("data", "Build, inspect, import and export datasets.")
-    data.command("synth")(data_synth_command)
     data.command("show")(data_show_command)
     data.command("real")(data_real_command)
     data.command("import")(import_command)

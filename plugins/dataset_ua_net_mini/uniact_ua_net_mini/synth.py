@@ -39,9 +39,9 @@ def modality_rng(seed: int, modality: str) -> np.random.Generator:
 def synthesize(out: str | Path, scale: str = "demo", seed: int = 0, log=print) -> Path:
     if scale not in SCALES:
         raise UniactInputError(f"unknown scale {scale!r}; choose one of {', '.join(SCALES)}")
-    from uniact_core.dataset.music_dance import generate_music_samples
-    from uniact_core.dataset.text_motions import generate_text_samples
-    from uniact_core.dataset.trajectory_walks import generate_trajectory_samples
+    from uniact_ua_net_mini.music_dance import generate_music_samples
+    from uniact_ua_net_mini.text_motions import generate_text_samples
+    from uniact_ua_net_mini.trajectory_walks import generate_trajectory_samples
 
     spec = SCALES[scale]
     samples: list[Sample] = []

@@ -1,0 +1,25 @@
+"""``uniact data synth``: build UA-Net-mini (this distribution's one command)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+from rich.console import Console
+
+console = Console()
+
+
+def data_synth_command(
+    out: Path = typer.Option(..., "--out", help="Dataset directory to write (replaced atomically)."),
+    scale: str = typer.Option("demo", "--scale", help="tiny, demo or full."),
+    seed: int = typer.Option(0, "--seed"),
+) -> None:
+    """Build UA-Net-mini, the embedded procedural benchmark (same seed → byte-identical files)."""
+    import time
+
+    from uniact_ua_net_mini.synth import synthesize
+
+    started = time.perf_counter()
+    path = synthesize(out, scale, seed, log=console.print)
+    console.print(f"wrote {path} in {time.perf_counter() - started:.1f} s")
