@@ -67,9 +67,10 @@ def test_typed_instruction_moves_the_robot(page):
     page.click("#send")
     page.wait_for_function("window.uniact.framesReceived > 0", timeout=60_000)
     first_frame_s = time.monotonic() - sent
-    # Let it play a while, then read how the joints moved from what the page drew.
-    samples = []
-    for _ in range(12):
+    # Let it play a while (a loaded machine generates slower than real time: wait for 1 s of motion),
+    # reading how the joints moved from what the page drew.
+    samples, deadline = [], time.monotonic() + 90
+    while time.monotonic() < deadline and (len(samples) < 12 or page.evaluate("window.uniact.framesReceived") < 30):
         page.wait_for_timeout(250)
         samples.append(page.evaluate("window.uniact.joints"))
     state = page.evaluate("({received: window.uniact.framesReceived, shown: window.uniact.framesShown, "
@@ -84,9 +85,30 @@ def test_typed_instruction_moves_the_robot(page):
     spread = np.ptp(np.array(samples), axis=0).max()
     assert moved > 0.1 and spread > 0.05, (moved, spread)  # radians: the robot moved, and kept moving
     assert state["latency"]["first_frame_received_ms"] > 0 and first_frame_s < 30
+    # A second instruction preempts the first one, with the model warm: the delay a user sees while typing.
+    page.fill("#text", "raise the left arm")
+    page.click("#send")
+    page.wait_for_function("window.uniact.latency.first_frame_shown_ms > 0", timeout=60_000)
+    warm = page.evaluate("window.uniact.latency")
+    print(f"viewer latency on {page.evaluate('window.uniact.gpu')}: first {state['latency']}, next {warm}")
     out = ROOT / "docs" / "img" / "viewer.png"
     out.parent.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(out))
+
+
+def test_trajectory_file_picker(page, tmp_path):
+    import json
+
+    walk = tmp_path / "walk.json"
+    walk.write_text(json.dumps({"waypoints": [[0, 0], [1.5, 0], [2, 1]], "speed": 0.5}))
+    page.fill("#text", "")
+    page.set_input_files("#trajectory", str(walk))
+    received = page.evaluate("window.uniact.framesReceived")
+    page.click("#send")
+    page.wait_for_function(f"window.uniact.framesReceived > {received + 30}", timeout=60_000)
+    started = page.evaluate("window.uniact.events.filter(e => e.type === 'started').length")
+    assert started >= 2 and page.evaluate("window.uniact.error") is None  # the server took the file's path
+    page.set_input_files("#trajectory", [])
 
 
 def test_tracked_mode_streams_the_simulated_robot(page):

@@ -48,6 +48,10 @@ camera.position.set(2.2, 1.25, 1.6);
 const controls = new OrbitControls(camera, renderer.domElement);
 controls.target.set(0, 0.7, 0);
 controls.update();
+// Draw only when something changed (a new pose, the user moving the camera): an idle page costs nothing,
+// and with software WebGL the playback timer is not starved by redundant redraws.
+let dirty = true;
+controls.addEventListener('change', () => { dirty = true; });
 
 scene.add(new THREE.HemisphereLight(0xffffff, 0x8d8d8d, 1.4));
 const sun = new THREE.DirectionalLight(0xffffff, 2.2);
@@ -57,20 +61,34 @@ sun.shadow.mapSize.set(2048, 2048);
 Object.assign(sun.shadow.camera, { left: -2, right: 2, top: 2, bottom: -2, near: 0.5, far: 12 });
 scene.add(sun, sun.target);
 
-const floor = new THREE.Mesh(new THREE.PlaneGeometry(60, 60), new THREE.MeshStandardMaterial({ color: 0xd8d8d4 }));
+// A 1 m checker floor (as in the MuJoCo renders), so walking and drifting are visible.
+const checker = new THREE.DataTexture(new Uint8Array([222, 222, 218, 255, 190, 192, 190, 255, 190, 192, 190, 255, 222, 222, 218, 255]), 2, 2);
+checker.magFilter = THREE.NearestFilter;
+checker.wrapS = checker.wrapT = THREE.RepeatWrapping;
+checker.repeat.set(30, 30);
+checker.colorSpace = THREE.SRGBColorSpace;
+checker.needsUpdate = true;
+const floor = new THREE.Mesh(new THREE.PlaneGeometry(60, 60), new THREE.MeshStandardMaterial({ map: checker, roughness: 0.9 }));
 floor.rotation.x = -Math.PI / 2;
 floor.receiveShadow = true;
 scene.add(floor);
-const grid = new THREE.GridHelper(60, 120, 0x7a7a7a, 0x9c9c9c);
-grid.position.y = 0.001;
-scene.add(grid);
 
 // URDF is z-up, three.js is y-up: the robot hangs under a frame turned -90 deg about x.
 const world = new THREE.Group();
 world.rotation.x = -Math.PI / 2;
 scene.add(world);
 
+// Software WebGL (SwiftShader, llvmpipe: headless browsers, no GPU): fewer pixels, a smaller shadow map.
+const gl = renderer.getContext();
+const debugInfo = gl.getExtension('WEBGL_debug_renderer_info');
+state.gpu = debugInfo ? gl.getParameter(debugInfo.UNMASKED_RENDERER_WEBGL) : 'unknown';
+if (/swiftshader|llvmpipe|software/i.test(state.gpu)) {
+  renderer.setPixelRatio(1);
+  sun.shadow.mapSize.set(1024, 1024);
+}
+
 function resize() {
+  dirty = true;
   renderer.setSize(view.clientWidth, view.clientHeight);
   camera.aspect = view.clientWidth / Math.max(1, view.clientHeight);
   camera.updateProjectionMatrix();
@@ -120,6 +138,7 @@ async function loadRobot() {
 }
 
 function setJoints(q) {
+  dirty = true;
   const names = state.jointNames;
   for (let i = 0; i < names.length; i++) robot.joints[names[i]].setJointValue(q[i]);
   state.joints = Array.from(q);
@@ -160,6 +179,7 @@ function follow(x, y, z) {
 // -- stream cache and playback ------------------------------------------------------------------
 const frames = []; // {seq, t, q, first}, oldest first
 let cursor = null; // stream seconds
+let lastPosed = null;
 let lastTick = null;
 let instruction = null; // {sent, firstRecv, firstShown, id}
 const poses = [];
@@ -196,6 +216,8 @@ function tick() {
   } else {
     cursor += dt;
   }
+  if (cursor === lastPosed) return; // held (nothing new to show): no redraw
+  lastPosed = cursor;
   // interpolate between the two frames around the cursor
   let i = frames.length - 1;
   while (i > 0 && frames[i - 1].t > cursor) i--;
@@ -282,8 +304,12 @@ function onEvent(event) {
   state.events.push(event);
   if (state.events.length > 200) state.events.shift();
   if (event.type === 'pong' && typeof event.t === 'number') state.latency.round_trip_ms = performance.now() - event.t;
-  if (event.type === 'started') setStatus(`generating (instruction ${event.id})…`);
-  if (event.type === 'done') {
+  if (event.type === 'started') {
+    if (instruction && instruction.id === undefined) instruction.id = event.id; // the one we sent last
+    setStatus(`generating (instruction ${event.id})…`);
+  }
+  // Timings of a preempted earlier instruction must not be shown as this one's.
+  if (event.type === 'done' && instruction && event.id === instruction.id) {
     const timing = event.timing || {};
     state.latency.server_first_token_ms = timing.first_token_ms;
     state.latency.server_first_frame_ms = timing.first_frame_ms;
@@ -369,7 +395,10 @@ setInterval(showLatency, 250);
 
 function animate() {
   requestAnimationFrame(animate);
+  if (!dirty) return;
+  dirty = false;
   renderer.render(scene, camera);
+  state.redraws = (state.redraws || 0) + 1;
 }
 
 loadRobot().then(() => { connect('reference'); animate(); }).catch((error) => {
