@@ -1,4 +1,5 @@
 """The live viewer of ``uniact serve``: a web page on the server's own port (docs/VIEWER.md).
+Imports the core (streaming, plugin registry, the judge's trackers) and the standard library, never a plugin.
 
 * :mod:`uniact_core.viewer.http` answers plain HTTP requests on the WebSocket port (websockets'
   ``process_request`` hook): the page, its bundled three.js + urdf-loader script, the G1 URDF and
