@@ -90,12 +90,13 @@ def test_paths_drawn_and_mp4(tmp_path):
     plain = render_clip(raise_arm(30), tmp_path / "u.png", size=(160, 120), strip=1, camera="side")
     assert count(drawn, (255, 140, 25)) >= 10 and count(plain, (255, 140, 25)) == 0  # orange target
     assert count(drawn, (40, 115, 240)) >= 5 and count(plain, (40, 115, 240)) == 0  # blue walked path
-    mp4 = render_side_by_side(raise_arm(10), clip, tmp_path / "s.mp4", fps=10, size=(160, 120), camera="side")
+    mp4 = render_side_by_side(clip, raise_arm(10), tmp_path / "s.mp4", fps=10, size=(160, 120), camera="side")
     import imageio_ffmpeg
 
     reader = imageio_ffmpeg.read_frames(str(mp4))
     meta = next(reader)
-    assert meta["size"] == (320, 120) and sum(1 for _ in reader) == 3  # min(10, 30) frames at 30 fps -> 10 fps
+    # 30 reference frames at 30 fps -> 10 at 10 fps; the 10-frame clip holds its last pose after 3.
+    assert meta["size"] == (320, 120) and sum(1 for _ in reader) == 10
 
 
 def test_bad_arguments(tmp_path):

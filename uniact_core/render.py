@@ -297,16 +297,17 @@ def render_side_by_side(
     target_path: np.ndarray | None = None,
     labels: tuple[str, str] = ("reference", "tracked"),
 ) -> Path:
-    """Reference (left) and tracked robot (right), each panel ``size``, same camera mode; the
-    tracked panel's video stops where the tracked clip does (e.g. a fall that ended the run)."""
+    """Reference (left) and tracked robot (right), each panel ``size``, same camera mode. When the
+    tracked run ended early (a fall stops it), its panel holds the last pose while the reference
+    plays on. A ``.png`` is the middle frame of the tracked run."""
     out = _check_out(out)
     fps = _check_rate(reference, fps, size if out.suffix.lower() != ".png" else (1, 1), panels=2)
-    n = min(reference.resample(fps).num_frames, tracked.resample(fps).num_frames)
-    picks = np.arange(n)
+    n_ref, n_tracked = reference.resample(fps).num_frames, tracked.resample(fps).num_frames
+    picks = np.arange(n_ref)
     if out.suffix.lower() == ".png":
-        picks = np.array([n // 2])
+        picks = np.array([min(n_ref, n_tracked) // 2])
     left = render_frames(reference, fps, size, camera, target_path, picks)
-    right = render_frames(tracked, fps, size, camera, target_path, picks)
+    right = render_frames(tracked, fps, size, camera, target_path, np.minimum(picks, n_tracked - 1))
     images = [np.concatenate([_label(a, labels[0]), _label(b, labels[1])], axis=1) for a, b in zip(left, right)]
     return _write(images, out, fps, strip=False)
 

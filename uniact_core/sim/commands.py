@@ -45,5 +45,5 @@ def track_command(
 
         target = trajectory_points(trajectory) if trajectory else None
         render_side_by_side(ref, result.as_clip(ref.fps), render, size=parse_size(size), camera=camera,
-                            target_path=target, labels=("reference", f"tracked: {tracker}"))  # fmt: skip
+                            target_path=target, labels=("reference", f"tracked: {tracker}" + (f", fell{fall}" if summary["fell"] else "")))  # fmt: skip
         typer.echo(f"rendered {render}")
