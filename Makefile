@@ -31,7 +31,7 @@ demo: install
 	$(VENV)/bin/uniact vocab
 	mkdir -p demo_out
 	$(VENV)/bin/uniact generate --text "wave the right hand twice" --seed 0 --out demo_out/wave.npz --render demo_out/wave.gif
-	$(VENV)/bin/uniact track demo_out/wave.npz --tracker beyondmimic --out demo_out/wave_tracked.npz
+	$(VENV)/bin/uniact track demo_out/wave.npz --tracker beyondmimic --out demo_out/wave_tracked.npz --render demo_out/wave_tracked.mp4
 
 test: install
 	$(PY) -m pytest -q
