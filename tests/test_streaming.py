@@ -109,7 +109,7 @@ def test_twenty_concurrent_clients(make_server):
     """20 clients stream 5 s of motion at once (~6 s wall, paced at real time; a bounded stand-in
     for a 30 s soak): each gets its own contiguous,
     in-order sequence and the per-session queues never exceed their bound."""
-    server = make_server(lead=0.5, queue_size=8)
+    server = make_server(lead=0.5, queue_size=8, max_sessions=20)  # concurrency, not admission (tests/test_bad_inputs.py)
     results: dict[int, list] = {}
     errors: list[BaseException] = []
 

@@ -115,12 +115,15 @@ class MotionClip:
                 fps = data["fps"]
                 if fps.shape != () or fps.dtype.kind not in "iuf":
                     raise UniactInputError(f"{path}: fps must be one number, got an array of shape {list(fps.shape)} ({fps.dtype})")
+                meta = limits.loads_json(str(data["meta"]), f"{path} meta") if "meta" in data.files else {}
+                if not isinstance(meta, dict):
+                    raise UniactInputError(f"{path}: meta must be a JSON object, got {type(meta).__name__}")
                 return cls(
                     dof_pos=data["dof_pos"],
                     fps=float(fps),
                     root_pos=data["root_pos"] if "root_pos" in data.files else None,
                     root_quat=data["root_quat"] if "root_quat" in data.files else None,
-                    meta=limits.loads_json(str(data["meta"]), f"{path} meta") if "meta" in data.files else {},
+                    meta=meta,
                 )
         except (OSError, ValueError, TypeError, EOFError, KeyError, zipfile.BadZipFile) as exc:
             if isinstance(exc, UniactInputError):
