@@ -9,6 +9,7 @@ joint jump, how much memory), generous enough for a loaded 2-core machine.
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import resource
@@ -17,6 +18,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -33,6 +35,12 @@ from uniact_core.streaming.server import CAPACITY_HEADROOM, Capacity, ServerConf
 
 JUMP_BOUND = 0.5  # rad per 30 fps frame, as in tests/test_streaming.py (the docs' promise)
 WAVE = MotionClip(np.zeros((30, 29), dtype=np.float32), 30.0)
+
+
+def _npy(array: np.ndarray) -> bytes:
+    buffer = io.BytesIO()
+    np.lib.format.write_array(buffer, np.asanyarray(array))
+    return buffer.getvalue()
 
 
 def rss_peak_mb() -> float:
@@ -244,8 +252,6 @@ def test_row5_ctrl_c_in_generate_exits_130_and_leaves_no_file(tmp_path):
 
 
 def test_row6_client_failures_exit_nonzero_with_one_line(make_server, cli, tmp_path):
-    import io
-
     import soundfile as sf
 
     server = make_server(token="sekret", max_sessions=4)
@@ -328,7 +334,13 @@ def test_rows8_9_track_and_render_refuse_bad_clips_and_policies(cli, tmp_path):
     save_npz(slow, {"dof_pos": np.zeros((30, 29), np.float32), "fps": np.float64(1e-3)})
     good = tmp_path / "good.npz"
     WAVE.save(good)
-    for clip, needle in ((pair_fps, "shape"), (bare, ".npy"), (slow, "fps")):
+    bomb = tmp_path / "bomb.npz"  # a header promising 664 MiB of joints: refused from the header alone
+    with zipfile.ZipFile(bomb, "w") as archive:
+        with archive.open("dof_pos.npy", "w") as member:
+            np.lib.format.write_array_header_1_0(member, {"descr": "<f4", "fortran_order": False, "shape": (6_000_000, 29)})
+            member.write(b"\0" * 64)
+        archive.writestr("fps.npy", _npy(np.float64(30)))
+    for clip, needle in ((pair_fps, "shape"), (bare, ".npy"), (slow, "fps"), (bomb, "MiB")):
         one_line_error(cli("render", clip, "--out", tmp_path / "r.gif"), needle)
         one_line_error(cli("track", clip, "--tracker", "pd", "--out", tmp_path / "t.npz"), needle)
     one_line_error(cli("render", good, "--out", tmp_path / "r.gif", "--fps", "1e9"), "--fps")  # was OOM-killed at 22.7 GB

@@ -22,7 +22,7 @@ MIN_SPEED = 0.01  # m/s: slower and a short path becomes millions of points
 MAX_SPEED = 20.0  # m/s: faster than any legged robot
 MAX_RESAMPLED_FRAMES = 2_000_000  # frames any resampling may produce (~11 h at 50 Hz; 230 MB of joints)
 MAX_JSON_DEPTH = 32  # the deepest legitimate message or file is 3 levels ({"trajectory": {"positions": [[x, y]]}})
-MAX_FILE_BYTES = 64 * 2**20  # a trajectory or instruction file larger than this is not one
+MAX_FILE_BYTES = 16 * 2**20  # a trajectory file larger than this is not one (16 MiB of JSON: ~800k points, ~100 MB parsed)
 
 
 def number(value: Any, what: str, low: float | None = None, high: float | None = None, *,

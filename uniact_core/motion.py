@@ -112,6 +112,7 @@ class MotionClip:
                 missing = {"dof_pos", "fps"} - set(data.files)
                 if missing:
                     raise UniactInputError(f"{path}: not a MotionClip file, missing {sorted(missing)}")
+                _check_member_sizes(data, path)
                 fps = data["fps"]
                 if fps.shape != () or fps.dtype.kind not in "iuf":
                     raise UniactInputError(f"{path}: fps must be one number, got an array of shape {list(fps.shape)} ({fps.dtype})")
@@ -129,3 +130,19 @@ class MotionClip:
             if isinstance(exc, UniactInputError):
                 raise
             raise UniactInputError(f"{path}: cannot read motion file ({exc})") from exc
+
+
+MAX_MEMBER_BYTES = 512 * 2**20  # one array of a motion file, decompressed (2M frames of 29 float32 is 232 MB)
+
+
+def _check_member_sizes(data: "np.lib.npyio.NpzFile", path: Path) -> None:
+    """Read every member's ``.npy`` header, not its data: a compressed .npz of 2 MB can hold
+    gigabytes of zeros, and loading it would allocate them before any check could run."""
+    for name in data.files:
+        with data.zip.open(f"{name}.npy") as handle:
+            version = np.lib.format.read_magic(handle)
+            read = np.lib.format.read_array_header_1_0 if version == (1, 0) else np.lib.format.read_array_header_2_0
+            shape, _, dtype = read(handle)
+        size = int(np.prod(shape, dtype=np.float64)) * dtype.itemsize
+        if size > MAX_MEMBER_BYTES:
+            raise UniactInputError(f"{path}: {name} holds {size / 2**20:,.0f} MiB ({list(shape)}); the limit is {MAX_MEMBER_BYTES // 2**20} MiB")

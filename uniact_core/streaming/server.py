@@ -823,7 +823,5 @@ def serve_command(
                    f"session -> at most {capacity.sessions} sessions (--max-sessions to override)")  # fmt: skip
     typer.echo(f"uniact serve on ws://{host}:{port} (Ctrl-C to stop)")
     typer.echo(f"live viewer: http://{host}:{port}/" + ("?token=YOUR_TOKEN" if config.token else ""))
-    try:
-        asyncio.run(server.serve())
-    except KeyboardInterrupt:
-        typer.echo("stopped")
+    # Ctrl-C propagates: the CLI prints "interrupted" and exits 130, like every command.
+    asyncio.run(server.serve())
