@@ -69,6 +69,6 @@ def package_inits() -> list[Path]:
 def test_every_package_says_what_it_holds_and_may_import(init):
     doc = ast.get_docstring(ast.parse(init.read_text())) or ""
     head = " ".join(doc.splitlines()[:2])
-    assert len(doc.splitlines()) >= 2 and re.search(r"\bimports?\b", head, re.I), (
+    assert len(doc.splitlines()) >= 2 and re.search(r"\bimports?\b", head, re.IGNORECASE), (
         f"{init.relative_to(ROOT)}: the first two docstring lines should say what it holds and what it may import"
     )

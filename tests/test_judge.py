@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import run_cli
 
 from uniact_core.errors import PluginError
 from uniact_core.motion import MotionClip
@@ -18,12 +19,10 @@ from uniact_core.robot import g1
 from uniact_core.sim import Judge, RobotView
 from uniact_core.tracker import Observation, Tracker
 
-from conftest import run_cli
-
 PLUGINS = Path(__file__).resolve().parent / "plugins"
 sys.path.insert(0, str(PLUGINS))
 
-import uniact_liar  # noqa: E402
+import uniact_liar
 
 
 def standing(seconds: float = 3.0) -> MotionClip:
@@ -143,9 +142,9 @@ def test_track_cli_judges_a_third_party_tracker(tmp_path):
 
 def test_bench_trackers_cli_judges_a_third_party_tracker(tmp_path):
     needs_student()
-    from uniact_core.dataset.format import Sample, write_dataset
-
     from conftest import wave
+
+    from uniact_core.dataset.format import Sample, write_dataset
 
     rng = np.random.default_rng(0)
     samples = [Sample("text", f"{side}{i}", wave(side, 2.5, rng), texts=[f"wave the {side} hand"])

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import abc
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, ClassVar, Union
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
@@ -56,7 +56,7 @@ class Observation:
     orientation, body-frame velocities, FK of a reference frame); the reference frame comes with
     its velocity (given, or finite differences of consecutive frames)."""
 
-    robot: "RobotView"
+    robot: RobotView
     ref_dof_pos: np.ndarray  # [29]
     ref_dof_vel: np.ndarray  # [29]
     step: int  # control steps since reset
@@ -71,7 +71,7 @@ class Torques:
 
 
 #: What :meth:`Tracker.act` returns: PD position targets ``[29]`` (rad) or :class:`Torques`.
-Action = Union[np.ndarray, Torques]
+Action = np.ndarray | Torques
 
 
 class Tracker(abc.ABC):

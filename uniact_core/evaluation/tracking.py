@@ -36,9 +36,10 @@ import json
 import os
 import sys
 import zlib
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Iterable, Optional, Sequence
+from typing import Any
 
 import numpy as np
 import typer
@@ -80,8 +81,8 @@ def _seq(seed: int, *parts: Any) -> np.random.SeedSequence:
 
 def _crop(clip: MotionClip, seconds: float, start_s: float = 0.0) -> MotionClip:
     clip = clip.resample(REF_FPS)
-    a = int(round(start_s * REF_FPS))
-    b = a + max(2, int(round(seconds * REF_FPS)))
+    a = round(start_s * REF_FPS)
+    b = a + max(2, round(seconds * REF_FPS))
     return MotionClip(clip.dof_pos[a:b], REF_FPS, meta=dict(clip.meta))
 
 
@@ -393,19 +394,25 @@ def _execute(tasks: list[tuple], workers: int, progress, run: ResumableRun) -> l
                 print(f"tracking {done}/{total}", file=sys.stderr, flush=True)
 
     elif progress is True:
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
-        from rich.progress import TimeElapsedColumn, TimeRemainingColumn
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
 
         bar = Progress(
             TextColumn("tracking"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn()
         )
         bar.start()
         job = bar.add_task("tracking", total=total)
-        tick = lambda done: bar.update(job, completed=done)  # noqa: E731
+        tick = lambda done: bar.update(job, completed=done)
     elif callable(progress):
-        tick = lambda done: progress(done, total)  # noqa: E731
+        tick = lambda done: progress(done, total)
     else:
-        tick = lambda done: None  # noqa: E731
+        tick = lambda done: None
     stored = {i: run.stored_json(str(i)) for i in range(total)}  # finished by an interrupted identical run
     results: dict[int, dict] = {i: r for i, r in stored.items() if r is not None}
     pending = [i for i in range(total) if i not in results]
@@ -479,11 +486,11 @@ def markdown(result: dict[str, Any]) -> str:
         tok = "no tokenizer (raw references only)"
     out = ["## Motion tracking with discrete motion representation (Table 2 analog)", ""]
     out += [
-        f"Data `{cfg['data']}`, {cfg['clips']} clips per category, {cfg['seconds']:g} s each, seed {cfg['seed']}; "
+        (f"Data `{cfg['data']}`, {cfg['clips']} clips per category, {cfg['seconds']:g} s each, seed {cfg['seed']}; "
         f"{tok}. MPJPE (cm; FK of 30 bodies, root-relative, each in its pelvis frame), joint velocity error "
         "(rad/s), body velocity error (cm/s; the same root-relative bodies), all against the clean reference "
         "over the frames before a fall; success = the motion was performed: no fall **and** MPJPE against "
-        f"the clean reference < {cfg.get('performed_mpjpe_cm', _performed_limit()):g} cm; no fall alone beside it.",
+        f"the clean reference < {cfg.get('performed_mpjpe_cm', _performed_limit()):g} cm; no fall alone beside it."),
         "",
     ]  # fmt: skip
     scales = [s for s in cfg["noise_scales"] if s > 0]
@@ -500,7 +507,7 @@ def markdown(result: dict[str, Any]) -> str:
         out.append(f"- ({letters[s]}) {SETTING_TITLES[s]}: {notes[s]}; {n} runs per row")
     out.append("")
     header = ["Method"] + [f"({letters[s]}) {m}" for s in settings for m in METRIC_HEADER]
-    out += _table(header, [[row["method"], *sum((_cells(row[s]) for s in settings), [])] for row in result["table"]])
+    out += _table(header, [[row["method"], *(cell for s in settings for cell in _cells(row[s]))] for row in result["table"]])
     if result["by_scale"]:
         out += ["### By noise scale (all categories)", ""]
         rank = {t: i for i, t in enumerate(cfg["trackers"])}
@@ -537,7 +544,7 @@ def bench_trackers_command(
     trackers: str = typer.Option("pd,holosoma-wbt,beyondmimic", "--trackers", help="Comma-separated tracker names."),
     noise_scale: str = typer.Option("0,1,2,4,8", "--noise-scale", help="Noise-model scales; 0 = clean."),
     fsq: bool = typer.Option(False, "--fsq", help="Also route every reference through the motion tokenizer."),
-    tokenizer: Optional[Path] = typer.Option(
+    tokenizer: Path | None = typer.Option(
         None, "--tokenizer", help="Motion tokenizer checkpoint (default: models/tokenizers/motion)."
     ),
     variant: list[str] = typer.Option(
@@ -545,16 +552,16 @@ def bench_trackers_command(
     ),
     clips: int = typer.Option(20, "--clips", help="Clips per category (and per setting)."),
     seconds: float = typer.Option(10.0, "--seconds", help="Clip length (s); unseen motion is cut to pieces this long."),
-    unseen: Optional[Path] = typer.Option(None, "--unseen", help="Folder of MotionClip .npz files (unseen set)."),
+    unseen: Path | None = typer.Option(None, "--unseen", help="Folder of MotionClip .npz files (unseen set)."),
     no_dance: bool = typer.Option(False, "--no-dance", help="Leave holosoma's dance out of the unseen set."),
-    unseen_clips: Optional[int] = typer.Option(
+    unseen_clips: int | None = typer.Option(
         None, "--unseen-clips", help="At most this many pieces per unseen source (default all)."
     ),
     settings: str = typer.Option(",".join(SETTINGS), "--settings", help="Any of low_quality,unseen,reconstruction."),
     workers: int = typer.Option(2, "--workers", help="Tracking processes."),
     seed: int = typer.Option(0, "--seed"),
-    json_out: Optional[Path] = typer.Option(None, "--json-out", help="Write the full result (every run) as JSON."),
-    md_out: Optional[Path] = typer.Option(None, "--md-out", help="Write the markdown tables."),
+    json_out: Path | None = typer.Option(None, "--json-out", help="Write the full result (every run) as JSON."),
+    md_out: Path | None = typer.Option(None, "--md-out", help="Write the markdown tables."),
     resume: bool = typer.Option(True, "--resume/--no-resume", help="Reuse the finished runs of an interrupted identical command."),
 ) -> None:
     """Trackers on clean / noisy / FSQ-routed references; the paper's Table 2 analog."""

@@ -33,7 +33,7 @@ class FallConfig:
     check_contacts: bool = True
 
 
-def torso_tilt(sim: "G1Sim", frame: dict, config: FallConfig) -> str | None:
+def torso_tilt(sim: G1Sim, frame: dict, config: FallConfig) -> str | None:
     g_robot = gravity_in_frame(sim.torso_quat())[2]
     g_ref = gravity_in_frame(frame["torso_quat"])[2]
     if abs(g_robot - g_ref) > config.gravity_z_threshold:
@@ -41,7 +41,7 @@ def torso_tilt(sim: "G1Sim", frame: dict, config: FallConfig) -> str | None:
     return None
 
 
-def floor_contact(sim: "G1Sim", frame: dict, config: FallConfig) -> str | None:
+def floor_contact(sim: G1Sim, frame: dict, config: FallConfig) -> str | None:
     if not config.check_contacts:
         return None
     allowed = set(sim.feet)
@@ -56,7 +56,7 @@ def floor_contact(sim: "G1Sim", frame: dict, config: FallConfig) -> str | None:
 TERMS = (torso_tilt, floor_contact)
 
 
-def fall_reason(sim: "G1Sim", ref_dof_pos: np.ndarray, config: FallConfig | None = None) -> str | None:
+def fall_reason(sim: G1Sim, ref_dof_pos: np.ndarray, config: FallConfig | None = None) -> str | None:
     """Why the robot in ``sim`` has fallen while tracking ``ref_dof_pos``, or ``None``."""
     config = config or FallConfig()
     frame = sim.reference_frame(ref_dof_pos)

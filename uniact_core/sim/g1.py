@@ -39,7 +39,7 @@ class RandomizationConfig:
     push_velocity: float = 0.5  # added pelvis xy velocity, U(-x, x) m/s
 
     @classmethod
-    def paper(cls) -> "RandomizationConfig":
+    def paper(cls) -> RandomizationConfig:
         """The paper's randomization (friction, joint offsets, CoM) plus BeyondMimic pushes."""
         return cls(friction=(0.5, 1.5), joint_offset=0.05, com_offset=0.02, push_interval_s=(1.0, 3.0))
 

@@ -19,7 +19,7 @@ def _decimation(tracker: Tracker) -> int:
     ratio = PHYSICS_HZ / float(tracker.control_hz)
     if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
         raise PluginError(f"tracker {tracker.name!r}: control_hz {tracker.control_hz} does not divide {PHYSICS_HZ:g} Hz")
-    return int(round(ratio))
+    return round(ratio)
 
 
 class Judge:

@@ -13,7 +13,6 @@ from uniact_core.motion import MotionClip
 from uniact_core.rotations import quat_to_mat
 from uniact_core.tracker import TrackResult
 
-
 #: A run *performed* its reference when it did not fall and its MPJPE against the original (clean)
 #: reference stays below this. Tracking clean references meets it (3.5 cm on UA-Net-mini, 5.3 cm on
 #: the holosoma dance before a fall); a reference replaced by a smaller motion (the old FSQ route on

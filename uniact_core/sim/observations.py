@@ -8,9 +8,10 @@ Terms read the robot only through the judge's :class:`~uniact_core.sim.g1.RobotV
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import TYPE_CHECKING, Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -25,7 +26,7 @@ if TYPE_CHECKING:
 class ObsContext:
     """Everything an observation term may read at one control step (UniAct joint order inside)."""
 
-    robot: "RobotView"
+    robot: RobotView
     ref_dof_pos: np.ndarray  # [29]
     ref_dof_vel: np.ndarray  # [29]
     default_pos: np.ndarray  # [29] policy default pose, UniAct order
@@ -34,7 +35,7 @@ class ObsContext:
     cache: dict = field(default_factory=dict)
 
     @classmethod
-    def of(cls, obs: "Observation", default_pos: np.ndarray, last_action: np.ndarray, perm: np.ndarray) -> "ObsContext":
+    def of(cls, obs: Observation, default_pos: np.ndarray, last_action: np.ndarray, perm: np.ndarray) -> ObsContext:
         """The context of one judge :class:`~uniact_core.tracker.Observation`."""
         return cls(obs.robot, obs.ref_dof_pos, obs.ref_dof_vel, default_pos, last_action, perm)
 

@@ -15,7 +15,6 @@ __all__ = ["register_commands"]
 @hookimpl
 def register_commands(app):
     from uniact_core.cli import group
-
     from uniact_ua_net_mini.commands import data_synth_command
 
     group(app, "data").command("synth")(data_synth_command)

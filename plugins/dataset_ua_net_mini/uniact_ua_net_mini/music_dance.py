@@ -21,8 +21,9 @@ Audio is mono float32 at 15,360 Hz (the music plugin's rate), peak-normalised to
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
+from typing import ClassVar
 
 import numpy as np
 
@@ -79,7 +80,7 @@ def _arm(s: int, pitch: float = 0.0, roll: float = 0.0, yaw: float = 0.0, elbow:
 
 def _arms(pitch: float = 0.0, roll: float = 0.0, yaw: float = 0.0, elbow: float = 0.0,
           wrist_roll: float = 0.0, wrist_pitch: float = 0.0) -> Pose:
-    kw = dict(pitch=pitch, roll=roll, yaw=yaw, elbow=elbow, wrist_roll=wrist_roll, wrist_pitch=wrist_pitch)
+    kw = {"pitch": pitch, "roll": roll, "yaw": yaw, "elbow": elbow, "wrist_roll": wrist_roll, "wrist_pitch": wrist_pitch}
     return _merge(_arm(1, **kw), _arm(-1, **kw))
 
 
@@ -173,7 +174,7 @@ def _waltz_arm_arc(n, s, rng):
     for b in range(n):
         side = s if (b // 3) % 2 == 0 else -s
         phase = b % 3
-        arc = [dict(pitch=-1.2, roll=0.3, elbow=0.3), dict(pitch=-2.4, roll=0.4, elbow=0.2), dict(pitch=-1.3, roll=1.3, elbow=0.0)][phase]
+        arc = [{"pitch": -1.2, "roll": 0.3, "elbow": 0.3}, {"pitch": -2.4, "roll": 0.4, "elbow": 0.2}, {"pitch": -1.3, "roll": 1.3, "elbow": 0.0}][phase]
         body = _merge(_plie(0.14 if phase == 0 else 0.03), _waist(roll=-0.15 * side, yaw=0.15 * side))
         keys.append((b, _merge(_arm(side, **arc), _arm(-side, pitch=-0.3, roll=0.6, elbow=0.4), body)))
     return keys
@@ -301,8 +302,8 @@ def _adagio_cambre(n, s, rng):
     for b in range(n):
         k = b % 4
         side = s if (b // 4) % 2 == 0 else -s
-        arc = [dict(pitch=-2.7, roll=0.5, elbow=0.2), dict(pitch=-1.4, roll=1.2, elbow=0.2),
-               dict(pitch=-1.0, roll=0.4, elbow=0.4), dict(pitch=-2.4, roll=0.3, elbow=0.3)][k]
+        arc = [{"pitch": -2.7, "roll": 0.5, "elbow": 0.2}, {"pitch": -1.4, "roll": 1.2, "elbow": 0.2},
+               {"pitch": -1.0, "roll": 0.4, "elbow": 0.4}, {"pitch": -2.4, "roll": 0.3, "elbow": 0.3}][k]
         lean = [_waist(roll=-0.3 * side, pitch=-0.15), _waist(roll=-0.1 * side), _waist(pitch=0.1), _waist(roll=-0.2 * side, pitch=-0.1)][k]
         keys.append((float(b), _merge(_arm(side, **arc), _arm(-side, pitch=-0.5, roll=0.9, elbow=0.5), lean, _plie(0.06))))
     return keys
@@ -482,7 +483,7 @@ def _ride(rng) -> np.ndarray:
 class _Voices:
     """Additive-synthesis instruments with a render cache (one clip reuses many notes)."""
 
-    TIMBRES = {
+    TIMBRES: ClassVar[dict[str, tuple]] = {
         # harmonics (multiple, gain), attack s, decay s (exp), sustain level
         "piano": (((1, 1.0), (2, 0.45), (3, 0.25), (4, 0.12), (5, 0.06)), 0.004, 0.5, 0.0),
         "epiano": (((1, 1.0), (2, 0.2), (3, 0.08), (7, 0.05)), 0.006, 0.8, 0.1),
@@ -499,7 +500,7 @@ class _Voices:
         self._cache: dict[tuple[str, int, int], np.ndarray] = {}
 
     def note(self, timbre: str, midi: int, seconds: float) -> np.ndarray:
-        key = (timbre, int(midi), int(round(seconds * 100)))
+        key = (timbre, int(midi), round(seconds * 100))
         if key not in self._cache:
             harmonics, attack, decay, sustain = self.TIMBRES[timbre]
             t = _time(key[2] / 100.0)
@@ -521,7 +522,7 @@ class _Track:
         self.x = np.zeros(n, dtype=np.float32)
 
     def add(self, buf: np.ndarray, at: float, gain: float = 1.0) -> None:
-        i = int(round(at * _SR))
+        i = round(at * _SR)
         if i >= len(self.x) or i + len(buf) <= 0:
             return
         j0 = max(0, -i)
@@ -559,7 +560,7 @@ def _arrange(genre: Genre, rng: np.random.Generator, track: _Track, beats: np.nd
     chords, tonic, mode = _chords(rng, n_bars, sevenths=genre.name == "jazz")
     v = _Voices()
     bar_s = beat_s * meter
-    downbeat = lambda k: k % meter == 0  # noqa: E731
+    downbeat = lambda k: k % meter == 0
 
     def beat_time(k: float) -> float:
         # beat grid extends past the listed beats for tails
@@ -760,7 +761,7 @@ def _dance(genre: Genre, rng: np.random.Generator, beats: np.ndarray, beat_s: fl
 def synthesize_clip(rng: np.random.Generator, genre: str, duration: float, group: str = "music-dance") -> Sample:
     """One clip of ``genre`` lasting ``duration`` seconds (rounded to whole 30 fps frames)."""
     spec = GENRES[genre]
-    n_frames = max(int(round(duration * FPS)), 2)
+    n_frames = max(round(duration * FPS), 2)
     seconds = n_frames / FPS
     tempo = float(rng.uniform(*spec.tempo))
     beat_s = 60.0 / tempo
@@ -809,4 +810,4 @@ def generate_music_samples(
     return samples
 
 
-__all__ = ["GENRES", "GENRE_NAMES", "Genre", "Move", "SAMPLE_RATE", "generate_music_samples", "synthesize_clip"]
+__all__ = ["GENRES", "GENRE_NAMES", "SAMPLE_RATE", "Genre", "Move", "generate_music_samples", "synthesize_clip"]

@@ -22,7 +22,7 @@ Public API: :func:`generate_text_samples`, :data:`VERBS`.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cache
 from typing import Any
 
 import numpy as np
@@ -57,7 +57,7 @@ def _foot_slot(side: str, key: str) -> int:
     return _NJ + (0 if side == "left" else len(_FOOT)) + _FOOT.index(key)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _resolve(pose_items: tuple, side: str | None) -> tuple[np.ndarray, np.ndarray]:
     """Pose keys → (control slots, values). ``S.`` = the chosen side, ``O.`` = the other side;
     with ``side == "both"`` the ``S.`` keys go to both sides (mirrored) and ``O.`` keys are
@@ -111,7 +111,7 @@ def _apply(c: np.ndarray, pose: dict, side: str | None, additive: bool = False, 
 # leg inverse kinematics (sagittal plane of each leg, pelvis upright)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _leg_geometry() -> dict[str, Any]:
     from uniact_core.kinematics import G1Kinematics
 
@@ -180,7 +180,7 @@ def _controls_to_dof(ctrl: np.ndarray) -> np.ndarray:
     return q
 
 
-@lru_cache(maxsize=None)
+@cache
 def _limits() -> tuple[np.ndarray, np.ndarray]:
     spec = g1()
     margin = np.minimum(LIMIT_MARGIN, np.minimum(spec.default_pos - spec.lower, spec.upper - spec.default_pos))
@@ -198,7 +198,7 @@ class _Timeline:
         self.chunks: list[np.ndarray] = [self.cur[None]]
 
     def _n(self, seconds: float) -> int:
-        return max(2, int(round(seconds * self.ts * FPS)))
+        return max(2, round(seconds * self.ts * FPS))
 
     def move(self, target: np.ndarray, seconds: float) -> None:
         n = self._n(seconds)
@@ -262,7 +262,7 @@ HANDS_FRONT = {"B.sp": -1.0, "B.sr": 0.15, "B.el": 0.4}
 # both feet up relative to the pelvis = squat down. The feet keep their place under the hips (a
 # foot moving relative to the pelvis while planted would slide), so the depth is bounded by the
 # ankle dorsiflexion limit (-0.87 rad): about 0.15 m with the big amplitude (x1.25).
-SQ = lambda h: {"B.fz": h}  # noqa: E731
+SQ = lambda h: {"B.fz": h}
 
 
 _VERB_LIST: list[Verb] = [
@@ -602,7 +602,7 @@ def _safe_build(verb: Verb, params: dict) -> np.ndarray:
 
 
 def _pad(q: np.ndarray, seconds: float) -> np.ndarray:
-    n = int(round(seconds * FPS)) - len(q)
+    n = round(seconds * FPS) - len(q)
     if n <= 0:
         return q
     front = n // 2
@@ -701,7 +701,7 @@ def _clause(rng: np.random.Generator, verb: Verb, params: dict, third: bool) -> 
     text = _fill(phrase, params.get("side"), third)
     count, speed, amp = _modifiers(rng, verb, params)
     extra = _side_words(verb, phrase, params.get("side"))
-    return " ".join(" ".join([text, extra, amp, count, speed]).split())
+    return " ".join(f"{text} {extra} {amp} {count} {speed}".split())
 
 
 def _describe(rng: np.random.Generator, verb: Verb, params: dict) -> list[str]:
@@ -712,7 +712,7 @@ def _describe(rng: np.random.Generator, verb: Verb, params: dict) -> list[str]:
     # 2: third person with a subject
     texts.append(f"{_pick(rng, _SUBJECTS)} {_clause(rng, verb, params, third=True)}")
     # 3: adverb-first imperative or a noun-ish phrase
-    count, speed, amp = _modifiers(rng, verb, params)
+    count, _speed, amp = _modifiers(rng, verb, params)
     lead = _pick(rng, [a for a in _SPEED_ADV[params["speed"]] if a]) + "," if params["speed"] != "normal" else _pick(rng, ["please", "now", "go ahead and"])
     raw = _pick(rng, list(verb.phrases))
     phrase = _fill(raw, side, third=False)
@@ -801,7 +801,7 @@ def generate_text_samples(rng: np.random.Generator, n_clips: int) -> list[Sample
             composite = part_b is not None
         if composite:
             (qa, pa), (qb, pb) = part_a, part_b
-            neutral = np.repeat(qa[-1:], int(round(BLEND_SECONDS * FPS)), axis=0)
+            neutral = np.repeat(qa[-1:], round(BLEND_SECONDS * FPS), axis=0)
             q = np.concatenate([qa, neutral, qb])
             texts = _describe_composite(rng, [(va, pa), (vb, pb)])
             verbs = [va.name, vb.name]

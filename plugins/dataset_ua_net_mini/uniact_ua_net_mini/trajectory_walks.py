@@ -31,13 +31,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
 from uniact_core.dataset.format import FPS, Sample
 from uniact_core.motion import MotionClip
-from uniact_core.robot import g1
 from uniact_core.odometry import lower_foot, root_from_stance
+from uniact_core.robot import g1
 from uniact_core.rotations import quat_to_mat, rotate_xy, yaw_quat
 
 # base gait seconds, output seconds per scale (``full`` is the paper's 20 min -> 10 h).
@@ -224,7 +225,7 @@ def generate_base_gait(rng: np.random.Generator, seconds: float, legs: LegKinema
 
     nominal = [legs.nominal[0][:2], legs.nominal[1][:2]]
     z_nom = legs.nominal[0][2]
-    perp = lambda r: np.stack([-r[..., 1], r[..., 0]], axis=-1)  # noqa: E731
+    perp = lambda r: np.stack([-r[..., 1], r[..., 0]], axis=-1)
     targets_xy = np.empty((n, 2, 2))
     yaw_leg = np.empty((n, 2))
     z = np.empty((n, 2))
@@ -342,11 +343,11 @@ def _features(seq: BaseSequence) -> dict[str, np.ndarray]:
 class MotionDatabase:
     """Base gait cut into 2-4 s clips at heel strikes, with per-frame matching features."""
 
-    WEIGHTS = {"pose": 1.0, "vel": 0.4, "traj": 1.5, "phase": 1.0}
+    WEIGHTS: ClassVar[dict[str, float]] = {"pose": 1.0, "vel": 0.4, "traj": 1.5, "phase": 1.0}
 
     def __init__(self, sequences: list[BaseSequence], rng: np.random.Generator) -> None:
         feats = [_features(s) for s in sequences]
-        cat = lambda key: np.concatenate([f[key] for f in feats])  # noqa: E731
+        cat = lambda key: np.concatenate([f[key] for f in feats])
         self.dof = np.concatenate([s.dof for s in sequences])
         self.stance = np.concatenate([s.stance for s in sequences])
         self.delta = cat("delta")
@@ -515,9 +516,9 @@ def motion_matching_expand(db: MotionDatabase, rng: np.random.Generator, clip_se
                            legs: LegKinematics, index: int = 0) -> list[Sample]:
     """Walk one random target path and cut it into clips of ``clip_seconds`` (one group)."""
     spec = g1()
-    lengths = [int(round(s * FPS)) for s in clip_seconds]
+    lengths = [round(s * FPS) for s in clip_seconds]
     n = sum(lengths)
-    target, v_cmd, mixed = _target_path(rng, n + int(2 * FPS) + 60)
+    target, v_cmd, _mixed = _target_path(rng, n + int(2 * FPS) + 60)
     dof, yaw, segs = _synthesize(db, target, n, rng)
     dof = np.clip(dof, spec.lower, spec.upper)
     feet_rel = legs.feet(dof)

@@ -3,7 +3,7 @@ tracker, UniAct's distilled 151-D student, and its DAgger training. Imports the 
 
 from uniact_core.hookspecs import hookimpl
 
-__all__ = ["register_trackers", "register_commands"]
+__all__ = ["register_commands", "register_trackers"]
 
 
 def _pd(**options):

@@ -4,7 +4,6 @@ the judge is not a contestant)."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 
@@ -13,7 +12,7 @@ def train_tracker_command(
     out: Path = typer.Option(..., "--out", help="Output folder (checkpoint, data, policy.onnx)."),
     iterations: int = typer.Option(6, "--iterations"),
     seed: int = typer.Option(0, "--seed"),
-    data: Optional[Path] = typer.Option(None, "--data", help="Folder of MotionClip .npz files (e.g. UA-Net-mini)."),
+    data: Path | None = typer.Option(None, "--data", help="Folder of MotionClip .npz files (e.g. UA-Net-mini)."),
     references: int = typer.Option(40, "--references", help="Random references per iteration."),
     hidden: str = typer.Option("512,256,128", "--hidden", help="Actor widths; 'paper' = 2048,1024,512,256,128."),
     no_randomization: bool = typer.Option(False, "--no-randomization"),

@@ -13,20 +13,19 @@ from __future__ import annotations
 import json
 import os
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
 import torch
 from torch import nn
 
+from uniact_beyondmimic.onnx_io import mlp_to_onnx
+from uniact_beyondmimic.references import dataset_clips, random_reference
 from uniact_core.robot import g1
 from uniact_core.sim import Judge, RandomizationConfig, SimConfig
 from uniact_core.sim.observations import build_observation
 from uniact_core.tracker import Observation, Tracker
-
-from uniact_beyondmimic.onnx_io import mlp_to_onnx
-from uniact_beyondmimic.references import dataset_clips, random_reference
 
 #: UniAct tracker observation (paper §3.4): no global orientation.
 STUDENT_LAYOUT: list[tuple[str, int, float]] = [
@@ -218,7 +217,7 @@ def train(out: str | os.PathLike, config: DistillConfig, log=print) -> dict:
                 total, n = total + loss.item() * len(idx), n + len(idx)
             loss_sum = total / n
         row = {
-            "iteration": it, "beta": beta, "samples": int(len(X)), "rollout_falls": falls,
+            "iteration": it, "beta": beta, "samples": len(X), "rollout_falls": falls,
             "rollout_joint_error": float(np.mean(errs)), "loss": loss_sum, "seconds": time.time() - t0,
         }
         history.append(row)

@@ -9,8 +9,8 @@ is four node types, so the protobuf is written by hand here: ``obs → (obs − 
 from __future__ import annotations
 
 import json
-import struct
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 

@@ -34,7 +34,6 @@ import numpy as np
 
 from uniact_core.errors import UniactError
 from uniact_core.robot import g1
-
 from uniact_core.sim import observations as mdp
 
 

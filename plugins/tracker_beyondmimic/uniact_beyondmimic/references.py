@@ -7,10 +7,12 @@ files, e.g. UA-Net-mini), cut to the requested length.
 
 from __future__ import annotations
 
+import zipfile
 from pathlib import Path
 
 import numpy as np
 
+from uniact_core.errors import UniactError
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
 
@@ -24,9 +26,9 @@ def _j(name: str) -> int:
 def random_reference(rng: np.random.Generator, seconds: float = 8.0, fps: float = 50.0, kind: str | None = None) -> MotionClip:
     spec = g1()
     kind = kind or KINDS[rng.integers(len(KINDS))]
-    t = np.arange(int(round(seconds * fps))) / fps
+    t = np.arange(round(seconds * fps)) / fps
     q = np.tile(np.asarray(spec.default_pos, dtype=np.float64), (len(t), 1))
-    s = lambda f, a, ph=0.0: a * np.sin(2 * np.pi * f * t + ph)  # noqa: E731
+    s = lambda f, a, ph=0.0: a * np.sin(2 * np.pi * f * t + ph)
     if kind in ("arms", "wave"):
         for side, sign in (("left", 1), ("right", -1)):
             q[:, _j(f"{side}_shoulder_pitch_joint")] += s(rng.uniform(0.2, 0.8), rng.uniform(0.2, 1.2), rng.uniform(0, 6.3))
@@ -82,7 +84,7 @@ def dataset_clips(folder: str | Path, seconds: float = 8.0, fps: float = 50.0) -
     for path in _motion_files(Path(folder)):
         try:
             clip = MotionClip.load(path).resample(fps)
-        except Exception:  # not a MotionClip file: skip it
+        except (UniactError, OSError, ValueError, KeyError, zipfile.BadZipFile):  # not a MotionClip file: skip it
             continue
         n = int(seconds * fps)
         for start in range(0, max(1, clip.num_frames - n // 2), n):

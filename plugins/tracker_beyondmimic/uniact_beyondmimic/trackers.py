@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from uniact_core.motion import MotionClip
+from uniact_beyondmimic.onnx_policy import OnnxPolicy
 from uniact_core.paths import models_dir
 from uniact_core.robot import g1
 from uniact_core.rotations import quat_mul, yaw_of, yaw_quat
@@ -17,9 +17,7 @@ from uniact_core.sim.observations import ObsContext, build_observation
 from uniact_core.sim.references import dance_arrays, holosoma_dance_clip, wbt_onnx_bytes
 from uniact_core.tracker import Observation, Tracker
 
-from uniact_beyondmimic.onnx_policy import OnnxPolicy
-
-__all__ = ["PDTracker", "PolicyTracker", "HolosomaWBTTracker", "BeyondMimicTracker", "holosoma_dance_clip"]
+__all__ = ["BeyondMimicTracker", "HolosomaWBTTracker", "PDTracker", "PolicyTracker", "holosoma_dance_clip"]
 
 
 class PDTracker(Tracker):
