@@ -96,6 +96,25 @@ def test_typed_instruction_moves_the_robot(page):
     page.screenshot(path=str(out))
 
 
+def test_music_file_picker(page, tmp_path):
+    import numpy as np
+    import soundfile
+
+    # Two seconds of a 120 BPM click track (the test suite never fetches audio).
+    sr = 22050
+    t = np.arange(2 * sr) / sr
+    audio = 0.3 * np.sin(2 * np.pi * 440 * t) * (np.mod(t, 0.5) < 0.05)
+    song = tmp_path / "clicks.wav"
+    soundfile.write(song, audio.astype(np.float32), sr)
+    page.fill("#text", "")
+    page.set_input_files("#music", str(song))
+    received = page.evaluate("window.uniact.framesReceived")
+    page.click("#send")
+    page.wait_for_function(f"window.uniact.framesReceived > {received + 15} || window.uniact.error !== null", timeout=60_000)
+    assert page.evaluate("window.uniact.error") is None  # the server decoded the picked file's bytes
+    page.set_input_files("#music", [])
+
+
 def test_trajectory_file_picker(page, tmp_path):
     import json
 

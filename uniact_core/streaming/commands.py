@@ -20,7 +20,8 @@ def serve_command(
     lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Seconds of motion the server may run ahead of the client (inf: no pacing)."),
     max_sessions: Optional[int] = typer.Option(None, "--max-sessions", help="Sessions served at once [default: measured, as many as stream in real time]."),
 ) -> None:
-    """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md)."""
+    """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md);
+    the same port serves the live viewer page at http://HOST:PORT/ (docs/VIEWER.md)."""
     from uniact_core.streaming.server import serve_command as run
 
     run(host, port, model, token, allowed_root, chunk, lead, max_sessions)
