@@ -49,8 +49,11 @@ MAX_SESSIONS_CEILING = 64  # never more, whatever the measurement says (threads,
 # Share of the measured generation rate sessions may claim: the rest is the event loop sending
 # frames, JSON, the clients' own reports, and jitter (docs/STREAMING.md, "Admission control").
 CAPACITY_HEADROOM = 0.6
-LIVE_WINDOW_TOKENS = 60  # tokens of served work per live capacity update
-LIVE_WEIGHT = 0.3  # weight of the newest window in the live capacity
+# While serving: a session whose client (by the server's playhead estimate) had nothing to play
+# for more than this share of the last STARVING_WINDOW seconds is falling behind real time, and
+# no new session is admitted until it recovers.
+STARVING_SHARE = 0.1
+STARVING_WINDOW = 3.0
 # Cross-fade at an instruction's first frames (the seam): from the previous motion's continuation
 # to the new decoded motion over at least SEAM_MIN_FRAMES frames, more when they are far apart,
 # so the fade itself adds at most SEAM_STEP rad per frame.
@@ -200,6 +203,7 @@ class Session:
         self._reported: tuple[float, float] | None = None  # (client playhead, monotonic time received)
         self._last_two: tuple[np.ndarray, np.ndarray] | None = None  # the two newest frames sent (seam)
         self._seam: _Seam | None = None
+        self._starved: deque[tuple[float, float]] = deque(maxlen=512)  # (when, seconds the client had nothing)
         self.thread = threading.Thread(target=self._run, name=f"uniact-session-{self.id}", daemon=True)
 
     # -- event loop side -------------------------------------------------------------------------
@@ -261,7 +265,7 @@ class Session:
         """The client's own playhead (event-loop thread); the worker adopts it at its next pacing step."""
         self._reported = (played, time.monotonic())
 
-    def _playhead(self, now: float) -> float:
+    def _playhead(self, now: float, count_starving: bool = True) -> float:
         if self._est is None:
             return -math.inf
         last_emitted = (self.seq - 1) / self.server.fps
@@ -269,11 +273,18 @@ class Session:
         if reported is not None:  # the client's word replaces the real-time estimate
             played, at = reported
             self._est, self._est_at = played, at
-        self._est = min(self._est + (now - self._est_at), last_emitted)
+        advanced = self._est + (now - self._est_at)
+        if advanced > last_emitted and count_starving:  # the client ran out of motion mid-instruction
+            self._starved.append((now, advanced - last_emitted))
+        self._est = min(advanced, last_emitted)
         self._est_at = now
         return self._est
 
-    def _pace(self, frame_time: float) -> None:
+    def starving_share(self, now: float) -> float:
+        """Share of the last STARVING_WINDOW seconds this session's client had nothing to play."""
+        return sum(s for t, s in list(self._starved) if t > now - STARVING_WINDOW) / STARVING_WINDOW
+
+    def _pace(self, frame_time: float, count_starving: bool = True) -> None:
         """Wait until ``frame_time`` is within the lead of the client's playhead.
 
         A waiting instruction does not lift the bound, it widens it by one chunk: the rest of a
@@ -290,7 +301,7 @@ class Session:
                 self._est, self._est_at = frame_time, now
                 return
             allowed = lead + (self.server.chunk_seconds if self._pending is not None else 0.0)
-            gap = frame_time - (self._playhead(now) + allowed)
+            gap = frame_time - (self._playhead(now, count_starving) + allowed)
             if gap <= 0:
                 return
             self.closed.wait(min(gap, 0.05))
@@ -314,7 +325,9 @@ class Session:
             self._start_seam(frames)
         for i, q in enumerate(frames):
             t = self.seq / fps
-            self._pace(t)
+            # An instruction's first chunk is not counted as starving: after an idle stream the
+            # client waits for a new instruction by definition.
+            self._pace(t, count_starving=not first)
             if self._seam is not None:
                 q = self._seam.apply(q)
                 if self._seam.done:
@@ -369,9 +382,7 @@ class Session:
                     reason = "stopped" if self._pending is STOP else "preempted"
                     break
                 with server.model_lock:
-                    step_started = time.perf_counter()
                     token = next(tokens, None)
-                    server.observe(time.perf_counter() - step_started, token is not None)
                 if token is None:
                     break
                 if timing.first_token is None:
@@ -400,9 +411,7 @@ class Session:
     def _decode_emit(self, codes: list[int], first: bool, timing: InstructionTiming) -> bool:
         started = time.perf_counter()
         with self.server.model_lock:
-            push_started = time.perf_counter()
             frames = self.decoder.push(codes)
-            self.server.observe(time.perf_counter() - push_started, False)
         timing.decode_s.append(time.perf_counter() - started)
         return self._emit(np.asarray(frames, dtype=np.float32), first, timing)
 
@@ -464,8 +473,7 @@ class StreamServer:
         self._thread: threading.Thread | None = None
         self._ready = threading.Event()
         self._root = Path(self.config.allowed_root).resolve() if self.config.allowed_root else None
-        self.capacity: Capacity | None = None  # measured on the first start (or set by a test), then live
-        self._work_s, self._work_tokens = 0.0, 0
+        self.capacity: Capacity | None = None  # measured on the first start (or set by a test)
 
     # -- admission control -----------------------------------------------------------------------
     def measure_capacity(self, seconds: float = 1.0) -> "Capacity":
@@ -504,17 +512,11 @@ class StreamServer:
         self.capacity = _CAPACITY_CACHE[key] = Capacity(tokens / elapsed, self.token_rate)
         return self.capacity
 
-    def observe(self, seconds: float, token: bool) -> None:
-        """Work done under the model lock (a token, a prompt's prefill, a decoder push), so the
-        capacity follows the machine while it serves: a CPU-hungry neighbour slows every step and
-        fewer new sessions are admitted. Caller holds ``model_lock``."""
-        self._work_s += seconds
-        self._work_tokens += int(token)
-        if self._work_tokens >= LIVE_WINDOW_TOKENS and self.capacity is not None:
-            rate = self._work_tokens / self._work_s
-            smoothed = (1 - LIVE_WEIGHT) * self.capacity.tokens_per_s + LIVE_WEIGHT * rate
-            self.capacity = Capacity(smoothed, self.token_rate)
-            self._work_s, self._work_tokens = 0.0, 0
+    def falling_behind(self) -> list[int]:
+        """Sessions whose clients starved more than STARVING_SHARE of the last few seconds: the
+        machine no longer keeps up (a CPU-hungry neighbour, a measurement taken in a quiet moment)."""
+        now = time.monotonic()
+        return [s.id for s in list(self.sessions.values()) if s.starving_share(now) > STARVING_SHARE]
 
     @property
     def max_sessions(self) -> int:
@@ -633,12 +635,17 @@ class StreamServer:
         import websockets
 
         self.stats["connections"] += 1
-        if len(self.sessions) >= self.max_sessions:
+        behind = self.falling_behind() if self.config.max_sessions is None else []
+        if len(self.sessions) >= self.max_sessions or behind:
             self.stats["refused_full"] = self.stats.get("refused_full", 0) + 1
-            why = "--max-sessions" if self.config.max_sessions is not None else (
-                f"the most it streams in real time: {self.capacity.tokens_per_s:.0f} tokens/s measured, "
-                f"{self.capacity.token_rate:g} per session")  # fmt: skip
-            await self._refuse(websocket, f"server full: {self.max_sessions} sessions ({why}); try again later", 1013)
+            if self.config.max_sessions is not None:
+                why = f"{self.max_sessions} sessions, --max-sessions"
+            elif behind:
+                why = f"its {len(self.sessions)} sessions are already falling behind real time"
+            else:
+                why = (f"{self.max_sessions} sessions, the most it streams in real time: "
+                       f"{self.capacity.tokens_per_s:.0f} tokens/s measured, {self.capacity.token_rate:g} per session")  # fmt: skip
+            await self._refuse(websocket, f"server full: {why}; try again later", 1013)
             return
         try:
             if not await self._authenticate(websocket):
