@@ -1,7 +1,7 @@
 """The live viewer in a real browser: headless Chromium (Debian's, driven by Playwright) loads the
 page from ``uniact serve``, types an instruction, and the page's own state must show frames
 arriving and the G1's joints moving. Skips only where Chromium (or Playwright) is absent; CI
-installs both (Makefile system-deps, pyproject test extra). Writes docs/img/viewer.png."""
+installs both (Makefile system-deps, pyproject test extra). Writes docs/img/viewer.png and viewer_tracked.png."""
 
 import shutil
 import time
@@ -85,15 +85,15 @@ def test_typed_instruction_moves_the_robot(page):
     spread = np.ptp(np.array(samples), axis=0).max()
     assert moved > 0.1 and spread > 0.05, (moved, spread)  # radians: the robot moved, and kept moving
     assert state["latency"]["first_frame_received_ms"] > 0 and first_frame_s < 30
+    out = ROOT / "docs" / "img" / "viewer.png"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(out))
     # A second instruction preempts the first one, with the model warm: the delay a user sees while typing.
     page.fill("#text", "raise the left arm")
     page.click("#send")
     page.wait_for_function("window.uniact.latency.first_frame_shown_ms > 0", timeout=60_000)
     warm = page.evaluate("window.uniact.latency")
     print(f"viewer latency on {page.evaluate('window.uniact.gpu')}: first {state['latency']}, next {warm}")
-    out = ROOT / "docs" / "img" / "viewer.png"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(out))
 
 
 def test_music_file_picker(page, tmp_path):
@@ -144,3 +144,4 @@ def test_tracked_mode_streams_the_simulated_robot(page):
 
     assert np.ptp(np.array(samples), axis=0).max() > 0.02  # the simulated joints move
     assert page.evaluate("window.uniact.error") is None and not page.errors
+    page.screenshot(path=str(ROOT / "docs" / "img" / "viewer_tracked.png"))

@@ -14,7 +14,6 @@
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { mergeVertices } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
 import URDFLoader from 'urdf-loader';
 
@@ -58,6 +57,8 @@ const sun = new THREE.DirectionalLight(0xffffff, 2.2);
 sun.position.set(2.5, 5, 1.5);
 sun.castShadow = true;
 sun.shadow.mapSize.set(2048, 2048);
+sun.shadow.bias = -0.0005; // no shadow acne on the shell's curved panels
+sun.shadow.normalBias = 0.02;
 Object.assign(sun.shadow.camera, { left: -2, right: 2, top: 2, bottom: -2, near: 0.5, far: 12 });
 scene.add(sun, sun.target);
 
@@ -104,11 +105,9 @@ const shell = new THREE.MeshStandardMaterial({ color: 0xd0d0d0, metalness: 0.2, 
 const dark = new THREE.MeshStandardMaterial({ color: 0x333333, metalness: 0.1, roughness: 0.6 });
 
 function loadMesh(path, manager, material, done) {
-  // Smooth normals: the served STL meshes are simplified, flat facets would look faceted.
+  // The STL's own facet normals: smoothing the simplified meshes (merged vertices) leaves folded-back
+  // facets with cancelled normals, which show as dark speckles.
   new STLLoader(manager).load(path, (geometry) => {
-    geometry.deleteAttribute('normal');
-    geometry = mergeVertices(geometry, 1e-5);
-    geometry.computeVertexNormals();
     const colour = material && material.color ? material.color.r : 0.7;
     const mesh = new THREE.Mesh(geometry, colour < 0.4 ? dark : shell);
     mesh.castShadow = true;
