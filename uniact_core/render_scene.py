@@ -64,8 +64,8 @@ def _scene(wheel: str | None) -> tuple[str, dict[str, bytes]]:
 
 
 def render_model(wheel: str | None = None) -> mujoco.MjModel:
-    """The G1 with its meshes, a floor and a sun (the wheel is found or fetched as in
-    :func:`uniact_core.g1_meshes.meshes_wheel`)."""
+    """The G1 with its meshes, a floor and a sun (meshes from the cached wheel,
+    :func:`uniact_core.g1_meshes.installed_wheel`)."""
     xml, assets = _scene(wheel)
     return mujoco.MjModel.from_xml_string(xml, assets)
 
