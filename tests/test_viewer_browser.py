@@ -1,7 +1,7 @@
 """The live viewer in a real browser: headless Chromium (Debian's, driven by Playwright) loads the
 page from ``uniact serve``, types an instruction, and the page's own state must show frames
-arriving and the G1's joints moving. Skips only where Chromium (or Playwright) is absent; CI
-installs both (Makefile system-deps, pyproject test extra). Writes docs/img/viewer.png and viewer_tracked.png."""
+arriving and the G1's joints moving. Skips only where Chromium is absent; CI installs it
+(Makefile system-deps) and Playwright (pyproject test extra). Writes docs/img/viewer.png and viewer_tracked.png."""
 
 import shutil
 import time
@@ -35,8 +35,8 @@ def _meshes_cached() -> bool:
 def server():
     from uniact_core.streaming.server import ServerConfig, load_server
 
-    if not _meshes_cached():
-        pytest.skip("holosoma-retargeting wheel not cached (make install)")
+    # Chromium present means a real run: a missing mesh wheel or Playwright is an install bug, not a skip.
+    assert _meshes_cached(), "the holosoma-retargeting wheel is not cached: run make install"
     instance = load_server(None, ServerConfig(port=0, token="browser-token", max_sessions=4))
     instance.start_in_thread(timeout=60)
     yield instance
@@ -45,7 +45,8 @@ def server():
 
 @pytest.fixture(scope="module")
 def page(server):
-    sync_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
+    from playwright import sync_api  # the test extra installs it (pyproject)
+
     with sync_api.sync_playwright() as playwright:
         browser = playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS, headless=True)
         # bypass_csp: the page forbids eval, which Playwright's string predicates use (the page itself never does).

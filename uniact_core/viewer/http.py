@@ -134,6 +134,6 @@ async def process_request(token: str | None, connection, request):
         except KeyError:
             return _text(connection, HTTPStatus.NOT_FOUND, f"no robot file {path!r}")
         except AssetUnavailableError as exc:
-            return _text(connection, HTTPStatus.SERVICE_UNAVAILABLE, f"the G1 meshes are not cached ({exc}); run make install")
+            return _text(connection, HTTPStatus.SERVICE_UNAVAILABLE, str(exc))  # says how to fetch them
         return _response(connection, HTTPStatus.OK, body, content_type, {"Cache-Control": "max-age=3600"})
     return _text(connection, HTTPStatus.NOT_FOUND, f"no page {path!r}")
