@@ -17,7 +17,7 @@ ARGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--use-angle=swiftsha
         "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run",
         "--disable-dev-shm-usage"]
 
-pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (apt-get install chromium)")
+pytestmark = [pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (apt-get install chromium)"), pytest.mark.slow]
 
 
 def _meshes_cached() -> bool:
