@@ -1,9 +1,12 @@
 """Motion tokenizer benchmark: reconstruction, robustness to noisy references, speed.
 
-    .venv/bin/python bench/bench_tokenizers.py --data data/ua-net-mini-demo \
+    .venv/bin/python bench/bench_tokenizers.py --data data/real-g1 --data data/ua-net-mini-demo \
         --checkpoints models/tokenizers/motion runs/tok_motion_c3840 runs/tok_motion_ds4 [--json-out F]
 
-Reconstruction on the test split: joint RMSE (rad), MPJPE (cm, root-relative, FK of the core
+Each ``--data`` is reported on its own, the first first: held-out clips only (split ``test``, and
+``eval`` — the real corpus's evaluation clip). Beside every tokenizer: the mean-pose baseline (each
+clip replaced by its own mean pose) and how much the output moves (joint std) against the input.
+Reconstruction: joint RMSE (rad), MPJPE (cm, root-relative, FK of the core
 model), joint-velocity error (rad/s), codebook usage and perplexity. Robustness (the kinematic
 half of the paper's Table 2): the noise model at ×1, ×2, ×4, ×8; error of the noisy input vs the
 clean reference, and of FSQ(noisy) vs the clean reference. Speed: encode/decode real-time
@@ -19,12 +22,12 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from uniact_motion import MotionTokenizer
 
 from uniact_core.dataset import Dataset
 from uniact_core.dataset.noise import NoiseModel
 from uniact_core.kinematics import G1Kinematics, mpjpe
 from uniact_core.motion import MotionClip
-from uniact_motion import MotionTokenizer
 
 
 def errors(kin: G1Kinematics, ref: np.ndarray, out: np.ndarray) -> dict[str, float]:
@@ -44,6 +47,17 @@ def mean_dicts(rows: list[dict[str, float]]) -> dict[str, float]:
     return {k: float(np.mean([r[k] for r in rows])) for k in rows[0]}
 
 
+def motion_std(dof_pos: np.ndarray) -> float:
+    return float(dof_pos.std(axis=0).mean())
+
+
+def mean_pose_baseline(clips: list[MotionClip]) -> dict[str, float]:
+    """What a tokenizer that forgets all motion scores: every frame replaced by the clip's mean pose."""
+    kin = G1Kinematics()
+    rows = [errors(kin, c.dof_pos, np.repeat(c.dof_pos.mean(axis=0, keepdims=True), c.num_frames, axis=0)) for c in clips]
+    return mean_dicts(rows) | {"input_std_rad": float(np.mean([motion_std(c.dof_pos) for c in clips]))}
+
+
 def bench(checkpoint: Path, clips: list[MotionClip], noise_scales: list[float], seed: int) -> dict:
     tok = MotionTokenizer(checkpoint=checkpoint)
     kin = G1Kinematics()
@@ -51,7 +65,8 @@ def bench(checkpoint: Path, clips: list[MotionClip], noise_scales: list[float], 
     for clip in clips:
         codes = tok.encode(clip)
         codes_all.append(codes)
-        recon.append(errors(kin, clip.dof_pos, tok.decode(codes).dof_pos))
+        decoded = tok.decode(codes).dof_pos
+        recon.append(errors(kin, clip.dof_pos, decoded) | {"output_std_rad": motion_std(decoded[: clip.num_frames])})
     counts = np.bincount(np.concatenate(codes_all), minlength=tok.codebook_size)
     p = counts[counts > 0] / counts.sum()
     result = {
@@ -91,47 +106,67 @@ def bench(checkpoint: Path, clips: list[MotionClip], noise_scales: list[float], 
     return result
 
 
-def markdown(results: list[dict]) -> str:
-    lines = ["### Reconstruction (test split)", "",
-             "| tokenizer | codes | ds | joint RMSE (rad) | MPJPE (cm) | vel. err (rad/s) | codes used | perplexity |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+def _label(r: dict) -> str:
+    return r.get("label") or Path(r["checkpoint"]).name
+
+
+def markdown(results: list[dict], title: str = "held-out clips", baseline: dict | None = None) -> str:
+    lines = [f"### Reconstruction ({title})", "",
+             "| tokenizer | codes | ds | joint RMSE (rad) | MPJPE (cm) | vel. err (rad/s) | output / input std (rad) | codes used | perplexity |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+    if baseline:
+        lines.append(f"| mean pose of each clip | – | – | {baseline['joint_rmse_rad']:.4f} | {baseline['mpjpe_cm']:.2f} | "
+                     f"{baseline['vel_err_rad_s']:.3f} | 0 / {baseline['input_std_rad']:.3f} | – | – |")  # fmt: skip
     for r in results:
         m = r["reconstruction"]
-        lines.append(f"| {Path(r['checkpoint']).name} {r['levels']} | {r['codes']} | {r['downsample']} | {m['joint_rmse_rad']:.4f} | {m['mpjpe_cm']:.2f} | "
-                     f"{m['vel_err_rad_s']:.3f} | {m['codes_used_pct']:.1f}% | {m['perplexity']:.0f} |")  # fmt: skip
+        std = f"{m['output_std_rad']:.3f} / {baseline['input_std_rad']:.3f}" if baseline else f"{m['output_std_rad']:.3f}"
+        lines.append(f"| {_label(r)} {r['levels']} | {r['codes']} | {r['downsample']} | {m['joint_rmse_rad']:.4f} | {m['mpjpe_cm']:.2f} | "
+                     f"{m['vel_err_rad_s']:.3f} | {std} | {m['codes_used_pct']:.1f}% | {m['perplexity']:.0f} |")  # fmt: skip
     lines += ["", "### Robustness: MPJPE (cm) vs the clean reference", "",
               "| tokenizer | noise | noisy input | FSQ(noisy) | joint RMSE noisy → FSQ (rad) |", "|---|---:|---:|---:|---:|"]  # fmt: skip
     for r in results:
         for scale, row in r["robustness"].items():
-            lines.append(f"| {Path(r['checkpoint']).name} | ×{float(scale):g} | {row['noisy']['mpjpe_cm']:.2f} | "
+            lines.append(f"| {_label(r)} | ×{float(scale):g} | {row['noisy']['mpjpe_cm']:.2f} | "
                          f"{row['fsq']['mpjpe_cm']:.2f} | {row['noisy']['joint_rmse_rad']:.4f} → {row['fsq']['joint_rmse_rad']:.4f} |")  # fmt: skip
     lines += ["", "### Speed (one CPU thread)", "",
               "| tokenizer | encode (× real time) | decode (× real time) | 1-token chunk median / p95 (ms) | 4-token chunk median / p95 (ms) |",
               "|---|---:|---:|---:|---:|"]  # fmt: skip
     for r in results:
         s = r["speed"]
-        lines.append(f"| {Path(r['checkpoint']).name} | {s['encode_rtf']:.0f} | {s['decode_rtf']:.0f} | "
+        lines.append(f"| {_label(r)} | {s['encode_rtf']:.0f} | {s['decode_rtf']:.0f} | "
                      f"{s['chunk1_ms_median']:.3f} / {s['chunk1_ms_p95']:.3f} | {s['chunk4_ms_median']:.3f} / {s['chunk4_ms_p95']:.3f} |")  # fmt: skip
     return "\n".join(lines)
 
 
+def held_out_clips(data: Path, limit: int, seed: int) -> list[MotionClip]:
+    dataset = Dataset(data)
+    records = dataset.select(split="test") + dataset.select(split="eval")
+    picks = np.random.default_rng(seed).permutation(len(records))[:limit]
+    return [dataset.motion(records[i]).resample(30.0) for i in sorted(picks)]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--data", type=Path, required=True)
+    parser.add_argument("--data", type=Path, action="append", required=True, help="repeatable; reported separately")
     parser.add_argument("--checkpoints", type=Path, nargs="+", required=True)
-    parser.add_argument("--clips", type=int, default=120, help="test clips used (all modalities)")
+    parser.add_argument("--labels", nargs="+", help="one name per checkpoint for the tables")
+    parser.add_argument("--clips", type=int, default=120, help="held-out clips used per dataset")
     parser.add_argument("--noise", default="1,2,4,8")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json-out", type=Path)
     args = parser.parse_args()
-    dataset = Dataset(args.data)
-    records = dataset.select(split="test")
-    picks = np.random.default_rng(args.seed).permutation(len(records))[: args.clips]
-    clips = [dataset.motion(records[i]).resample(30.0) for i in sorted(picks)]
-    results = [bench(c, clips, [float(s) for s in args.noise.split(",")], args.seed) for c in args.checkpoints]
-    print(markdown(results))
+    report = []
+    for data in args.data:
+        clips = held_out_clips(data, args.clips, args.seed)
+        results = [bench(c, clips, [float(s) for s in args.noise.split(",")], args.seed) for c in args.checkpoints]
+        for i, r in enumerate(results):
+            r["label"] = args.labels[i] if args.labels else None
+        baseline = mean_pose_baseline(clips)
+        print(f"## {data} ({len(clips)} held-out clips)\n")
+        print(markdown(results, f"{Dataset(data).info.get('name')}, held out", baseline) + "\n")
+        report.append({"data": str(data), "clips": len(clips), "mean_pose": baseline, "results": results})
     if args.json_out:
-        args.json_out.write_text(json.dumps(results, indent=2))
+        args.json_out.write_text(json.dumps(report, indent=2))
 
 
 if __name__ == "__main__":

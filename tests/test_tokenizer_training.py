@@ -69,3 +69,31 @@ def test_denoising_training_runs(tmp_path):
 def test_untrained_plugin_names_the_command(tmp_path):
     with pytest.raises(MissingCheckpointError, match="uniact train tokenizer motion"):
         MotionTokenizer(checkpoint=tmp_path / "nothing").encode(MotionClip(clips(1)[0], 30.0))
+
+
+def test_cli_trains_on_several_datasets_with_augmentation_and_never_on_eval_clips(tmp_path):
+    """`uniact train tokenizer motion --data A --data B --augment`: both datasets' train clips are
+    used, test clips validate, and an "eval" clip (the real corpus's evaluation clip) is never read."""
+    from conftest import run_cli
+    from uniact_core.dataset.format import Sample, write_dataset
+
+    def dataset(name, n, eval_clip=False):
+        samples = [Sample("motion", f"{name}{i}", MotionClip(c, 30.0)) for i, c in enumerate(clips(n, seed=len(name)))]
+        splits = {f"motion:{name}{i}": ("test" if i == 0 else "train") for i in range(n)}
+        if eval_clip:  # a clip whose joints are NaN-free but absurd: training on it would show in the stats
+            samples.append(Sample("motion", "held", MotionClip(np.full((90, 29), 0.0) + g1().upper, 30.0)))
+            splits["motion:held"] = "eval"
+        return write_dataset(tmp_path / name, samples, {"name": name, "scale": "test"}, seed=0, splits=splits)
+
+    a, b = dataset("a", 5), dataset("bb", 4, eval_clip=True)
+    out = tmp_path / "tok"
+    result = run_cli("train", "tokenizer", "motion", "--data", str(a), "--data", str(b), "--augment", "--out", str(out),
+                     "--steps", "6", "--hidden", "16", "--levels", "4,4,3", "--batch-size", "4", "--window", "32")
+    assert result.returncode == 0, result.stderr
+    saved = json.loads((out / "config.json").read_text())
+    trained = saved["trained"]
+    assert trained["train_clips"] == 4 + 3 and trained["val_clips"] == 2 and trained["augment"] is True
+    assert trained["data"] == [str(a), str(b)]
+    stats = np.load(out / "stats.npz")
+    expected = np.concatenate([c for i, c in enumerate(clips(5, seed=1)) if i] + [c for i, c in enumerate(clips(4, seed=2)) if i])
+    assert np.allclose(stats["mean"], expected.mean(axis=0), atol=1e-5)  # the eval clip is not in the statistics

@@ -16,7 +16,7 @@ console = Console()
 
 def train_tokenizer_command(
     modality: str = typer.Argument(..., help="A registered FSQ modality: motion or music."),
-    data: Path = typer.Option(..., "--data", help="Dataset directory (uniact data synth)."),
+    data: list[Path] = typer.Option(..., "--data", help="Dataset directory (uniact data synth / data real); repeat to train on several."),
     out: Optional[Path] = typer.Option(None, "--out", help="Checkpoint directory [default: models/tokenizers/MODALITY]."),
     steps: int = typer.Option(3000, "--steps"),
     seed: int = typer.Option(0, "--seed"),
@@ -27,6 +27,7 @@ def train_tokenizer_command(
     window: int = typer.Option(64, "--window", help="Training window in frames."),
     causal_encoder: bool = typer.Option(False, "--causal-encoder", help="Left-padded encoder, for live reference motion."),
     denoise: float = typer.Option(0.0, "--denoise", help="Share of windows corrupted by the paper's noise model (motion)."),
+    augment: bool = typer.Option(False, "--augment", help="The modality's augmentation (motion: mirroring, speed, amplitude)."),
 ) -> None:
     """Train an FSQ tokenizer on a dataset; resumable (run the same command again)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -41,22 +42,27 @@ def train_tokenizer_command(
     tokenizer = get_registry().modality(modality)
     if not isinstance(tokenizer, FSQTokenizer):
         raise UniactInputError(f"modality {modality!r} has no FSQ tokenizer to train")
-    dataset = Dataset(data)
+    datasets = [Dataset(d) for d in data]
     out = out or tokenizer_checkpoint(modality)
+    augmentation = tokenizer.training_augmentation() if augment else None
+    if augment and augmentation is None:
+        raise UniactInputError(f"modality {modality!r} has no training augmentation")
     level_list = tuple(int(x) for x in levels.split(",")) if levels else tuple(tokenizer.default_levels)
     config = training_config(
         levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
         seed=seed, batch_size=batch_size, window=window, causal_encoder=causal_encoder, denoise=denoise,
-        extra={"data": str(data), "dataset_scale": dataset.info.get("scale"), "dataset_seed": dataset.info.get("seed")},
+        extra={"data": [str(d) for d in data], "datasets": [{"name": d.info.get("name"), "scale": d.info.get("scale"),
+               "seed": d.info.get("seed")} for d in datasets], "augment": augment},
     )  # fmt: skip
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                   TimeRemainingColumn(), console=console) as bar:  # fmt: skip
-        records = {split: tokenizer.training_clips(dataset, split) for split in ("train", "test")}
+        # "eval" clips (e.g. the real corpus's evaluation clip) are in neither split: never trained on.
+        records = {split: [(d, r) for d in datasets for r in tokenizer.training_clips(d, split)] for split in ("train", "test")}
         task = bar.add_task(f"{modality} features", total=sum(len(r) for r in records.values()))
         features = {}
         for split, recs in records.items():
             features[split] = []
-            for record in recs:
+            for dataset, record in recs:
                 features[split].append(tokenizer.clip_features(dataset, record))
                 bar.advance(task)
         task = bar.add_task(f"training {modality}", total=steps)
@@ -65,5 +71,7 @@ def train_tokenizer_command(
             shown = " ".join(f"{k}={v:.4g}" for k, v in metrics.items())
             bar.update(task, completed=step, description=f"training {modality} {shown}")
 
-        final = train_tokenizer(modality, features["train"], features["test"], tokenizer.feature_fps, config, out, progress)
+        augment_fn, span = augmentation or (None, 1.0)
+        final = train_tokenizer(modality, features["train"], features["test"], tokenizer.feature_fps, config, out,
+                                progress, augment=augment_fn, augment_span=span)  # fmt: skip
     console.print(f"{modality} tokenizer → {out}: " + ", ".join(f"{k} {v:.4g}" for k, v in final.items()))

@@ -113,6 +113,12 @@ class FSQTokenizer(ModalityTokenizer):
         """The dataset clips this tokenizer trains on (all of them unless overridden)."""
         return dataset.select(split=split)
 
+    def training_augmentation(self) -> tuple[Any, float] | None:
+        """``(augment, span)`` used by ``uniact train tokenizer --augment``: ``augment(windows
+        [B, ceil(T · span), D], T, rng) -> [B, T, D]`` (see :func:`uniact_fsq.training.train_tokenizer`);
+        ``None`` when the modality has no augmentation."""
+        return None
+
     def clip_features(self, dataset, record) -> np.ndarray:
         """Features of one dataset clip, for training: of the raw input ``dataset_inputs`` gives."""
         inputs = self.dataset_inputs(dataset, record)

@@ -99,6 +99,10 @@ def evaluate(model: FSQAutoencoder, features: list[np.ndarray]) -> dict[str, flo
     }
 
 
+#: ``augment(windows [B, T_in, D], length, rng) -> [B, length, D]``: a modality's training augmentation.
+Augment = Callable[[np.ndarray, int, np.random.Generator], np.ndarray]
+
+
 def train_tokenizer(
     modality: str,
     train: list[np.ndarray],
@@ -107,8 +111,15 @@ def train_tokenizer(
     config: TokenizerTraining,
     out: str | os.PathLike,
     progress: Callable[[int, dict], None] | None = None,
+    augment: Augment | None = None,
+    augment_span: float = 1.0,
 ) -> dict:
-    """Train and write a tokenizer checkpoint directory; returns the final metrics."""
+    """Train and write a tokenizer checkpoint directory; returns the final metrics.
+
+    With ``augment``, windows of ``ceil(window · augment_span)`` frames are drawn and ``augment``
+    turns them into ``window`` frames (the modality's plugin decides what that means: mirroring,
+    speed, amplitude for motion). Augmentation happens before the noise model, so the denoising
+    target is the augmented clean window."""
     if not train:
         raise UniactInputError(f"no training clips for the {modality} tokenizer")
     out = Path(out)
@@ -153,7 +164,11 @@ def train_tokenizer(
     metrics: dict = {}
     model.train()
     while step < config.steps:
-        clean = _windows(train_raw, config.window, config.batch_size, rng)
+        if augment is None:
+            clean = _windows(train_raw, config.window, config.batch_size, rng)
+        else:
+            span = int(math.ceil(config.window * augment_span))
+            clean = augment(_windows(train_raw, span, config.batch_size, rng), config.window, rng).astype(np.float32)
         inputs = clean.copy()
         if config.denoise > 0:
             from uniact_core.dataset.noise import NoiseModel

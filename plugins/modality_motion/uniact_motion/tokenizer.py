@@ -47,5 +47,11 @@ class MotionTokenizer(FSQTokenizer):
             raise UniactInputError(f"{path}: motion files are MotionClip .npz archives")
         return MotionClip.load(path)
 
+    def training_augmentation(self):
+        from uniact_motion.augment import MotionAugmentation
+
+        augmentation = MotionAugmentation()
+        return augmentation, augmentation.max_source_frames_per_frame
+
     def dataset_inputs(self, dataset, record) -> list[MotionClip]:
         return [dataset.motion(record)]
