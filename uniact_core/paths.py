@@ -1,15 +1,41 @@
-"""Where trained artefacts live (``$UNIACT_MODELS``, else the ``models/`` folder shipped beside the core)
-and caches (``$UNIACT_CACHE``, else ``~/.cache/uniact``)."""
+"""Where trained artefacts live and where caches go.
+
+Models (the first that applies):
+
+1. ``$UNIACT_MODELS`` — any folder laid out like ``models/`` (``generator/``, ``tokenizers/MODALITY/``,
+   ``evaluator/``, ``trackers/NAME/``);
+2. the ``models/`` folder of a source checkout, beside ``uniact_core/`` (editable installs, ``make``);
+3. ``{sys.prefix}/share/uniact/models`` — where the ``uniact`` wheel installs the shipped models,
+   so a non-editable install in any virtual environment finds them.
+
+Caches: ``$UNIACT_CACHE``, else ``~/.cache/uniact``.
+"""
 
 from __future__ import annotations
 
 import os
+import sys
 from pathlib import Path
+
+MODELS_ENV = "UNIACT_MODELS"
+
+
+def checkout_models() -> Path:
+    return Path(__file__).resolve().parent.parent / "models"
+
+
+def installed_models() -> Path:
+    return Path(sys.prefix) / "share" / "uniact" / "models"
 
 
 def models_dir() -> Path:
-    env = os.environ.get("UNIACT_MODELS")
-    return Path(env) if env else Path(__file__).resolve().parent.parent / "models"
+    env = os.environ.get(MODELS_ENV)
+    if env:
+        return Path(env)
+    checkout = checkout_models()
+    if checkout.is_dir() or not installed_models().is_dir():
+        return checkout
+    return installed_models()
 
 
 def tokenizer_checkpoint(modality: str) -> Path:
