@@ -133,12 +133,12 @@ def test_mpjpe_and_velocity_error_of_clips():
 
 
 def test_success_rules():
-    assert M.is_success("text", fell=False, mpjpe=0.79)
-    assert not M.is_success("text", fell=False, mpjpe=0.8)
-    assert not M.is_success("text", fell=True, mpjpe=0.1)
-    assert M.is_success("trajectory", fell=False, rmse=0.99)
-    assert not M.is_success("trajectory", fell=False, rmse=1.0)
-    assert M.is_success("music", fell=False) and not M.is_success("music", fell=True)
+    assert M.is_success("pose", fell=False, mpjpe=0.79)
+    assert not M.is_success("pose", fell=False, mpjpe=0.8)
+    assert not M.is_success("pose", fell=True, mpjpe=0.1)
+    assert M.is_success("path", fell=False, rmse=0.99)
+    assert not M.is_success("path", fell=False, rmse=1.0)
+    assert M.is_success("upright", fell=False) and not M.is_success("upright", fell=True)
     with pytest.raises(ValueError):
         M.is_success("text", fell=False)
     assert M.success_rate([True, False, True, True]) == 75.0

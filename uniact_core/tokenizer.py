@@ -146,6 +146,15 @@ class ModalityTokenizer(abc.ABC):
         drawn on the floor by ``generate --render`` and scored by ``eval generation``."""
         return None
 
+    def retrieval_key(self, dataset: Any, record: Any) -> np.ndarray:
+        """A vector per dataset clip by which ``eval generation``'s retrieval baseline finds the
+        nearest training clip to an instruction. Default: the histogram of the instruction's codes."""
+        inputs = self.dataset_inputs(dataset, record)
+        if not inputs:
+            raise UniactInputError(f"{self.name}: clip {getattr(record, 'id', record)!r} has no {self.name} input")
+        codes = self.encode(inputs[0])
+        return np.bincount(codes, minlength=self.codebook_size) / max(1, len(codes))
+
     def dataset_inputs(self, dataset: Any, record: Any) -> list[Any]:
         """What this modality contributes for one dataset clip, as raw inputs for :meth:`encode`
         (several for paraphrased text; none if the clip has nothing of this modality)."""

@@ -50,7 +50,7 @@ def eval_generation_command(
     seconds: float = typer.Option(10.0, "--seconds", help="Music / trajectory condition length."),
     replications: int = typer.Option(20, "--replications"),
     seed: int = typer.Option(0, "--seed"),
-    modalities: str = typer.Option("text,trajectory,music", "--modalities"),
+    modalities: str = typer.Option("", "--modalities", help="Comma-separated condition modalities [default: every condition the model takes]."),
     json_out: Optional[Path] = typer.Option(None, "--json-out"),
     md_out: Optional[Path] = typer.Option(None, "--md-out"),
     resume: bool = typer.Option(True, "--resume/--no-resume", help="Reuse the finished pieces of an interrupted identical command."),

@@ -1,10 +1,12 @@
 """``uniact eval generation``: the Table 1 analog on a UniAct dataset's test split.
 
-Rows per modality (text, trajectory, music):
+Rows per condition modality (by default every one the registry has that the dataset has test
+clips of; the core names none — each modality's tokenizer supplies its hooks):
 
 * **ground truth** — the test motions themselves (the ceiling of every metric);
-* **retrieval** — the nearest *training* clip by the instruction (text: sentence embedding; music:
-  mean librosa features; trajectory: heading-code histogram) — the simplest honest baseline;
+* **retrieval** — the nearest *training* clip by the instruction (text: sentence embedding; other
+  modalities: their tokenizer's ``retrieval_key`` — music: mean librosa features; by default the
+  histogram of the instruction's codes, e.g. trajectory headings) — the simplest honest baseline;
 * one row per generator given with ``--model NAME=DIR`` (ours, and ablations trained the same way).
 
 Metrics: FID (generated vs ground-truth test features), Diversity, R-precision top-1/2/3 and
@@ -34,7 +36,11 @@ from uniact_core.rotations import yaw_of
 from uniact_core.provenance import provenance
 from uniact_core.resume import ResumableRun, file_digest
 
-MODALITIES = ("text", "trajectory", "music")
+
+
+def evaluated_modalities(vocab, target: str) -> tuple[str, ...]:
+    """The condition modalities a generator takes, other than its target (the default rows)."""
+    return tuple(m for m in vocab.conditions if m != target)
 
 
 @dataclass
@@ -49,20 +55,24 @@ class Case:
     genre: str | None = None
 
 
-def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed: int) -> list[Case]:
+def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed: int, tokenizer) -> list[Case]:
+    """Test clips of ``modality``: a timed condition (a token rate) cut to ``seconds``, an untimed one
+    (text) whole; a condition with a path to follow (``target_path``) keeps it for the root error."""
     records = dataset.select(modality, "test")
     picks = sorted(np.random.default_rng(seed).permutation(len(records))[:limit].tolist())
     cases = []
     for i in picks:
         record = records[i]
         clip = dataset.motion(record)
-        n = int(seconds * clip.fps) if modality != "text" else clip.num_frames
+        n = int(seconds * clip.fps) if tokenizer.token_rate is not None else clip.num_frames
         clip = MotionClip(clip.dof_pos[:n], clip.fps, None if clip.root_pos is None else clip.root_pos[:n],
                           None if clip.root_quat is None else clip.root_quat[:n], meta={"id": record.id})  # fmt: skip
         case = Case(record, clip, text=record.texts[0] if record.texts else None, genre=record.labels.get("genre"))
-        if modality == "trajectory":
-            case.target_path = clip.root_pos[:, :2]
-            case.start_yaw = float(yaw_of(clip.root_quat[0]))
+        inputs = tokenizer.dataset_inputs(dataset, record)
+        path = tokenizer.target_path(inputs[0]) if inputs and not tokenizer.is_text else None
+        if path is not None:
+            case.target_path = np.asarray(path, dtype=np.float64)[:n, :2]
+            case.start_yaw = float(yaw_of(clip.root_quat[0])) if clip.root_quat is not None else 0.0
         cases.append(case)
     return cases
 
@@ -77,7 +87,7 @@ def generate_for(generator, modality: str, case: Case, dataset: Dataset, seed: i
     target = vocab.tokenizer(generator.spec.target_modality)
     rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
     tokenizer = vocab.tokenizer(modality)
-    raw = case.text if modality == "text" else tokenizer.dataset_inputs(dataset, case.record)[0]
+    raw = case.text if tokenizer.is_text else tokenizer.dataset_inputs(dataset, case.record)[0]
     conditions = {modality: tokenizer.encode(raw)}
     tokens = generate_conditioned(generator, conditions, rates, float(target.token_rate), None, seconds, Sampling(seed=seed))
     frames = list(stream_frames(tokens, target.stream_decoder(), chunk=4))
@@ -91,25 +101,16 @@ def generate_for(generator, modality: str, case: Case, dataset: Dataset, seed: i
 def retrieval_baseline(dataset: Dataset, modality: str, cases: list[Case], evaluator, vocab) -> list[MotionClip]:
     """The nearest training clip by instruction, cut to the test clip's length."""
     train = dataset.select(modality, "train")
-    if modality == "text":
+    tokenizer = vocab.tokenizer(modality)
+    if tokenizer.is_text:  # the evaluator's own sentence embedding
         keys = evaluator.text_features([r.texts[0] for r in train])
         queries = evaluator.text_features([c.text for c in cases])
-    elif modality == "music":
-        music = vocab.tokenizer("music")
-        describe = lambda r: music.features(dataset.audio_path(r)).mean(axis=0)  # noqa: E731
-        keys = np.stack([describe(r) for r in train])
-        queries = np.stack([describe(c.record) for c in cases])
-        scale = keys.std(axis=0) + 1e-6
-        keys, queries = keys / scale, queries / scale
     else:
-        trajectory = vocab.tokenizer("trajectory")
-
-        def describe(record) -> np.ndarray:
-            codes = trajectory.encode(trajectory.dataset_inputs(dataset, record)[0])
-            return np.bincount(codes, minlength=trajectory.codebook_size) / max(1, len(codes))
-
-        keys = np.stack([describe(r) for r in train])
-        queries = np.stack([describe(c.record) for c in cases])
+        train = [r for r in train if tokenizer.dataset_inputs(dataset, r)]
+        keys = np.stack([tokenizer.retrieval_key(dataset, r) for r in train])
+        queries = np.stack([tokenizer.retrieval_key(dataset, c.record) for c in cases])
+        scale = keys.std(axis=0) + 1e-6  # every feature counts alike (a histogram is unchanged in ranking)
+        keys, queries = keys / scale, queries / scale
     nearest = metrics.euclidean_distance_matrix(queries, keys).argmin(axis=1)
     out = []
     for case, j in zip(cases, nearest):
@@ -133,8 +134,16 @@ def root_error(clip: MotionClip, case: Case) -> float:
     return metrics.root_rmse(root[:n], case.target_path[:n])
 
 
-def tracked_success(modality: str, case: Case, motion: MotionClip, tracker) -> bool:
-    """The paper's success criterion for one motion run through ``tracker`` in MuJoCo, and the
+def success_criterion(tokenizer, case: Case) -> str:
+    """The paper's criterion for a condition: a path to follow is judged by the root error, an
+    untimed instruction (text) by the tracked pose, any other (music) by staying up."""
+    if case.target_path is not None:
+        return "path"
+    return "pose" if tokenizer.token_rate is None else "upright"
+
+
+def tracked_success(criterion: str, case: Case, motion: MotionClip, tracker) -> bool:
+    """The paper's success criterion (:func:`success_criterion`) for one motion run through ``tracker`` in MuJoCo, and the
     robot must have *performed* the generated motion (:func:`uniact_core.sim.metrics.performed`:
     no fall, MPJPE against it < 8 cm), not merely stayed up."""
     from uniact_core.sim.metrics import metrics as tracking_metrics
@@ -145,20 +154,20 @@ def tracked_success(modality: str, case: Case, motion: MotionClip, tracker) -> b
     fidelity = float(tracking_metrics(result, ref)["mpjpe_cm"])  # over the frames it tracked
     if not performed(result.fell, fidelity):
         return False
-    mpjpe = metrics.mpjpe_clips(result.as_clip(50.0), motion) if modality == "text" else None
+    mpjpe = metrics.mpjpe_clips(result.as_clip(50.0), motion) if criterion == "pose" else None
     rmse = None
-    if modality == "trajectory":  # the robot's path, started where the target starts
+    if criterion == "path":  # the robot's path, started where the target starts
         robot = result.root_pos[:, :2] - result.root_pos[0, :2] + case.target_path[0]
         target = _resample_path(case.target_path, 30.0, 50.0)
         n = min(len(robot), len(target))
         rmse = metrics.root_rmse(robot[:n], target[:n])
-    return bool(metrics.is_success(modality, result.fell, mpjpe=mpjpe, rmse=rmse))
+    return bool(metrics.is_success(criterion, result.fell, mpjpe=mpjpe, rmse=rmse))
 
 
-def score(modality: str, cases: list[Case], motions: list[MotionClip], gt_features: np.ndarray, evaluator,
+def score(tokenizer, cases: list[Case], motions: list[MotionClip], gt_features: np.ndarray, evaluator,
           replications: int, seed: int, successes: list[bool] | None) -> dict[str, Any]:  # fmt: skip
     features = evaluator.motion_features(motions)
-    query = evaluator.text_features([c.text for c in cases]) if modality == "text" else gt_features
+    query = evaluator.text_features([c.text for c in cases]) if tokenizer.is_text else gt_features
     batch = min(32, len(cases))
 
     def random_metrics(s: int) -> dict[str, Any]:
@@ -169,9 +178,9 @@ def score(modality: str, cases: list[Case], motions: list[MotionClip], gt_featur
     row: dict[str, Any] = {k: [float(v.mean), float(v.interval)] for k, v in rep.items()}
     row["fid"] = metrics.fid(features, gt_features)
     row["mm_dist"] = metrics.mm_dist(query, features)
-    if modality == "trajectory":
+    if all(c.target_path is not None for c in cases):
         row["root_error_m"] = float(np.mean([root_error(m, c) for m, c in zip(motions, cases)]))
-    if modality == "music":
+    if all(c.genre is not None for c in cases):  # clips labelled with a genre (music)
         row["genre"] = metrics.genre_score(features, [c.genre for c in cases])
     if successes is not None:
         row["success_pct"] = metrics.success_rate(successes)
@@ -187,7 +196,7 @@ def evaluate_generation(
     replications: int = 20,
     seed: int = 0,
     tracker: str | None = None,
-    modalities: tuple[str, ...] = MODALITIES,
+    modalities: tuple[str, ...] | None = None,
     progress: Callable[[str], None] = print,
     registry=None,
     resume: bool = True,
@@ -205,6 +214,9 @@ def evaluate_generation(
     registry = registry or get_registry()
     vocab = build_vocabulary("substitute", registry)
     generators = {name: MotionGenerator.load(path, registry=registry) for name, path in models.items()}
+    if not modalities:
+        first = next(iter(generators.values()))
+        modalities = evaluated_modalities(first.vocab, first.spec.target_modality)
     robot = registry.tracker(tracker) if tracker else None
     result: dict[str, Any] = {"config": {"data": str(data), "models": {k: str(v) for k, v in models.items()}, "clips": clips,
                                          "seconds": seconds, "replications": replications, "seed": seed, "tracker": tracker,
@@ -215,7 +227,8 @@ def evaluate_generation(
                 "tracker_weights": robot.weights() if robot else None}  # fmt: skip
     run = ResumableRun("eval-generation", identity, keep=resume)
     for modality in modalities:
-        cases = test_cases(dataset, modality, clips, seconds, seed)
+        tokenizer = vocab.tokenizer(modality)
+        cases = test_cases(dataset, modality, clips, seconds, seed, tokenizer)
         if len(cases) < 4:
             progress(f"{modality}: only {len(cases)} test clips, skipped")
             continue
@@ -231,7 +244,7 @@ def evaluate_generation(
                                        lambda: generate_for(generator, modality, case, dataset, seed + i, seconds)))  # noqa: B023
             progress(f"{modality}: generated {len(made)} clips with {name}")
             rows[name] = made
-            if modality == "text" and mm_repeats >= 2:  # HumanML3D's Multimodality: text only
+            if tokenizer.is_text and mm_repeats >= 2:  # HumanML3D's Multimodality: text only
                 repeats = []
                 for i, case in enumerate(cases[:mm_instructions]):
                     again = [made[i]]
@@ -247,8 +260,8 @@ def evaluate_generation(
                 successes = []
                 for i, (motion, case) in enumerate(zip(motions, cases)):
                     successes.append(run.json(f"{modality}/{name}/{i}/success",
-                                              lambda: tracked_success(modality, case, motion, robot)))  # noqa: B023
-            table[name] = score(modality, cases, motions, gt_features, evaluator, replications, seed, successes)
+                                              lambda: tracked_success(success_criterion(tokenizer, case), case, motion, robot)))  # noqa: B023
+            table[name] = score(tokenizer, cases, motions, gt_features, evaluator, replications, seed, successes)
             if name in multimodal:
                 mm = metrics.replicate(lambda s: metrics.multimodality(multimodal[name], n_pairs=10, seed=s), replications, seed)  # noqa: B023
                 table[name]["multimodality"] = [float(mm.mean), float(mm.interval)]

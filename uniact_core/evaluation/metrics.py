@@ -352,24 +352,28 @@ def velocity_error_clips(pred: MotionClip, ref: MotionClip, kinematics=None) -> 
 # -- Success -----------------------------------------------------------------------------------
 
 
-def is_success(modality: str, fell: bool, mpjpe: float | None = None, rmse: float | None = None) -> bool:
-    """Paper's success criterion for one trial.
+SUCCESS_CRITERIA = ("pose", "path", "upright")
 
-    text: no fall and MPJPE < 0.8 m; trajectory: no fall and root RMSE < 1.0 m; music: no fall.
+
+def is_success(criterion: str, fell: bool, mpjpe: float | None = None, rmse: float | None = None) -> bool:
+    """Paper's success criterion for one trial, by what the instruction asks for.
+
+    ``pose`` (text): no fall and MPJPE < 0.8 m; ``path`` (trajectory): no fall and root RMSE < 1.0 m;
+    ``upright`` (music): no fall. ``evaluation.generation.success_criterion`` picks it per condition.
     """
+    if criterion not in SUCCESS_CRITERIA:
+        raise ValueError(f"unknown success criterion {criterion!r} ({', '.join(SUCCESS_CRITERIA)})")
     if fell:
         return False
-    if modality == "text":
+    if criterion == "pose":
         if mpjpe is None:
-            raise ValueError("text success needs the MPJPE (m)")
+            raise ValueError("pose success needs the MPJPE (m)")
         return bool(mpjpe < TEXT_MPJPE_THRESHOLD_M)
-    if modality == "trajectory":
+    if criterion == "path":
         if rmse is None:
-            raise ValueError("trajectory success needs the root RMSE (m)")
+            raise ValueError("path success needs the root RMSE (m)")
         return bool(rmse < TRAJECTORY_RMSE_THRESHOLD_M)
-    if modality == "music":
-        return True
-    raise ValueError(f"unknown modality {modality!r} (text, trajectory or music)")
+    return True
 
 
 def success_rate(successes: Sequence[bool]) -> float:

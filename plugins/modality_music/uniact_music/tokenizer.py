@@ -76,3 +76,7 @@ class MusicTokenizer(FSQTokenizer):
 
     def dataset_inputs(self, dataset, record) -> list:
         return [dataset.audio_path(record)] if record.audio else []
+
+    def retrieval_key(self, dataset, record) -> np.ndarray:
+        """Mean librosa features: finer than a histogram of 6,144 codes over a few seconds."""
+        return self.features(dataset.audio_path(record)).mean(axis=0)
