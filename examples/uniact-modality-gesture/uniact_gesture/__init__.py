@@ -5,11 +5,14 @@ Input: ``[N, 2]`` pointing positions in [0, 1]^2 at 10 Hz. Each frame becomes th
 (and a ``<gesture>``/``</gesture>`` delimiter pair) with no change to the core.
 """
 
+import json
+from pathlib import Path
+
 import numpy as np
 
 from uniact_core.errors import UniactInputError
 from uniact_core.hookspecs import hookimpl
-from uniact_core.tokenizer import ModalityTokenizer
+from uniact_core.tokenizer import Instruction, ModalityTokenizer
 
 GRID = 10
 
@@ -31,6 +34,16 @@ class GestureTokenizer(ModalityTokenizer):
             raise UniactInputError("gesture contains NaN or infinite values")
         cells = np.clip((points * GRID).astype(int), 0, GRID - 1)
         return cells[:, 1] * GRID + cells[:, 0]
+
+    # `uniact generate --gesture FILE`, `uniact client --gesture FILE` and the message field "gesture".
+    def instruction(self) -> Instruction:
+        return Instruction("gesture", "JSON file of [x, y] pointing positions in [0, 1] at 10 Hz.")
+
+    def load(self, path) -> np.ndarray:
+        try:
+            return np.asarray(json.loads(Path(path).read_text()), dtype=np.float64)
+        except (OSError, ValueError, TypeError) as exc:
+            raise UniactInputError(f"{path}: not a JSON list of [x, y] points ({exc})") from None
 
     def decode(self, codes) -> np.ndarray:
         codes = self.check_codes(codes)
