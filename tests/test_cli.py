@@ -70,6 +70,9 @@ def test_example_plugin_joins_the_vocabulary_with_no_core_change(tmp_path):
     assert ranges["gesture"]["start"] == ranges["trajectory"]["start"] + 60
     assert ranges["gesture"]["start"] + 100 == 151_643
     assert "<gesture>" in ranges and "</gesture>" in ranges
+    # its declared instruction is an option of generate and client, with no core change
+    for command in ("generate", "client"):
+        assert "--gesture" in run_cli(command, "--help", env=env).stdout
 
 
 def test_name_value_options_are_parsed_or_refused_by_name():
