@@ -26,8 +26,12 @@ def register_modalities(register):
     Call ``register(tokenizer)`` once per modality with an instance of
     :class:`uniact_core.tokenizer.ModalityTokenizer` (or :class:`~uniact_core.tokenizer.TextTokenizer`
     for a text vocabulary). Construction must not load weights: load them on first ``encode``.
-    The tokenizer's ``name`` must be unique across all plugins; its ``codebook_size`` decides how
-    many ids the allocator reserves, and its ``order`` where they go (lower first, then by name).
+    The tokenizer's ``name`` must be unique across all plugins (on a clash the plugin whose entry
+    point sorts later is disabled and listed in ``uniact plugins``); its ``codebook_size`` decides
+    how many ids the allocator reserves, and its ``order`` where they go (lower first, then by
+    name). A condition's ``instruction()`` makes it an option of ``uniact generate`` and
+    ``uniact client`` and a field of the streaming message, read with its ``load`` /
+    ``from_message`` (docs/plugins/hooks.md).
     """
 
 
