@@ -22,8 +22,8 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from uniact_fsq.fsq import FSQ  # noqa: E402
-from uniact_fsq.autoencoder import ChunkedDecoder, FSQAutoencoder, FSQConfig  # noqa: E402
+from uniact_fsq.autoencoder import ChunkedDecoder, FSQAutoencoder, FSQConfig
+from uniact_fsq.fsq import FSQ
 
 LEVELS = [8, 8, 8, 6, 5]
 
@@ -98,7 +98,7 @@ def bench_decoder(fps: float, seconds: float, repeats: int, hidden: int, input_d
     torch.manual_seed(0)
     cfg = FSQConfig(input_dim, LEVELS, hidden=hidden, downsample=2)
     model = FSQAutoencoder(cfg).eval()
-    n_frames = int(round(fps * seconds))
+    n_frames = round(fps * seconds)
     n_tokens = n_frames // cfg.downsample
     indices = torch.randint(0, model.codebook_size, (n_tokens,))
     decoder = ChunkedDecoder(model)

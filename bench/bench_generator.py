@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import time
 from pathlib import Path
 
@@ -48,7 +47,7 @@ def speed(generator: MotionGenerator, runs: int) -> dict:
         with torch.inference_mode():
             out = lm.generate(ids, max_new_tokens=90, min_new_tokens=90, do_sample=True, top_k=50, top_p=0.95, temperature=0.8)
         peer.append((first, (out.shape[1] - ids.shape[1]) / (time.perf_counter() - started)))
-    med = lambda rows, i: float(np.median([r[i] for r in rows]))  # noqa: E731
+    med = lambda rows, i: float(np.median([r[i] for r in rows]))
     return {
         "ours": {"first_token_ms": 1000 * med(ours, 0), "tokens_per_s": med(ours, 1), "rtf": med(ours, 1) / 15},
         "model.generate": {"first_token_ms": 1000 * med(peer, 0), "tokens_per_s": med(peer, 1), "rtf": med(peer, 1) / 15},
@@ -79,8 +78,9 @@ def wave_check(generator, seeds) -> dict:
 
 
 def turn_check(generator, seeds) -> dict:
-    from uniact_core.odometry import kinematic_root
     from uniact_trajectory import Trajectory
+
+    from uniact_core.odometry import kinematic_root
 
     vocab = generator.vocab
     tok = vocab.tokenizer("trajectory")
@@ -102,8 +102,8 @@ def turn_check(generator, seeds) -> dict:
 
 
 def tempo_check(generator, seeds) -> dict:
-    from uniact_ua_net_mini.music_dance import GENRES, synthesize_clip
     from uniact_music.features import SAMPLE_RATE
+    from uniact_ua_net_mini.music_dance import GENRES, synthesize_clip
 
     vocab = generator.vocab
     music = vocab.tokenizer("music")

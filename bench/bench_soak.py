@@ -94,12 +94,12 @@ def client(url: str, seconds: float, seed: int, result: dict) -> None:
                     result["done"] = True
                     break
             result["lag"] = lag if first is not None else None
-    except Exception as exc:  # a refused or dropped connection is a result, not a crash
+    except Exception as exc:  # noqa: BLE001 - a refused or dropped connection is a result, not a crash
         result["error"] = result["error"] or f"{type(exc).__name__}: {exc}"
 
 
 def run_round(url: str, clients: int, seconds: float) -> list[dict]:
-    results = [dict() for _ in range(clients)]
+    results = [{} for _ in range(clients)]
     threads = [threading.Thread(target=client, args=(url, seconds, i, results[i])) for i in range(clients)]
     for t in threads:
         t.start()

@@ -52,7 +52,7 @@ def run_cli(*args: str, env: dict | None = None, cwd: Path | None = None) -> sub
     """Run the installed ``uniact`` console script."""
     exe = Path(sys.executable).parent / "uniact"
     full_env = {**os.environ, "COLUMNS": "160", **(env or {})}
-    return subprocess.run([str(exe), *args], capture_output=True, text=True, env=full_env, cwd=cwd, timeout=300)
+    return subprocess.run([str(exe), *args], check=False, capture_output=True, text=True, env=full_env, cwd=cwd, timeout=300)
 
 
 # -- a tiny trained world, shared by generator and streaming tests (trained once per session) --
@@ -75,6 +75,7 @@ def tiny_world(tmp_path_factory):
     import os
 
     from uniact_fsq.training import train_tokenizer, training_config
+
     from uniact_core.plugins import load_entry_points, new_registry
 
     root = tmp_path_factory.mktemp("world")

@@ -25,6 +25,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
 
 from uniact_core import limits
@@ -368,7 +369,7 @@ def test_row11_a_full_server_refuses_with_server_full(make_server, cli):
         with connect(server.url, open_timeout=10) as second:
             event = json.loads(second.recv(timeout=10))
             assert event["type"] == "error" and event["message"].startswith("server full"), event
-            with pytest.raises(Exception):
+            with pytest.raises(ConnectionClosed):
                 second.recv(timeout=10)
             assert second.close_code == 1013
         one_line_error(cli("client", "--text", "wave", "--url", server.url, "--seconds", 1), "server full")

@@ -7,9 +7,8 @@ import math
 
 import numpy as np
 import pytest
-
-from uniact_core.motion import MotionClip
-from uniact_core.sim.metrics import PERFORMED_MPJPE_CM
+from conftest import run_cli, wave
+from conftest import wheel_available as _wheel_available
 
 from uniact_core.evaluation.tracking import (
     CATEGORIES,
@@ -19,8 +18,8 @@ from uniact_core.evaluation.tracking import (
     through_fsq,
     tracking_table,
 )
-
-from conftest import run_cli, wave, wheel_available as _wheel_available
+from uniact_core.motion import MotionClip
+from uniact_core.sim.metrics import PERFORMED_MPJPE_CM
 
 TRACKERS = ["pd", "beyondmimic"]
 
@@ -34,8 +33,8 @@ DANCE = _wheel_available()
 def bench_inputs(tmp_path_factory):
     """A tiny 3-category dataset, one imported unseen clip and a barely trained 48-code tokenizer
     (the route's plumbing is under test, not the tokenizer's quality)."""
-    from uniact_ua_net_mini.synth import synthesize
     from uniact_fsq.training import train_tokenizer, training_config
+    from uniact_ua_net_mini.synth import synthesize
 
     root = tmp_path_factory.mktemp("bench")
     data = synthesize(root / "tiny", "tiny", seed=0, log=lambda *_: None)
@@ -127,7 +126,7 @@ def test_noise_is_seeded_per_clip_and_fsq_keeps_length(bench_inputs):
 def test_cli_end_to_end_matches_api(bench_inputs, table, tmp_path):
     data, unseen, tokenizer = bench_inputs
     json_out, md_out = tmp_path / "bench.json", tmp_path / "bench.md"
-    key = lambda r: (r["tracker"], r["route"], r["setting"], r["category"], r["clip"], r["noise_scale"])  # noqa: E731
+    key = lambda r: (r["tracker"], r["route"], r["setting"], r["category"], r["clip"], r["noise_scale"])
     proc = run_cli(
         "bench", "trackers", "--data", str(data), "--trackers", ",".join(TRACKERS), "--noise-scale", "0,8", "--fsq",
         "--tokenizer", str(tokenizer), "--variant", f"again={tokenizer}", "--clips", "1", "--seconds", "2", "--unseen", str(unseen),
@@ -160,8 +159,8 @@ def test_an_interrupted_benchmark_resumes_run_for_run(bench_inputs, table, monke
 
     monkeypatch.setenv("UNIACT_CACHE", str(tmp_path / "cache"))
     data, unseen, tokenizer = bench_inputs
-    kwargs = dict(noise_scales=(0, 8), fsq=True, tokenizer=MotionTokenizer(checkpoint=tokenizer), clips=2, seconds=2.0,
-                  unseen_dir=unseen, unseen_dance=DANCE, unseen_clips=1, workers=1, seed=0)  # fmt: skip
+    kwargs = {"noise_scales": (0, 8), "fsq": True, "tokenizer": MotionTokenizer(checkpoint=tokenizer), "clips": 2, "seconds": 2.0,
+                  "unseen_dir": unseen, "unseen_dance": DANCE, "unseen_clips": 1, "workers": 1, "seed": 0}  # fmt: skip
     calls = []
 
     def stop_at_five(done: int, total: int) -> None:

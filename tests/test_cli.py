@@ -4,7 +4,6 @@ import subprocess
 import sys
 
 import pytest
-
 from conftest import ROOT, run_cli
 
 
@@ -121,7 +120,7 @@ plugins._registry = registry
 from uniact_core.cli import main
 main(["wait"])
 """
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    result = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True, text=True, timeout=120)
     assert (result.returncode, result.stderr.strip()) == (130, "interrupted")
 
 

@@ -40,7 +40,7 @@ def test_an_interrupted_evaluation_resumes_with_the_same_numbers(trained, tiny_e
     monkeypatch.setenv("UNIACT_CACHE", str(tmp_path / "cache"))
     root, registry, _ = trained
     args = (root / "data", {"ours": root / "gen"}, tiny_evaluator)
-    kwargs = dict(clips=6, seconds=2.0, replications=2, tracker="pd", modalities=("text",), registry=registry)
+    kwargs = {"clips": 6, "seconds": 2.0, "replications": 2, "tracker": "pd", "modalities": ("text",), "registry": registry}
 
     def stop_after_generation(message: str) -> None:
         if "generated" in message:
@@ -62,8 +62,9 @@ def test_an_interrupted_evaluation_resumes_with_the_same_numbers(trained, tiny_e
 def test_kinematic_root_follows_the_dataset_walks(tmp_path):
     """The stance-foot odometry used for root error stays within a metre (RMS) of the synthesized
     root paths: its error on ground truth is the floor of the root-error column."""
-    from uniact_core.dataset import Dataset
     from uniact_ua_net_mini.synth import synthesize
+
+    from uniact_core.dataset import Dataset
     from uniact_core.evaluation.generation import Case, root_error
     from uniact_core.rotations import yaw_of
 

@@ -16,8 +16,8 @@ from uniact_core.evaluation.evaluator import (
     train_evaluator,
 )
 
-SMALL = dict(d_model=64, layers=2, heads=4, ff_dim=128, latent_dim=64, text_hidden=128, fps=10.0,
-             max_frames=100, batch_size=32, lr=1e-3, modalities=("text",))  # fmt: skip
+SMALL = {"d_model": 64, "layers": 2, "heads": 4, "ff_dim": 128, "latent_dim": 64, "text_hidden": 128, "fps": 10.0,
+             "max_frames": 100, "batch_size": 32, "lr": 1e-3, "modalities": ("text",)}  # fmt: skip
 
 
 @pytest.fixture(scope="session")

@@ -28,12 +28,12 @@ def knotted_clip(fps: float, seconds: float, seed: int = 0, knot: float = 0.1) -
     knots every ``knot`` s (a multiple of both 1/30 and 1/50 s): linear resampling 30 ↔ 50 fps is
     then exact, so round trips can be compared to float tolerance."""
     rng = np.random.default_rng(seed)
-    n_knots = int(round(seconds / knot)) + 1
+    n_knots = round(seconds / knot) + 1
     lo, hi = SPEC.lower + 0.1, SPEC.upper - 0.1
     mid = (lo + hi) / 2
     knots_q = mid + (rng.uniform(lo, hi, (n_knots, 29)) - mid) * 0.5
     knot_t = np.arange(n_knots) * knot
-    t = np.arange(int(round(seconds * fps)) + 1) / fps
+    t = np.arange(round(seconds * fps) + 1) / fps
     dof = np.stack([np.interp(t, knot_t, knots_q[:, j]) for j in range(29)], axis=1)
     knot_root = np.cumsum(rng.uniform(-0.05, 0.1, (n_knots, 3)), axis=0) * [1, 1, 0.1] + [0, 0, 0.78]
     root = np.stack([np.interp(t, knot_t, knot_root[:, k]) for k in range(3)], axis=1)

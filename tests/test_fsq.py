@@ -8,9 +8,8 @@ import numpy as np
 import pytest
 import torch
 import torch.nn.functional as F
-
-from uniact_fsq.fsq import FSQ
 from uniact_fsq.autoencoder import ChunkedDecoder, FSQAutoencoder, FSQConfig, StreamingEncoder
+from uniact_fsq.fsq import FSQ
 
 MOTION_LEVELS = [8, 8, 8, 6, 5]
 
@@ -89,7 +88,7 @@ def test_fsq_rejects_bad_input() -> None:
 def test_fsq_half_precision_input_keeps_dtype() -> None:
     fsq = FSQ(MOTION_LEVELS)
     z = torch.randn(3, 5)
-    q32, i32 = fsq(z)
+    _q32, _i32 = fsq(z)
     q16, i16 = fsq(z.to(torch.bfloat16))
     assert q16.dtype == torch.bfloat16
     # bf16 input differs from fp32 input only through its own rounding of z.

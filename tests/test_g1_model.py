@@ -58,7 +58,7 @@ def _stand(m: mujoco.MjModel, seconds: float, kp: np.ndarray, kd: np.ndarray, po
     target = SPEC.default_pos.copy()
     heights = []
     decimation = 4  # 200 Hz physics, 50 Hz control
-    for step in range(int(round(seconds / m.opt.timestep))):
+    for step in range(round(seconds / m.opt.timestep)):
         if policy is not None and step % decimation == 0:
             target = policy(d)
         d.ctrl[act] = kp * (target - d.qpos[qa]) - kd * d.qvel[va]

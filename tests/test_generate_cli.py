@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pytest
 import soundfile
-
 from conftest import ROOT, run_cli
+
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
 

@@ -68,11 +68,10 @@ def test_follows_the_instruction_side(trained):
 
 
 def test_layout_mismatch_refuses_to_load(trained):
-    from uniact_core.generator.model import MotionGenerator
-    from uniact_core.vocabulary import build_vocabulary
-
-    from uniact_core.vocabulary import VocabularyAllocator
     from uniact_motion import MotionTokenizer
+
+    from uniact_core.generator.model import MotionGenerator
+    from uniact_core.vocabulary import VocabularyAllocator
 
     root, registry, _ = trained
     others = [e.tokenizer for e in registry.modalities.values() if e.tokenizer.name != "motion"]
@@ -91,7 +90,7 @@ def test_lora_on_a_saved_qwen2_checkpoint(tiny_world, tmp_path):
     from uniact_core.generator.training import GeneratorTraining, train_generator
     from uniact_core.vocabulary import build_vocabulary
 
-    root, data, registry = tiny_world
+    _root, data, registry = tiny_world
     base = tmp_path / "qwen-tiny"
     torch.manual_seed(0)
     config = Qwen2Config(vocab_size=151_936, hidden_size=32, num_hidden_layers=1, num_attention_heads=2,
@@ -100,7 +99,7 @@ def test_lora_on_a_saved_qwen2_checkpoint(tiny_world, tmp_path):
     vocab = build_vocabulary("substitute", registry)
     before = Qwen2ForCausalLM.from_pretrained(base).get_input_embeddings().weight.detach().clone()
     spec = GeneratorSpec(window_seconds=4.0)
-    generator = train_generator(vocab, data, tmp_path / "lora", spec, GeneratorTraining(steps=4, batch_size=4, eval_steps=4, save_steps=4),
+    train_generator(vocab, data, tmp_path / "lora", spec, GeneratorTraining(steps=4, batch_size=4, eval_steps=4, save_steps=4),
                                 base_model=str(base), lora=True, log=lambda *_: None)  # fmt: skip
     assert (tmp_path / "lora" / "adapter" / "adapter_config.json").is_file()
     meta = json.loads((tmp_path / "lora" / "generator.json").read_text())

@@ -1,10 +1,10 @@
 """Motion augmentation: mirroring follows the G1's geometry, speed and amplitude stay physical."""
 
 import numpy as np
+from uniact_motion.augment import MotionAugmentation, mirror, mirror_map
 
 from uniact_core.kinematics import G1Kinematics
 from uniact_core.robot import g1
-from uniact_motion.augment import MotionAugmentation, mirror, mirror_map
 
 
 def test_mirror_maps_the_joint_limits_onto_themselves():
@@ -42,5 +42,5 @@ def test_augmentation_keeps_shape_limits_and_motion():
     assert out.std(axis=1).mean() > 0.1  # still moving
     slow = MotionAugmentation(mirror=0.0, speed=(0.8, 0.8), amplitude=(1.0, 1.0))(window, 64, np.random.default_rng(2))
     fast = MotionAugmentation(mirror=0.0, speed=(1.25, 1.25), amplitude=(1.0, 1.0))(window, 64, np.random.default_rng(2))
-    speed = lambda x: np.abs(np.diff(x, axis=1)).mean()  # noqa: E731
+    speed = lambda x: np.abs(np.diff(x, axis=1)).mean()
     assert speed(fast) / speed(slow) > 1.4  # 1.25 / 0.8 = 1.56

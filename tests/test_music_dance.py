@@ -5,8 +5,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from uniact_ua_net_mini.music_dance import GENRE_NAMES, GENRES, SAMPLE_RATE, generate_music_samples, synthesize_clip
+
 from uniact_core.robot import g1
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "plugins" / "modality_music"))
@@ -119,7 +119,7 @@ def test_dance_is_phase_locked_to_beats(batch):
         meter = s.labels["meter"]
         for k, b in enumerate(beats):
             if 1.0 < b < duration - 1.0:
-                dev = np.abs(s.motion.dof_pos[int(round(b * 30))] - robot.default_pos).sum()
+                dev = np.abs(s.motion.dof_pos[round(b * 30)] - robot.default_pos).sum()
                 (down if k % meter == 0 else other).append(dev)
     assert boundary_hits / boundaries >= 0.9
     assert hits / total >= 0.9

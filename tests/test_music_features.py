@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
 import soundfile
-
-from uniact_core.errors import MissingCheckpointError, UniactInputError
 from uniact_music import MusicTokenizer, music_features
 from uniact_music.features import SAMPLE_RATE
+
+from uniact_core.errors import MissingCheckpointError, UniactInputError
 
 
 def click_track(seconds=8.0, bpm=120.0, sr=22_050):

@@ -6,8 +6,8 @@ import json
 
 import numpy as np
 import pytest
-
 from conftest import ROOT, run_cli
+
 from uniact_core.errors import UniactInputError, VocabularyError
 from uniact_core.hookspecs import hookimpl
 from uniact_core.plugins import load_entry_points, new_registry

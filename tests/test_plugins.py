@@ -8,8 +8,8 @@ from importlib import metadata
 import numpy as np
 import pytest
 import typer
-
 from conftest import run_cli
+
 from uniact_core.errors import PluginConflictError, PluginError
 from uniact_core.hookspecs import hookimpl
 from uniact_core.plugins import load_entry_points, new_registry

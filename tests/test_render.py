@@ -35,8 +35,8 @@ def test_meshes_fold_onto_moving_bodies():
     if not _meshes_cached():
         pytest.skip("holosoma-retargeting wheel not cached")
     from uniact_core.g1_meshes import visual_geoms
-    from uniact_core.render_scene import render_model
     from uniact_core.g1_model import build_model
+    from uniact_core.render_scene import render_model
 
     geoms = visual_geoms()
     assert {"head_link.STL", "left_rubber_hand.STL", "torso_link.STL"} <= {g.mesh for g in geoms}
@@ -111,9 +111,8 @@ def test_bad_arguments(tmp_path):
 
 @needs_meshes
 def test_cli_render_and_track_render(tmp_path):
-    from PIL import Image
-
     from conftest import run_cli, wheel_available
+    from PIL import Image
 
     clip = tmp_path / "arm.npz"
     raise_arm(30).save(clip)

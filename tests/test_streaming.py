@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 from websockets.sync.client import connect
 
+from uniact_core.errors import UniactInputError
 from uniact_core.streaming.client import MotionCache, Player, StreamClient
 from uniact_core.streaming.protocol import FRAME_HEADER, pack_frame, unpack_frame
 from uniact_core.streaming.server import ServerConfig, StreamServer
@@ -119,7 +120,7 @@ def test_twenty_concurrent_clients(make_server):
                 ws.send(json.dumps({"type": "instruct", "text": "wave the right hand", "seconds": 5, "min_seconds": 5, "seed": i}))
                 frames, events = collect(ws, timeout=40)
                 results[i] = [frames, events]
-        except BaseException as exc:  # reported below
+        except BaseException as exc:  # noqa: BLE001 - reported below, from the main thread
             errors.append(exc)
 
     threads = [threading.Thread(target=client, args=(i,)) for i in range(20)]
@@ -309,7 +310,7 @@ def test_paths_confined_to_allowed_root_and_audio_limit(make_server, tmp_path):
 
 
 def test_token_required_and_checked(make_server):
-    with pytest.raises(Exception):
+    with pytest.raises(UniactInputError):
         ServerConfig(host="0.0.0.0").check()
     server = make_server(token="s3cret", lead=float("inf"))
     with connect(server.url, open_timeout=5) as ws:  # wrong first-message token

@@ -4,10 +4,10 @@ import hashlib
 import json
 
 import pytest
-
 from conftest import run_cli
-from uniact_core.dataset import Dataset
 from uniact_ua_net_mini.synth import synthesize
+
+from uniact_core.dataset import Dataset
 from uniact_core.errors import UniactInputError
 
 

@@ -7,8 +7,8 @@ import re
 import mujoco
 import numpy as np
 import pytest
-
 from uniact_ua_net_mini.text_motions import FPS, VERBS, _safe_build, generate_text_samples
+
 from uniact_core.kinematics import G1Kinematics
 from uniact_core.robot import g1
 
@@ -55,7 +55,7 @@ def test_groups_share_parameters(samples):
     by_group: dict[str, list] = {}
     for s in samples:
         by_group.setdefault(s.group, []).append(s)
-    for group, members in by_group.items():
+    for members in by_group.values():
         ref = members[0]
         for m in members[1:]:
             assert m.labels["verb_params"] == ref.labels["verb_params"]

@@ -11,7 +11,6 @@ import textwrap
 
 import numpy as np
 import pytest
-
 from conftest import run_cli
 
 PLUGIN = '''

@@ -1,8 +1,8 @@
 """`uniact tokenize` / `uniact detokenize` through the real CLI and the shipped motion tokenizer."""
 
 import numpy as np
-
 from conftest import run_cli
+
 from uniact_core.motion import MotionClip
 
 

@@ -4,17 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import uniact_beyondmimic
+from conftest import run_cli
+from conftest import wheel_available as _wheel_available
 
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
-
-import uniact_beyondmimic
 from uniact_core.sim import G1Sim, Judge
-
-from conftest import run_cli, wheel_available as _wheel_available
-
-
-
 
 needs_holosoma = pytest.mark.skipif(
     not _wheel_available(), reason="holosoma-inference 0.1.3 wheel is in no cache (pip download --no-deps it)"
@@ -144,7 +140,6 @@ def test_stepwise_api_equals_run(registry):
 
 def test_student_onnx_round_trip(tmp_path):
     import torch
-
     from uniact_beyondmimic.distill import STUDENT_LAYOUT, Student, export_onnx
     from uniact_beyondmimic.onnx_policy import OnnxPolicy
 

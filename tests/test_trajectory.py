@@ -3,9 +3,9 @@ import math
 
 import numpy as np
 import pytest
+from uniact_trajectory import Trajectory, TrajectoryTokenizer
 
 from uniact_core.errors import UniactInputError
-from uniact_trajectory import Trajectory, TrajectoryTokenizer
 
 
 @pytest.fixture

@@ -2,8 +2,8 @@
 
 import numpy as np
 import pytest
-
 from uniact_ua_net_mini import trajectory_walks as tw
+
 from uniact_core.kinematics import G1Kinematics
 from uniact_core.robot import g1
 from uniact_core.rotations import rotate_xy, yaw_quat

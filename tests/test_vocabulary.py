@@ -6,12 +6,12 @@ import pytest
 
 from uniact_core.errors import UniactInputError, VocabularyError
 from uniact_core.tokenizer import ModalityTokenizer
-from uniact_core.vocabulary import UnifiedVocabulary, VocabularyAllocator, build_vocabulary, Range
+from uniact_core.vocabulary import Range, UnifiedVocabulary, VocabularyAllocator, build_vocabulary
 
 
 def test_table_a1_exact(loaded_registry):
     vocab = build_vocabulary("substitute", loaded_registry)
-    assert vocab.range_of("text") == range(0, 130_077)
+    assert vocab.range_of("text") == range(130_077)
     assert vocab.special("<SOM>") == 130_077
     assert vocab.special("<EOM>") == 130_078
     assert vocab.range_of("motion") == range(130_079, 145_439)
@@ -28,7 +28,7 @@ def test_table_a1_exact(loaded_registry):
 
 def test_append_mode_keeps_every_text_id(loaded_registry):
     vocab = build_vocabulary("append", loaded_registry)
-    assert vocab.range_of("text") == range(0, 151_643)
+    assert vocab.range_of("text") == range(151_643)
     assert vocab.special("<SOM>") == 151_643 + 22
     motion = vocab.range_of("motion")
     assert motion.start == vocab.special("<EOM>") + 1 and len(motion) == 15_360

@@ -19,19 +19,19 @@ from uniact_core.tracker import Observation, StepResult, Torques, Tracker, Track
 __version__ = "0.1.0"
 
 __all__ = [
+    "MissingCheckpointError",
     "ModalityTokenizer",
-    "TextTokenizer",
-    "Tracker",
+    "MotionClip",
     "Observation",
+    "PluginError",
+    "RobotSpec",
+    "StepResult",
+    "TextTokenizer",
     "Torques",
     "TrackResult",
-    "StepResult",
-    "MotionClip",
-    "RobotSpec",
-    "g1",
+    "Tracker",
     "UniactError",
     "UniactInputError",
-    "PluginError",
     "VocabularyError",
-    "MissingCheckpointError",
+    "g1",
 ]

@@ -13,13 +13,13 @@ import json
 import os
 import sys
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any
 
 import typer
 from rich.console import Console
 from rich.table import Table
 
-from uniact_core.errors import UniactError, UniactInputError
+from uniact_core.errors import UniactError
 
 console = Console()
 _debug = {"on": bool(os.environ.get("UNIACT_DEBUG"))}
@@ -108,7 +108,7 @@ def plugins_command(json_output: bool = typer.Option(False, "--json", help="Mach
 
 def vocab_command(
     mode: str = typer.Option("substitute", "--mode", help="substitute (paper, Table A1) or append."),
-    model: Optional[Path] = typer.Option(None, "--model", help="Show this generator's pinned layout instead (its ids, on the installed plugins)."),
+    model: Path | None = typer.Option(None, "--model", help="Show this generator's pinned layout instead (its ids, on the installed plugins)."),
     json_output: bool = typer.Option(False, "--json", help="Print the layout JSON saved with checkpoints."),
 ) -> None:
     """Show how the unified vocabulary allocates ids to text, special tokens and every codebook.
@@ -234,7 +234,7 @@ def render_command(
     fps: float = typer.Option(15.0, "--fps"),
     size: str = typer.Option("640x480", "--size", help="Frame size WIDTHxHEIGHT."),
     camera: str = typer.Option("follow", "--camera", help="follow (turns with the robot), side or front."),
-    trajectory: Optional[Path] = typer.Option(None, "--trajectory", help="Target path (.json/.csv) drawn on the floor."),
+    trajectory: Path | None = typer.Option(None, "--trajectory", help="Target path (.json/.csv) drawn on the floor."),
     strip: int = typer.Option(5, "--strip", help=".png only: frames in the strip (1: the middle frame)."),
 ) -> None:
     """Render a motion of the real G1 (meshes, shadows, a camera following the pelvis) with MuJoCo."""
@@ -257,13 +257,13 @@ def group(app: typer.Typer, name: str) -> typer.Typer:
 def build_app(registry=None) -> typer.Typer:
     """The core commands, without plugin commands (plugins add theirs in ``main``). ``generate`` and
     ``client`` get one option per instruction modality of ``registry`` (default: the loaded plugins)."""
-    from uniact_core.instructions import with_instruction_options
-    from uniact_core.plugins import get_registry
     from uniact_core.dataset.formats import export_command, import_command
     from uniact_core.dataset.real.command import data_real_command
     from uniact_core.evaluation.commands import eval_generation_command, eval_report_command, train_evaluator_command
     from uniact_core.evaluation.tracking import bench_trackers_command
     from uniact_core.generator.commands import generate_command, train_generator_command
+    from uniact_core.instructions import with_instruction_options
+    from uniact_core.plugins import get_registry
     from uniact_core.sim.commands import track_command
     from uniact_core.streaming.commands import bench_latency_command, client_command, serve_command
     from uniact_core.tokens_command import detokenize_command, tokenize_command
@@ -319,7 +319,7 @@ def _usage_line(exc: Exception) -> str:
     return f"error: {' '.join(message.split())}{where}"
 
 
-def main(argv: Optional[list[str]] = None) -> None:
+def main(argv: list[str] | None = None) -> None:
     """Entry point of the ``uniact`` script: every failure a user can act on is one line on stderr
     and exit code 2 (``--debug`` or ``UNIACT_DEBUG=1`` re-raises for the traceback); Ctrl-C is 130."""
     from uniact_core.plugins import get_registry

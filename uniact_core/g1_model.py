@@ -16,7 +16,7 @@ One model serves physics (trackers) and kinematics (dataset, evaluator):
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 from xml.sax.saxutils import quoteattr
 
 import mujoco
@@ -87,7 +87,7 @@ def _body_xml(spec: RobotSpec, body: BodySpec, children: dict[str, list[BodySpec
     return lines
 
 
-@lru_cache(maxsize=None)
+@cache
 def mjcf(scene: bool = True) -> str:
     """The MJCF text of the G1 (with a lit floor plane when ``scene``)."""
     spec = g1()
@@ -110,15 +110,15 @@ def mjcf(scene: bool = True) -> str:
     if scene:
         assets = [
             "  <asset>",
-            '    <texture name="grid" type="2d" builtin="checker" rgb1="0.25 0.3 0.35" rgb2="0.35 0.4 0.45" '
-            'width="512" height="512"/>',
+            ('    <texture name="grid" type="2d" builtin="checker" rgb1="0.25 0.3 0.35" rgb2="0.35 0.4 0.45" '
+            'width="512" height="512"/>'),
             '    <material name="grid" texture="grid" texrepeat="1 1" texuniform="true"/>',
             "  </asset>",
         ]
         floor = [
             '    <light name="sun" pos="0 0 4" dir="0 0 -1" directional="true"/>',
-            f'    <geom name="floor" type="plane" size="0 0 0.05" material="grid" contype="0" conaffinity="1" '
-            f'priority="1" friction="{FLOOR_FRICTION!r} 0.005 0.0001"/>',
+            (f'    <geom name="floor" type="plane" size="0 0 0.05" material="grid" contype="0" conaffinity="1" '
+            f'priority="1" friction="{FLOOR_FRICTION!r} 0.005 0.0001"/>'),
         ]
     lines = [
         f"<mujoco model={quoteattr(spec.name)}>",

@@ -13,7 +13,8 @@ from __future__ import annotations
 import functools
 import inspect
 import typing
-from typing import Any, Callable, Optional
+from collections.abc import Callable
+from typing import Any
 
 import typer
 
@@ -27,7 +28,7 @@ def instruction_modalities(registry) -> list[tuple[ModalityTokenizer, Instructio
     for entry in sorted(registry.modalities.values(), key=lambda e: (not e.tokenizer.is_text, e.tokenizer.order, e.tokenizer.name)):
         try:
             instruction = entry.tokenizer.instruction()
-        except Exception:  # a broken plugin must not take the whole command line down
+        except Exception:  # noqa: BLE001, S112 - a broken plugin must not take the whole command line down
             continue
         if instruction is not None:
             found.append((entry.tokenizer, instruction))
@@ -58,7 +59,7 @@ def with_instruction_options(command: Callable[..., Any], registry) -> Callable[
             continue
         options[key] = tokenizer.name
         default = typer.Option(None, f"--{instruction.option}", help=instruction.help, show_default=False)
-        params.append(inspect.Parameter(key, inspect.Parameter.KEYWORD_ONLY, default=default, annotation=Optional[str]))
+        params.append(inspect.Parameter(key, inspect.Parameter.KEYWORD_ONLY, default=default, annotation=str | None))
 
     @functools.wraps(command)
     def wrapper(**kwargs: Any) -> None:

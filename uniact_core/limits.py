@@ -57,14 +57,14 @@ def resampled_frames(duration_s: float, rate: float, what: str = "motion") -> in
         raise UniactInputError(
             f"{what} of {duration_s:.6g} s at {rate:g} fps would be {n:.3g} frames; the limit is {MAX_RESAMPLED_FRAMES:,}"
         )
-    return max(1, int(round(n)))
+    return max(1, round(n))
 
 
 # -- JSON -----------------------------------------------------------------------------------------
 
 # A JSON string literal (unrolled loop: linear time, no backtracking). Brackets inside strings do
 # not nest, so strings are blanked out before counting.
-_STRING = re.compile(r'"[^"\\]*(?:\\.[^"\\]*)*"', re.S)
+_STRING = re.compile(r'"[^"\\]*(?:\\.[^"\\]*)*"', re.DOTALL)
 
 
 def json_depth(text: str) -> int:

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import json
-import zipfile
 import os
+import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -69,7 +69,7 @@ class MotionClip:
             return np.zeros_like(self.dof_pos)
         return np.gradient(self.dof_pos, 1.0 / self.fps, axis=0).astype(np.float32)
 
-    def resample(self, fps: float) -> "MotionClip":
+    def resample(self, fps: float) -> MotionClip:
         """Linear resampling of joints and root position; root orientation by nearest frame."""
         if fps == self.fps:
             return self
@@ -77,7 +77,7 @@ class MotionClip:
         src_t = np.arange(self.num_frames) / self.fps
         n_out = limits.resampled_frames(self.duration, fps)  # before allocating them
         dst_t = np.minimum(np.arange(n_out) / fps, src_t[-1])
-        interp = lambda x: np.stack([np.interp(dst_t, src_t, x[:, j]) for j in range(x.shape[1])], axis=1)  # noqa: E731
+        interp = lambda x: np.stack([np.interp(dst_t, src_t, x[:, j]) for j in range(x.shape[1])], axis=1)
         nearest = np.clip(np.round(dst_t * self.fps).astype(int), 0, self.num_frames - 1)
         return MotionClip(
             dof_pos=interp(self.dof_pos),
@@ -100,7 +100,7 @@ class MotionClip:
         save_npz(path, arrays)
 
     @classmethod
-    def load(cls, path: str | os.PathLike) -> "MotionClip":
+    def load(cls, path: str | os.PathLike) -> MotionClip:
         path = Path(path)
         if not path.is_file():
             raise UniactInputError(f"{path}: no such motion file" + (" (it is a directory)" if path.is_dir() else ""))
@@ -135,7 +135,7 @@ class MotionClip:
 MAX_MEMBER_BYTES = 512 * 2**20  # one array of a motion file, decompressed (2M frames of 29 float32 is 232 MB)
 
 
-def _check_member_sizes(data: "np.lib.npyio.NpzFile", path: Path) -> None:
+def _check_member_sizes(data: np.lib.npyio.NpzFile, path: Path) -> None:
     """Read every member's ``.npy`` header, not its data: a compressed .npz of 2 MB can hold
     gigabytes of zeros, and loading it would allocate them before any check could run."""
     for name in data.files:

@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import os
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import metadata
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any
 
 import pluggy
 
@@ -135,7 +136,7 @@ class Registry:
         except KeyError:
             raise PluginError(f"unknown modality {name!r}; loaded: {', '.join(sorted(self.modalities)) or 'none'}") from None
 
-    def tracker(self, name: str, sim_config: Any = None, **options: Any) -> "Judge":
+    def tracker(self, name: str, sim_config: Any = None, **options: Any) -> Judge:
         """The tracker ``name`` (``factory(**options)``) inside the core's judge: a
         :class:`uniact_core.sim.Judge` with its own G1 simulation (``sim_config``: a
         :class:`uniact_core.sim.SimConfig`, e.g. with randomization)."""
@@ -157,7 +158,7 @@ class Registry:
         for impl in self.manager.hook.register_commands.get_hookimpls():
             try:
                 impl.function(app=app)
-            except Exception as exc:
+            except Exception as exc:  # noqa: BLE001 - a plugin's broken command stays its own failure
                 info = self.plugins.get(impl.plugin_name)
                 self.failures.append(PluginFailure(impl.plugin_name, info.distribution if info else None,
                                                    f"its commands failed to load: {type(exc).__name__}: {exc}"))  # fmt: skip
@@ -210,7 +211,7 @@ def load_entry_points(registry: Registry) -> None:
             registry.failures.append(PluginFailure(entry_point.name, dist_name, str(exc), _dist_of(exc.other)))
         except UniactError as exc:
             registry.failures.append(PluginFailure(entry_point.name, dist_name, str(exc)))
-        except Exception as exc:  # a broken third-party plugin must not hide the others
+        except Exception as exc:  # noqa: BLE001 - a broken third-party plugin must not hide the others
             registry.failures.append(PluginFailure(entry_point.name, dist_name, f"{type(exc).__name__}: {exc}"))
 
 

@@ -17,6 +17,7 @@ robot next to each other, each panel followed by its own camera.
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 from dataclasses import dataclass
@@ -107,7 +108,7 @@ class _Camera:
         self.cam.distance, self.cam.elevation = CAMERA_DISTANCE, -10.0
         self.xy, self.yaw = np.array(start_xy, dtype=np.float64), start_yaw
 
-    def update(self, xy: np.ndarray, yaw: float, smooth: float) -> "mujoco.MjvCamera":  # noqa: F821
+    def update(self, xy: np.ndarray, yaw: float, smooth: float) -> mujoco.MjvCamera:  # noqa: F821
         self.xy += smooth * (np.asarray(xy) - self.xy)
         self.yaw += smooth * math.remainder(yaw - self.yaw, 2 * math.pi)
         # MuJoCo's azimuth is the direction the camera looks in; the robot faces +x at yaw 0.
@@ -125,7 +126,7 @@ class _Camera:
 def _add_segments(scene, points: np.ndarray, rgba: np.ndarray, width: float = 0.014, height: float = 0.004) -> None:
     import mujoco
 
-    for a, b in zip(points[:-1], points[1:]):
+    for a, b in itertools.pairwise(points):
         if scene.ngeom >= scene.maxgeom:
             return
         if np.linalg.norm(b[:2] - a[:2]) < 1e-4:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 from importlib import resources
 
 import numpy as np
@@ -195,7 +195,7 @@ def _read_bodies(rows: list[dict], joint_names: tuple[str, ...]) -> tuple[BodySp
 def _read_spec(table: dict) -> RobotSpec:
     rows = table["joints"]
     motors = table["motors"]
-    column = lambda i: np.array([row[i] for row in rows], dtype=np.float64)  # noqa: E731
+    column = lambda i: np.array([row[i] for row in rows], dtype=np.float64)
     spec = RobotSpec(
         name=table["name"],
         joint_names=tuple(row[0] for row in rows),
@@ -216,7 +216,7 @@ def _read_spec(table: dict) -> RobotSpec:
     return spec
 
 
-@lru_cache(maxsize=None)
+@cache
 def g1() -> RobotSpec:
     """The Unitree G1 29-DoF specification (cached, read-only arrays)."""
     text = resources.files("uniact_core").joinpath("data/g1_29dof.yaml").read_text()

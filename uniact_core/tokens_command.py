@@ -7,7 +7,6 @@ Codes are ``.npy`` int64 arrays: local codes of the modality (``0 .. codebook_si
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import numpy as np
 import typer
@@ -16,7 +15,7 @@ from uniact_core.atomic import atomic_path, check_output, write_text_atomic
 from uniact_core.errors import UniactInputError
 
 
-def _vocabulary(model: Optional[Path]):
+def _vocabulary(model: Path | None):
     if model is None:
         from uniact_core.vocabulary import build_vocabulary
 
@@ -26,7 +25,7 @@ def _vocabulary(model: Optional[Path]):
     return MotionGenerator.load(model).vocab
 
 
-def _tokenizer(modality: str, model: Optional[Path]):
+def _tokenizer(modality: str, model: Path | None):
     from uniact_core.plugins import get_registry
 
     if model is not None:
@@ -39,7 +38,7 @@ def tokenize_command(
     modality: str = typer.Option(..., "--modality", help="A registered modality (see `uniact plugins`)."),
     out: Path = typer.Option(..., "--out", help="Codes as a .npy int64 array."),
     global_ids: bool = typer.Option(False, "--global", help="Write unified-vocabulary ids instead of local codes."),
-    model: Optional[Path] = typer.Option(None, "--model", help="Use a generator's pinned layout and tokenizers."),
+    model: Path | None = typer.Option(None, "--model", help="Use a generator's pinned layout and tokenizers."),
 ) -> None:
     """Encode a file into a modality's tokens."""
     check_output(out, (".npy",))
@@ -57,7 +56,7 @@ def detokenize_command(
     modality: str = typer.Option(..., "--modality", help="A decodable modality, e.g. motion."),
     out: Path = typer.Option(..., "--out", help="Motion: a MotionClip .npz; text: a .txt file."),
     global_ids: bool = typer.Option(False, "--global", help="The codes are unified-vocabulary ids."),
-    model: Optional[Path] = typer.Option(None, "--model", help="Use a generator's pinned layout and tokenizers."),
+    model: Path | None = typer.Option(None, "--model", help="Use a generator's pinned layout and tokenizers."),
 ) -> None:
     """Decode a modality's tokens back into its data."""
     from uniact_core.motion import MotionClip

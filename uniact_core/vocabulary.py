@@ -24,8 +24,9 @@ from __future__ import annotations
 import bisect
 import json
 import logging
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
-from typing import Any, Callable, Literal, Sequence
+from typing import Any, Literal
 
 import numpy as np
 
@@ -141,7 +142,7 @@ class UnifiedVocabulary:
             raise VocabularyError(f"no tokenizer for modality {modality!r} in this vocabulary")
         return self.tokenizers[modality]
 
-    def with_tokenizer(self, modality: str, tokenizer: ModalityTokenizer) -> "UnifiedVocabulary":
+    def with_tokenizer(self, modality: str, tokenizer: ModalityTokenizer) -> UnifiedVocabulary:
         """The same id layout with one modality's tokenizer swapped (e.g. a model's restricted text)."""
         self.tokenizer(modality)
         return UnifiedVocabulary(self.mode, self.ranges, {**self.tokenizers, modality: tokenizer}, self.unavailable)

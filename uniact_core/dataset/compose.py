@@ -28,7 +28,7 @@ def compose_body_parts(upper: MotionClip, lower: MotionClip, blend_seconds: floa
     upper_part = np.tile(spec.default_pos.astype(np.float32), (n, 1))
     m = min(n, upper.num_frames)
     upper_part[:m] = upper.dof_pos[:m]
-    blend = int(round(blend_seconds * lower.fps))
+    blend = round(blend_seconds * lower.fps)
     if m < n and blend > 0:
         weight = 0.5 - 0.5 * np.cos(np.linspace(0.0, np.pi, min(blend, n - m) + 1)[1:])
         last = upper.dof_pos[m - 1]

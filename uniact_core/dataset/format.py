@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Iterable, Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Iterator, Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -93,7 +94,7 @@ def assign_splits(groups: Iterable[str], seed: int, test_fraction: float = 0.2) 
     """Seeded 80/20 split over groups, so every variant of one base motion lands on one side."""
     unique = sorted(set(groups))
     order = np.random.default_rng(np.random.SeedSequence([seed, 0x5B117])).permutation(len(unique))
-    n_test = int(round(test_fraction * len(unique)))
+    n_test = round(test_fraction * len(unique))
     test = {unique[i] for i in order[:n_test]}
     return {g: ("test" if g in test else "train") for g in unique}
 

@@ -30,8 +30,8 @@ import csv
 import json
 import math
 import re
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
-from typing import Callable, Mapping, Optional, Sequence
 
 import numpy as np
 import typer
@@ -103,7 +103,7 @@ def resample(clip: MotionClip, fps: float) -> MotionClip:
 
 def _name_key(name: str) -> str:
     key = str(name).strip().lower()
-    return key[: -len("_joint")] if key.endswith("_joint") else key
+    return key.removesuffix("_joint")
 
 
 def g1_columns(names: Sequence[str], source: str) -> np.ndarray:
@@ -134,11 +134,11 @@ def _first_bad_frame(array: np.ndarray) -> tuple[int, int]:
 
 def validate(
     dof_pos: np.ndarray,
-    root_pos: Optional[np.ndarray],
-    root_quat: Optional[np.ndarray],
+    root_pos: np.ndarray | None,
+    root_quat: np.ndarray | None,
     source: str,
     limit_hint: str = "",
-) -> tuple[np.ndarray, Optional[np.ndarray], Optional[np.ndarray]]:
+) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | None]:
     """Check imported arrays; return them as float64 with root quaternions renormalized.
 
     Refuses (never guesses): NaN/inf (frame index given), joint values that look like degrees
@@ -205,7 +205,7 @@ def validate(
     return dof_pos, root_pos, root_quat
 
 
-def _fps(value: object, given: Optional[float], source: str) -> float:
+def _fps(value: object, given: float | None, source: str) -> float:
     """The clip's rate: the file's ``value`` or ``given`` (``--fps``); they must agree if both."""
     stored = None
     if value is not None:
@@ -266,7 +266,7 @@ def ordered_names(joint_order: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
     return spec.joint_names, spec.body_names
 
 
-def read_beyondmimic(path: str | Path, fps: Optional[float] = None, joint_order: str = "g1") -> MotionClip:
+def read_beyondmimic(path: str | Path, fps: float | None = None, joint_order: str = "g1") -> MotionClip:
     """BeyondMimic / mjlab motion ``.npz`` → MotionClip at 30 fps. ``joint_order`` says how the
     columns of a file without ``joint_names`` are ordered (stored names always win)."""
     order_joints, _ = ordered_names(joint_order)
@@ -299,7 +299,7 @@ def read_beyondmimic(path: str | Path, fps: Optional[float] = None, joint_order:
     return _clip(joint_pos, body_pos[:, root], body_quat[:, root], rate, path, "beyondmimic", limit_hint=hint)
 
 
-def read_holosoma(path: str | Path, fps: Optional[float] = None) -> MotionClip:
+def read_holosoma(path: str | Path, fps: float | None = None) -> MotionClip:
     """holosoma ``.npz`` (``joint_pos [T,36]`` = root xyz, wxyz, 29 joints) → MotionClip at 30 fps."""
     path = Path(path)
     data = _load_npz(path)
@@ -350,7 +350,7 @@ def _floats(rows: list[list[str]], width: int, path: Path, first_line: int) -> n
     return out
 
 
-def read_lafan_csv(path: str | Path, fps: Optional[float] = None) -> MotionClip:
+def read_lafan_csv(path: str | Path, fps: float | None = None) -> MotionClip:
     """Unitree LAFAN1-retargeted G1 CSV (no header; root xyz, quat xyzw, 29 joints) → 30 fps clip."""
     path = Path(path)
     rows = _read_csv(path)
@@ -362,7 +362,7 @@ def read_lafan_csv(path: str | Path, fps: Optional[float] = None) -> MotionClip:
     return _clip(values[:, 7:], values[:, 0:3], wxyz, fps or LAFAN_FPS, path, "lafan-csv")
 
 
-def _generic_columns(columns: Mapping[str, np.ndarray], fps: Optional[float], path: Path) -> MotionClip:
+def _generic_columns(columns: Mapping[str, np.ndarray], fps: float | None, path: Path) -> MotionClip:
     keyed = {_name_key(k): k for k in columns}
     meta_keys = {"fps", "time", "t", "frame", "timestamp"}
     root_keys = set(ROOT_POS_COLUMNS + ROOT_QUAT_COLUMNS)
@@ -371,7 +371,7 @@ def _generic_columns(columns: Mapping[str, np.ndarray], fps: Optional[float], pa
     known = {_name_key(j) for j in g1().joint_names}
     dof_pos = np.stack([np.asarray(columns[joint_cols[i]], dtype=np.float64).reshape(-1) for i in order], axis=1)
 
-    def group(names: Sequence[str]) -> Optional[np.ndarray]:
+    def group(names: Sequence[str]) -> np.ndarray | None:
         present = [n for n in names if n in keyed]
         if not present:
             return None
@@ -394,7 +394,7 @@ def _generic_columns(columns: Mapping[str, np.ndarray], fps: Optional[float], pa
                  **({"ignored_columns": ignored} if ignored else {}))  # fmt: skip
 
 
-def read_generic(path: str | Path, fps: Optional[float] = None) -> MotionClip:
+def read_generic(path: str | Path, fps: float | None = None) -> MotionClip:
     """CSV with a joint-name header, or ``.npz`` keyed by joint names → MotionClip at 30 fps.
 
     An ``.npz`` may instead hold ``joint_names`` + ``joint_pos`` (or ``dof_pos``) ``[T, J]`` and
@@ -451,7 +451,7 @@ READERS: dict[str, Callable[..., MotionClip]] = {
 }
 
 
-def import_motion(path: str | Path, fmt: str, fps: Optional[float] = None, joint_order: str = "g1") -> MotionClip:
+def import_motion(path: str | Path, fmt: str, fps: float | None = None, joint_order: str = "g1") -> MotionClip:
     """Read ``path`` in format ``fmt`` (one of :data:`FORMATS`) as a MotionClip at 30 fps.
 
     ``fps`` is the source rate where the file has none (it must agree where it has one);
@@ -559,7 +559,7 @@ def text_from_name(path: Path) -> str:
     return " ".join(words).lower() or path.stem
 
 
-def import_files(sources: Sequence[Path], fmt: str, out: Path, fps: Optional[float] = None, seed: int = 0,
+def import_files(sources: Sequence[Path], fmt: str, out: Path, fps: float | None = None, seed: int = 0,
                  joint_order: str = "g1") -> Path:  # fmt: skip
     """Import ``sources`` into a UniAct dataset directory ``out`` (replaced atomically)."""
     from uniact_core.dataset.format import Sample, write_dataset
@@ -619,7 +619,7 @@ def import_command(
     sources: list[Path] = typer.Argument(..., help="Source files (or directories of them)."),
     fmt: str = typer.Option(..., "--format", help="beyondmimic, holosoma, lafan-csv or generic."),
     out: Path = typer.Option(..., "--out", help="Dataset directory to write (replaced atomically)."),
-    fps: Optional[float] = typer.Option(None, "--fps", help="Source rate where the file stores none (lafan-csv: 30)."),
+    fps: float | None = typer.Option(None, "--fps", help="Source rate where the file stores none (lafan-csv: 30)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the 80/20 train/test split."),
     joint_order: str = typer.Option("g1", "--joint-order", help="beyondmimic files without joint_names: g1 or isaaclab (Isaac Lab's articulation order)."),
 ) -> None:

@@ -21,9 +21,9 @@ from __future__ import annotations
 import json
 import os
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Callable, Sequence
 
 import numpy as np
 import torch
@@ -65,7 +65,7 @@ class EvaluatorConfig:
     extra: dict = field(default_factory=dict)
 
     @classmethod
-    def from_dict(cls, d: dict) -> "EvaluatorConfig":
+    def from_dict(cls, d: dict) -> EvaluatorConfig:
         d = dict(d)
         d["modalities"] = tuple(d.get("modalities", cls.modalities))
         return cls(**{k: v for k, v in d.items() if k in cls.__dataclass_fields__})
@@ -86,7 +86,7 @@ def minilm_path() -> Path:
 class SentenceEmbedder:
     """all-MiniLM-L6-v2 mean-pooled, L2-normalised sentence embeddings ``[N, 384]``, cached per string."""
 
-    _shared: "SentenceEmbedder | None" = None
+    _shared: SentenceEmbedder | None = None
 
     def __init__(self) -> None:
         os.environ.setdefault("HF_HUB_OFFLINE", "1")
@@ -109,7 +109,7 @@ class SentenceEmbedder:
         self.cache: dict[str, np.ndarray] = {}
 
     @classmethod
-    def shared(cls) -> "SentenceEmbedder":
+    def shared(cls) -> SentenceEmbedder:
         if cls._shared is None:
             cls._shared = cls()
         return cls._shared
@@ -290,7 +290,7 @@ class Evaluator:
         return out / CHECKPOINT
 
     @classmethod
-    def from_state(cls, state: dict, embedder: SentenceEmbedder | None = None) -> "Evaluator":
+    def from_state(cls, state: dict, embedder: SentenceEmbedder | None = None) -> Evaluator:
         cfg = EvaluatorConfig.from_dict(state["config"])
         motion, text = MotionEncoder(cfg), TextProjection(cfg)
         motion.load_state_dict(state["motion_encoder"])
@@ -298,7 +298,7 @@ class Evaluator:
         return cls(cfg, motion, text, state["mean"].numpy(), state["std"].numpy(), embedder)
 
     @classmethod
-    def load(cls, directory: str | os.PathLike, embedder: SentenceEmbedder | None = None) -> "Evaluator":
+    def load(cls, directory: str | os.PathLike, embedder: SentenceEmbedder | None = None) -> Evaluator:
         path = Path(directory) / CHECKPOINT
         if not path.is_file():
             raise UniactInputError(f"{directory}: no evaluator checkpoint ({CHECKPOINT}); train one with `uniact train evaluator`")
@@ -397,7 +397,7 @@ def _train(data, out, cfg: EvaluatorConfig, log, embedder, eval_every) -> tuple[
     params = list(motion.parameters()) + list(text.parameters())
     optimizer = torch.optim.AdamW(params, lr=cfg.lr, weight_decay=cfg.weight_decay)
     warmup = max(1, min(200, cfg.steps // 10))
-    schedule = lambda s: min(1.0, (s + 1) / warmup) * 0.5 * (1 + np.cos(np.pi * min(s, cfg.steps) / cfg.steps))  # noqa: E731
+    schedule = lambda s: min(1.0, (s + 1) / warmup) * 0.5 * (1 + np.cos(np.pi * min(s, cfg.steps) / cfg.steps))
     rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 0xE7A1]))
     step = 0
     history: list[dict] = []

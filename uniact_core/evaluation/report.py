@@ -15,7 +15,6 @@ from pathlib import Path
 from uniact_core.atomic import write_text_atomic
 from uniact_core.provenance import commit, machine
 
-
 # Paper Table 1: FID, Diversity, MM-Dist, R@1, R@2, R@3 (%), root error (m), Genre, success (%).
 T1_METRICS = ("fid", "diversity", "mm_dist", "r1", "r2", "r3", "root_error_m", "genre", "success_pct")
 T1_LOWER_BETTER = {"fid", "mm_dist", "root_error_m"}
@@ -93,10 +92,10 @@ def generation_setup(generation: dict) -> str:
 def table1_comparison(generation: dict) -> str:
     """Paper Table 1 beside ours, and per metric whether the full model vs each ablation is ordered as in the paper."""
     lines = ["### Against the paper's Table 1", "",
-             "Paper rows as printed (R@k and success in %); ours scaled the same way. Agreement: ✓ our full "
+             ("Paper rows as printed (R@k and success in %); ours scaled the same way. Agreement: ✓ our full "
              "model is better than the ablation in the metric exactly when the paper's is (Diversity: higher "
              "counted better, as the paper's ↑), ✗ the opposite, = a tie, ≈ our two rows' 95 % intervals "
-             "overlap (metrics with an interval only: Diversity, R@k).", ""]  # fmt: skip
+             "overlap (metrics with an interval only: Diversity, R@k)."), ""]  # fmt: skip
     head = ["modality", "row", "FID ↓", "Div. ↑", "MM-Dist ↓", "R@1 ↑", "R@2 ↑", "R@3 ↑", "root err. ↓", "Genre ↑", "success ↑"]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     agreement = []
@@ -142,8 +141,8 @@ def table2_comparison(tracking: dict) -> str:
               "fsq:downsample 4": "BeyondMimic+FSQ (2× downsampled)", "raw": "BeyondMimic"}  # fmt: skip
     head = ["row"] + [f"({c}) {m}" for c in "abc" for m in ("MPJPE ↓", "vel. err. ↓", "Suc. % ↑")]
     lines = ["### Against the paper's Table 2", "",
-             "Paper rows as printed (units not stated there); ours: MPJPE cm, body velocity error cm/s, success %. "
-             "(a) low-quality references, (b) unseen motion, (c) reconstruction. Agreement as for Table 1.", "",
+             ("Paper rows as printed (units not stated there); ours: MPJPE cm, body velocity error cm/s, success %. "
+             "(a) low-quality references, (b) unseen motion, (c) reconstruction. Agreement as for Table 1."), "",
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]  # fmt: skip
     ours_values = {}
     for route, row in ours.items():
@@ -166,8 +165,8 @@ def write_report(results: Path, out: Path) -> None:
     parts = [
         "# Results",
         "",
-        f"Made by `make results`; assembled on {machine()}, commit {commit()}. Dataset: UA-Net-mini `demo`, seed 0 "
-        "(our procedural benchmark, not the paper's UA-Net: compare trends, not absolute numbers).",
+        (f"Made by `make results`; assembled on {machine()}, commit {commit()}. Dataset: UA-Net-mini `demo`, seed 0 "
+        "(our procedural benchmark, not the paper's UA-Net: compare trends, not absolute numbers)."),
         "",
     ]
     sections = (

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 import typer
@@ -12,7 +12,6 @@ import typer
 from uniact_core.errors import UniactInputError
 from uniact_core.options import name_values
 from uniact_core.paths import models_dir
-
 
 MAX_GENERATE_SECONDS = 600.0  # a 10-minute motion from one instruction is already far beyond the training windows
 MAX_TEMPERATURE = 10.0  # sampling at a higher temperature is uniform noise
@@ -32,9 +31,9 @@ def boosts(items: list[str]) -> dict[str, int]:
 
 def train_generator_command(
     data: Path = typer.Option(..., "--data", help="Dataset directory (uniact data synth)."),
-    out: Optional[Path] = typer.Option(None, "--out", help="Checkpoint directory [default: models/generator]."),
+    out: Path | None = typer.Option(None, "--out", help="Checkpoint directory [default: models/generator]."),
     tokenizer: list[str] = typer.Option([], "--tokenizer", help="MODALITY=DIR: train on this tokenizer checkpoint instead of the installed one (ablations)."),
-    base_model: Optional[Path] = typer.Option(None, "--base-model", help="Local Qwen2/2.5 checkpoint to fine-tune."),
+    base_model: Path | None = typer.Option(None, "--base-model", help="Local Qwen2/2.5 checkpoint to fine-tune."),
     lora: bool = typer.Option(False, "--lora", help="Fine-tune the base model with peft LoRA adapters."),
     steps: int = typer.Option(2000, "--steps"),
     batch_size: int = typer.Option(16, "--batch-size"),
@@ -81,22 +80,22 @@ def unseen_share(generator, text: str) -> float:
 def generate_command(
     instructions: dict[str, str],
     compose: bool = typer.Option(False, "--compose", help="Upper body from the text instruction, lower body from the others (e.g. --trajectory)."),
-    model: Optional[Path] = typer.Option(None, "--model", help="Generator directory [default: the shipped demo model]."),
-    seconds: Optional[float] = typer.Option(None, "--seconds", help="Maximum duration."),
+    model: Path | None = typer.Option(None, "--model", help="Generator directory [default: the shipped demo model]."),
+    seconds: float | None = typer.Option(None, "--seconds", help="Maximum duration."),
     seed: int = typer.Option(0, "--seed"),
     temperature: float = typer.Option(0.8, "--temperature"),
     out: Path = typer.Option(..., "--out", help="Where to write the MotionClip (.npz, 30 fps)."),
-    render: Optional[Path] = typer.Option(None, "--render", help="Also render it (.mp4, .gif or .png)."),
+    render: Path | None = typer.Option(None, "--render", help="Also render it (.mp4, .gif or .png)."),
 ) -> None:
     """Generate a G1 motion from any subset of the instructions the installed modalities offer.
 
     Every condition modality a plugin registers adds its own option here.
     """
+    from uniact_core import limits
+    from uniact_core.atomic import check_output
     from uniact_core.dataset.compose import compose_body_parts
     from uniact_core.generator.model import MotionGenerator
     from uniact_core.generator.sampling import Sampling, Timing, generate_conditioned, stream_frames
-    from uniact_core import limits
-    from uniact_core.atomic import check_output
     from uniact_core.motion import MotionClip
 
     # Every argument is checked before the model loads: a bad --render or --out found after
@@ -135,7 +134,7 @@ def generate_command(
         if not (upper_part and lower_part):
             raise UniactInputError("--compose needs a text instruction and another one (e.g. --trajectory) for the lower body")
         upper, t1, n1 = run(upper_part)
-        lower, t2, n2 = run(lower_part)
+        lower, _t2, n2 = run(lower_part)
         clip, timing, n = compose_body_parts(upper, lower), t1, n1 + n2
     else:
         clip, timing, n = run(conditions)

@@ -128,7 +128,7 @@ class IdMap:
         self.lookup[self.global_ids] = np.arange(len(self.global_ids))
 
     @classmethod
-    def identity(cls, vocab_size: int) -> "IdMap":
+    def identity(cls, vocab_size: int) -> IdMap:
         return cls(np.arange(vocab_size), vocab_size)
 
     def __len__(self) -> int:
@@ -241,7 +241,7 @@ class MotionGenerator:
         return out
 
     @classmethod
-    def load(cls, path: str | os.PathLike, vocab: UnifiedVocabulary | None = None, registry=None) -> "MotionGenerator":
+    def load(cls, path: str | os.PathLike, vocab: UnifiedVocabulary | None = None, registry=None) -> MotionGenerator:
         """The generator at ``path``, on ``vocab`` if given, else on the installed plugins' vocabulary
         with the checkpoint's recorded tokenizers swapped in where the installed ones differ."""
         from transformers import AutoModelForCausalLM

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import Iterator
 
 import numpy as np
 import torch
@@ -83,10 +83,11 @@ def generate_tokens(
     history: np.ndarray | None = None,
     max_tokens: int = 180,
     min_tokens: int = 0,
-    sampling: Sampling = Sampling(),
+    sampling: Sampling | None = None,
     timing: Timing | None = None,
 ) -> Iterator[int]:
     """Yield local target codes until ``<EOM>`` (not before ``min_tokens``) or ``max_tokens``."""
+    sampling = sampling or Sampling()
     lm = generator.base_lm().eval()
     rng = torch.Generator().manual_seed(sampling.seed)
     rows = torch.from_numpy(generator.target_rows())
@@ -123,7 +124,7 @@ def generate_conditioned(
     target_rate: float,
     history: np.ndarray | None = None,
     max_seconds: float | None = None,
-    sampling: Sampling = Sampling(),
+    sampling: Sampling | None = None,
     timing: Timing | None = None,
 ) -> Iterator[int]:
     """Generation for any condition set, sliding the window over long music/trajectory conditions.
@@ -131,10 +132,11 @@ def generate_conditioned(
     Timed conditions (a rate) fix the motion's length: ``<EOM>`` is masked until it is covered.
     Windows after the first keep the last 10 motion tokens as history, so the motion is seamless.
     """
+    sampling = sampling or Sampling()
     timed = {m: r for m, r in rates.items() if r is not None and m in conditions}
     window = generator.spec.window_seconds
     if not timed:
-        limit = int(round((max_seconds or generator.spec.max_seconds) * target_rate))
+        limit = round((max_seconds or generator.spec.max_seconds) * target_rate)
         yield from generate_tokens(generator, conditions, history, limit, 0, sampling, timing)
         return
     duration = min(len(conditions[m]) / r for m, r in timed.items())
@@ -145,10 +147,10 @@ def generate_conditioned(
     while start < duration - 1e-6:
         stop = min(duration, start + window)
         window_conditions = {
-            m: (codes[int(round(start * timed[m])) : int(round(stop * timed[m]))] if m in timed else codes)
+            m: (codes[round(start * timed[m]) : round(stop * timed[m])] if m in timed else codes)
             for m, codes in conditions.items()
         }
-        n = int(round((stop - start) * target_rate))
+        n = round((stop - start) * target_rate)
         hist = np.asarray(produced[-HISTORY_TOKENS:]) if produced else None
         for token in generate_tokens(generator, window_conditions, hist, n, n, sampling, timing):
             produced.append(token)

@@ -80,7 +80,7 @@ def window_examples(
 ) -> list[Example]:
     """Examples from one clip: whole clip if it fits the window, else random aligned windows."""
     n_target = len(clip.target)
-    window = max(1, int(round(window_seconds * clip.target_rate)))
+    window = max(1, round(window_seconds * clip.target_rate))
     texts = clip.texts
     examples = []
     starts = [0] if n_target <= window else sorted(rng.integers(0, n_target - window + 1, size=max(1, 2 * n_target // window)).tolist())
@@ -93,7 +93,7 @@ def window_examples(
             if rate is None:
                 conditions[modality] = codes
             else:
-                a, b = int(round(t0 * rate)), int(round(t1 * rate))
+                a, b = round(t0 * rate), round(t1 * rate)
                 if b > a:
                     conditions[modality] = codes[a:b]
         if texts and rng.random() >= text_dropout:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 
@@ -11,18 +10,18 @@ import typer
 def track_command(
     reference: Path = typer.Argument(..., help="Reference MotionClip .npz (29 joint positions)."),
     tracker: str = typer.Option("holosoma-wbt", "--tracker", help="Tracker name (see `uniact plugins`)."),
-    policy: Optional[Path] = typer.Option(None, "--policy", help="ONNX policy file for policy trackers."),
+    policy: Path | None = typer.Option(None, "--policy", help="ONNX policy file for policy trackers."),
     seed: int = typer.Option(0, "--seed"),
     out: Path = typer.Option(Path("result.npz"), "--out", help="Where to write the result .npz."),
-    render: Optional[Path] = typer.Option(None, "--render", help="Reference beside the tracked robot (.mp4, .gif or .png)."),
+    render: Path | None = typer.Option(None, "--render", help="Reference beside the tracked robot (.mp4, .gif or .png)."),
     size: str = typer.Option("640x480", "--size", help="--render: size of each panel, WIDTHxHEIGHT."),
     camera: str = typer.Option("follow", "--camera", help="--render: follow, side or front."),
-    trajectory: Optional[Path] = typer.Option(None, "--trajectory", help="--render: target path drawn on the floor."),
+    trajectory: Path | None = typer.Option(None, "--trajectory", help="--render: target path drawn on the floor."),
 ) -> None:
     """Track a reference in MuJoCo (the core's G1 judge) and write what the robot did."""
+    from uniact_core.atomic import check_output
     from uniact_core.motion import MotionClip
     from uniact_core.plugins import get_registry
-    from uniact_core.atomic import check_output
     from uniact_core.sim.metrics import save_result, track_clip
 
     # Outputs first: a read-only or directory --out found after a whole simulation wastes it.

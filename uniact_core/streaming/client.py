@@ -12,16 +12,17 @@
 
 from __future__ import annotations
 
-import contextlib
 import asyncio
+import contextlib
 import json
 import logging
 import threading
 import time
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -255,7 +256,7 @@ class StreamClient:
         self._thread: threading.Thread | None = None
 
     # -- lifecycle --------------------------------------------------------------------------------
-    def start(self, wait: bool = True) -> "StreamClient":
+    def start(self, wait: bool = True) -> StreamClient:
         self._thread = threading.Thread(target=lambda: asyncio.run(self._main()), name="uniact-client", daemon=True)
         self._thread.start()
         if wait:
@@ -276,15 +277,15 @@ class StreamClient:
         if self._thread is not None:
             self._thread.join(timeout)
 
-    def __enter__(self) -> "StreamClient":
+    def __enter__(self) -> StreamClient:  # noqa: PYI034 - typing.Self needs Python 3.11
         return self.start()
 
-    def __exit__(self, *exc: Any) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     async def _main(self) -> None:
-        from websockets.asyncio.client import connect
         import websockets
+        from websockets.asyncio.client import connect
 
         self._loop = asyncio.get_running_loop()
         attempt, delay = 0, 0.2
@@ -314,7 +315,7 @@ class StreamClient:
                     self.error = self.error if not self.reconnect else f"{type(exc).__name__}: {exc}"
                     if self._closing or not self.reconnect:
                         return
-                except Exception as exc:  # a bad URL and the like: retrying cannot help
+                except Exception as exc:  # noqa: BLE001 - a bad URL and the like: retrying cannot help
                     self.error = f"{type(exc).__name__}: {exc}"
                     return
                 finally:
@@ -508,7 +509,7 @@ def client_command(
         raise UniactError(f"server error: {errors[0]}")
     typer.echo(f"executed {len(executed)} ticks ({len(executed) * CONTROL_PERIOD:.2f} s), received {stats['received']} frames, "
                f"underruns {stats['underruns']}, gaps {stats['gaps']}, mean tick {1000 * player.mean_period():.2f} ms"
-               + (", interrupted" if interrupted else "") + (f", robot fell" if state["fell"] else ""))  # fmt: skip
+               + (", interrupted" if interrupted else "") + (", robot fell" if state["fell"] else ""))  # fmt: skip
     if record is not None and executed:
         meta = {"source": url, "instructions": dict(instructions), "tracker": track, **stats}
         MotionClip(np.stack(executed), 1.0 / CONTROL_PERIOD, meta=meta).save(record)

@@ -104,7 +104,7 @@ def measure_chunk(generator, chunk: int, instructions: int, registry=None, track
         sent_at: dict[int, float] = {}
         for i in range(instructions):
             sent = client.instruct(text=TEXTS[(i + 1) % len(TEXTS)], seconds=60, min_seconds=60, seed=seed + i + 1)
-            started = client.wait_event(lambda e, n=i: e.get("type") == "started" and e.get("id") not in sent_at.values() and e["_recv"] >= sent, 30)
+            started = client.wait_event(lambda e, sent=sent: e.get("type") == "started" and e.get("id") not in sent_at.values() and e["_recv"] >= sent, 30)
             sent_at[i] = started["id"]
             samples["transmission_ms"].append(1000 * (started["_recv"] - started["server_time"]))
             with lock:
@@ -146,14 +146,14 @@ def summarize(result: dict[str, Any]) -> dict[str, Any]:
     for key, _ in COLUMNS:
         values = np.asarray(result["samples"][key], dtype=np.float64)
         out[key] = {"median": float(np.median(values)) if len(values) else None,
-                    "p95": float(np.percentile(values, 95)) if len(values) else None, "n": int(len(values))}  # fmt: skip
+                    "p95": float(np.percentile(values, 95)) if len(values) else None, "n": len(values)}  # fmt: skip
     return out
 
 
 def markdown_table(summaries: list[dict[str, Any]], title: str) -> str:
     head = "| chunk | " + " | ".join(name for _, name in COLUMNS) + " |"
     lines = [f"**{title}** — ms, median / p95", "", head, "|" + "---|" * (len(COLUMNS) + 1)]
-    fmt = lambda s: "-" if s["median"] is None else f"{s['median']:.2f} / {s['p95']:.2f}"  # noqa: E731
+    fmt = lambda s: "-" if s["median"] is None else f"{s['median']:.2f} / {s['p95']:.2f}"
     for s in summaries:
         lines.append(f"| {s['chunk']} | " + " | ".join(fmt(s[k]) for k, _ in COLUMNS) + " |")
     lines.append("| paper (H100) | " + " | ".join(f"{PAPER_H100[k]:g}" for k, _ in COLUMNS) + " |")

@@ -17,9 +17,9 @@ Every protocol violation is answered by an ``error`` event and a log line; the s
 
 from __future__ import annotations
 
-import contextlib
 import asyncio
 import concurrent.futures
+import contextlib
 import hmac
 import itertools
 import json
@@ -132,7 +132,7 @@ class InstructionTiming:
     decode_s: list[float] = field(default_factory=list)
 
     def as_dict(self) -> dict[str, Any]:
-        ms = lambda t: None if t is None else round(1000 * (t - self.received), 3)  # noqa: E731
+        ms = lambda t: None if t is None else round(1000 * (t - self.received), 3)
         return {
             "first_token_ms": ms(self.first_token),
             "first_frame_ms": ms(self.first_frame),
@@ -185,7 +185,7 @@ class Session:
 
     _ids = itertools.count(1)
 
-    def __init__(self, server: "StreamServer", websocket, loop: asyncio.AbstractEventLoop):
+    def __init__(self, server: StreamServer, websocket, loop: asyncio.AbstractEventLoop):
         self.id = next(self._ids)
         self.server, self.ws, self.loop = server, websocket, loop
         self.config = server.config
@@ -212,7 +212,7 @@ class Session:
         try:
             host, port = self.ws.remote_address[:2]
             return f"{host}:{port}"
-        except Exception:
+        except (AttributeError, TypeError, ValueError):  # no socket (closed, or a test double)
             return "?"
 
     def submit(self, item: Instruction | _Stop) -> None:
@@ -416,7 +416,7 @@ class Session:
         return self._emit(np.asarray(frames, dtype=np.float32), first, timing)
 
 
-_CAPACITY_CACHE: dict[tuple[int, int], "Capacity"] = {}
+_CAPACITY_CACHE: dict[tuple[int, int], Capacity] = {}
 
 
 @dataclass
@@ -476,7 +476,7 @@ class StreamServer:
         self.capacity: Capacity | None = None  # measured on the first start (or set by a test)
 
     # -- admission control -----------------------------------------------------------------------
-    def measure_capacity(self, seconds: float = 1.0) -> "Capacity":
+    def measure_capacity(self, seconds: float = 1.0) -> Capacity:
         """Generation rate of this machine for this model: one session's work (prompt, tokens,
         decoder pushes, frame packing) run for ``seconds``; see :class:`Capacity`."""
         from uniact_core.generator.sampling import Sampling, generate_tokens
@@ -584,8 +584,8 @@ class StreamServer:
         timed = [m for m, r in self.rates.items() if r is not None and m in conditions]
         if timed:
             return generate_conditioned(self.generator, conditions, self.rates, self.token_rate, hist, seconds, sampling)
-        n = max(1, int(round(seconds * self.token_rate)))
-        return generate_tokens(self.generator, conditions, hist, n, int(round(min_seconds * self.token_rate)), sampling)
+        n = max(1, round(seconds * self.token_rate))
+        return generate_tokens(self.generator, conditions, hist, n, round(min_seconds * self.token_rate), sampling)
 
     # -- connections ------------------------------------------------------------------------------
     def _authorized_header(self, websocket) -> bool | None:
@@ -815,9 +815,8 @@ def serve_command(
     lead: float = DEFAULT_LEAD,
     max_sessions: int | None = None,
 ) -> None:
-    import typer
-
     import torch
+    import typer
 
     torch.set_num_threads(1)  # inference is serialized under one lock: one thread avoids oversubscription
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")

@@ -120,9 +120,8 @@ class TrackedSession:
     async def run(self) -> None:
         import websockets
 
-        from uniact_core.streaming.client import Player
-
         from uniact_core.errors import UniactError
+        from uniact_core.streaming.client import Player
 
         try:
             await asyncio.to_thread(self.client.start)
@@ -159,7 +158,7 @@ class TrackedSession:
         if kind in FORWARDED:
             try:
                 self.client.send(data)
-            except Exception as exc:  # the loopback connection is gone: tell the page
+            except Exception as exc:  # noqa: BLE001 - the loopback connection is gone: tell the page
                 return {"type": "error", "message": f"tracked mode lost its stream: {exc}"}
             return None
         return {"type": "error", "message": f"unknown message type {kind!r} (expected instruct, stop, ping or auth)"}

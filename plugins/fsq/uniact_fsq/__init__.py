@@ -19,7 +19,6 @@ __all__ = ["register_commands"]
 @hookimpl
 def register_commands(app):
     from uniact_core.cli import group
-
     from uniact_fsq.commands import train_tokenizer_command
 
     group(app, "train").command("tokenizer")(train_tokenizer_command)

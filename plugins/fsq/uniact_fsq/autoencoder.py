@@ -43,11 +43,11 @@ from torch import Tensor, nn
 from uniact_fsq.fsq import FSQ
 
 __all__ = [
-    "FSQConfig",
-    "FSQAutoencoder",
     "ChunkedDecoder",
-    "StreamingEncoder",
     "ConvCache",
+    "FSQAutoencoder",
+    "FSQConfig",
+    "StreamingEncoder",
 ]
 
 #: Per-layer streaming state: each causal convolution keeps its last ``left_pad`` input steps,
@@ -107,7 +107,7 @@ class FSQConfig:
         return d
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "FSQConfig":
+    def from_dict(cls, d: dict[str, Any]) -> FSQConfig:
         """Inverse of :meth:`to_dict`; unknown keys are an error so stale checkpoints are noticed."""
         fields = {f.name for f in dataclasses.fields(cls)}
         unknown = set(d) - fields
@@ -352,7 +352,7 @@ class FSQAutoencoder(nn.Module):
         return {"config": self.config.to_dict(), "state_dict": self.state_dict()}
 
     @classmethod
-    def from_checkpoint(cls, ckpt: dict[str, Any], map_location: str | torch.device = "cpu") -> "FSQAutoencoder":
+    def from_checkpoint(cls, ckpt: dict[str, Any], map_location: str | torch.device = "cpu") -> FSQAutoencoder:
         """Rebuild a model from :meth:`checkpoint` output (e.g. after ``torch.load``)."""
         model = cls(FSQConfig.from_dict(ckpt["config"]))
         state = {k: v.to(map_location) for k, v in ckpt["state_dict"].items()}

@@ -2,7 +2,6 @@
 Imports the core and the uniact_fsq library, never another plugin."""
 
 from uniact_core.hookspecs import hookimpl
-
 from uniact_motion.tokenizer import MotionTokenizer
 
 __all__ = ["MotionTokenizer"]

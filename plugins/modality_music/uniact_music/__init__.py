@@ -2,7 +2,6 @@
 Imports the core, the uniact_fsq library and librosa, never another plugin."""
 
 from uniact_core.hookspecs import hookimpl
-
 from uniact_music.features import music_features
 from uniact_music.tokenizer import MusicTokenizer
 

@@ -43,7 +43,7 @@ def from_message(tokenizer, spec: Any, context: MessageContext) -> tuple[Any, in
             audio, sr = sf.read(io.BytesIO(raw), dtype="float32", always_2d=True)
         except UniactInputError:
             raise
-        except Exception as exc:  # libsndfile raises several types for garbage
+        except Exception as exc:  # noqa: BLE001 - libsndfile raises several types for garbage
             raise UniactInputError(f"{field}: cannot decode the audio bytes (WAV/FLAC/OGG expected): {exc}") from None
         audio = audio.mean(axis=1)
     if len(audio) / sr > max_seconds:

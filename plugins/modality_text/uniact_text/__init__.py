@@ -2,10 +2,9 @@
 Imports the core and tiktoken / transformers' tokenizers, never another plugin."""
 
 from uniact_core.hookspecs import hookimpl
-
 from uniact_text.tokenizer import QWEN25_SPECIAL_TOKENS, QwenTextTokenizer
 
-__all__ = ["QwenTextTokenizer", "QWEN25_SPECIAL_TOKENS"]
+__all__ = ["QWEN25_SPECIAL_TOKENS", "QwenTextTokenizer"]
 
 
 @hookimpl

@@ -96,19 +96,19 @@ class QwenTextTokenizer(TextTokenizer):
         self.allowed = allowed
 
     @classmethod
-    def from_rank_file(cls, path: str | os.PathLike | None = None) -> "QwenTextTokenizer":
+    def from_rank_file(cls, path: str | os.PathLike | None = None) -> QwenTextTokenizer:
         path = Path(path) if path else default_rank_file()
         ranks = read_tiktoken_ranks(path)
         specials = {tok: len(ranks) + i for i, tok in enumerate(QWEN25_SPECIAL_TOKENS)}
         return cls(ranks, specials, source=str(path))
 
     @classmethod
-    def from_hf_dir(cls, path: str | os.PathLike) -> "QwenTextTokenizer":
+    def from_hf_dir(cls, path: str | os.PathLike) -> QwenTextTokenizer:
         ranks, specials = read_hf_tokenizer_dir(Path(path))
         return cls(ranks, specials, source=str(path))
 
     @classmethod
-    def from_environment(cls) -> "QwenTextTokenizer":
+    def from_environment(cls) -> QwenTextTokenizer:
         """The tokenizer named by ``UNIACT_TEXT_TOKENIZER`` (an HF directory), else Qwen2.5's ranks."""
         hf_dir = os.environ.get("UNIACT_TEXT_TOKENIZER")
         return cls.from_hf_dir(hf_dir) if hf_dir else cls.from_rank_file()
@@ -122,7 +122,7 @@ class QwenTextTokenizer(TextTokenizer):
     def special_tokens(self) -> dict[str, int]:
         return dict(self._specials)
 
-    def restricted(self, num_kept: int, allowed: frozenset[int] | None = None) -> "QwenTextTokenizer":
+    def restricted(self, num_kept: int, allowed: frozenset[int] | None = None) -> QwenTextTokenizer:
         if not 256 <= num_kept <= len(self._ranks):
             raise UniactInputError(f"cannot keep {num_kept} of {len(self._ranks)} text ranks")
         if self.allowed is not None:

@@ -2,10 +2,9 @@
 Imports the core only, never another plugin."""
 
 from uniact_core.hookspecs import hookimpl
-
 from uniact_trajectory.tokenizer import Trajectory, TrajectoryStreamEncoder, TrajectoryTokenizer
 
-__all__ = ["Trajectory", "TrajectoryTokenizer", "TrajectoryStreamEncoder"]
+__all__ = ["Trajectory", "TrajectoryStreamEncoder", "TrajectoryTokenizer"]
 
 
 @hookimpl

@@ -13,9 +13,10 @@ from __future__ import annotations
 import csv
 import math
 import os
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Iterator
+from typing import Any
 
 import numpy as np
 
@@ -26,7 +27,7 @@ from uniact_core.tokenizer import Instruction, MessageContext, ModalityTokenizer
 
 TOKEN_FPS = 5.0
 BIN_DEGREES = 6.0
-NUM_BINS = int(round(360.0 / BIN_DEGREES))
+NUM_BINS = round(360.0 / BIN_DEGREES)
 MAX_POINTS = 1_000_000  # a path this long (~9 h at 30 Hz) is a mistake, not a walk; also bounds the 5 FPS resampling
 
 
@@ -84,7 +85,7 @@ class Trajectory:
 
     @classmethod
     def from_waypoints(cls, waypoints: np.ndarray, speed: float, heading: float | None = None,
-                       max_points: int = MAX_POINTS) -> "Trajectory":  # fmt: skip
+                       max_points: int = MAX_POINTS) -> Trajectory:  # fmt: skip
         """Walk the polyline through ``waypoints`` at constant ``speed`` (m/s), sampled at 5 FPS
         (at most ``max_points`` samples, checked before they are allocated)."""
         points = np.asarray(waypoints, dtype=np.float64)
@@ -166,7 +167,7 @@ class TrajectoryStreamEncoder:
                     self._heading = direction
                 else:
                     change = 0.0
-                codes.append(int(round(math.degrees(change) / BIN_DEGREES)) % NUM_BINS)
+                codes.append(round(math.degrees(change) / BIN_DEGREES) % NUM_BINS)
             self._prev_sample = point
         return np.asarray(codes, dtype=np.int64)
 

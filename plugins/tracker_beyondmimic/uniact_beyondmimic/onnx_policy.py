@@ -148,7 +148,7 @@ class OnnxPolicy:
         options.inter_op_num_threads = threads
         try:
             self.session = ort.InferenceSession(data, options, providers=["CPUExecutionProvider"])
-        except Exception as exc:  # onnxruntime raises InvalidProtobuf, Fail, ... for a file that is not a model
+        except Exception as exc:  # noqa: BLE001 - onnxruntime raises InvalidProtobuf, Fail, ... for a file that is not a model
             reason = str(exc).split(" : ")[-1].strip() or type(exc).__name__
             raise PolicyFormatError(f"{what} is not a loadable ONNX model ({reason})") from None
         self.metadata = {k: _value(v) for k, v in self.session.get_modelmeta().custom_metadata_map.items()}

@@ -16,9 +16,9 @@ import subprocess
 import sys
 import tarfile
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Sequence
 
 import numpy as np
 
@@ -45,7 +45,7 @@ def real_root() -> Path:
 
 def _run(command: Sequence[str], what: str, timeout: float = 3600) -> None:
     try:
-        result = subprocess.run(list(command), capture_output=True, text=True, timeout=timeout)
+        result = subprocess.run(list(command), check=False, capture_output=True, text=True, timeout=timeout)
     except (OSError, subprocess.TimeoutExpired) as error:
         raise AssetUnavailableError(f"{what} failed: {error}") from error
     if result.returncode != 0:
@@ -197,12 +197,12 @@ def retarget(entries: Sequence[RealSource], workers: int, minutes: float | None,
             job = queue.pop(0)
             out = piece_path(job.entry, job.start, job.stop)
             out.parent.mkdir(parents=True, exist_ok=True)
-            log = open(logs / f"{job.entry.name}-{job.start:06d}.log", "w")
+            log = open(logs / f"{job.entry.name}-{job.start:06d}.log", "w")  # noqa: SIM115 - the child keeps it; closed below
             command = [str(python), str(WORKER), "--package", str(package), "--kind", job.entry.kind,
                        "--input", str(input_file(job.entry, package)), "--start", str(job.start),
                        "--stop", str(job.stop), "--out", str(out)]  # fmt: skip
             # Niced: a build runs for hours in the background beside interactive work.
-            process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, preexec_fn=lambda: os.nice(5))
+            process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, preexec_fn=lambda: os.nice(5))  # noqa: PLW1509 - only os.nice, async-signal-safe
             _pid_file(job).write_text(str(process.pid))
             running.append((job, process, time.monotonic()))
             log.close()

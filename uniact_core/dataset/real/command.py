@@ -3,16 +3,15 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 
 
 def data_real_command(
-    out: Optional[Path] = typer.Option(None, "--out", help="Corpus directory to write (replaced atomically)."),
-    sources: Optional[str] = typer.Option(None, "--sources", help="Comma-separated source names (default: all)."),
+    out: Path | None = typer.Option(None, "--out", help="Corpus directory to write (replaced atomically)."),
+    sources: str | None = typer.Option(None, "--sources", help="Comma-separated source names (default: all)."),
     workers: int = typer.Option(2, "--workers", min=1, max=64, help="Retargeting processes at a time."),
-    minutes: Optional[float] = typer.Option(None, "--minutes", min=0.0,
+    minutes: float | None = typer.Option(None, "--minutes", min=0.0,
                                             help="Start no new piece after this many minutes (resume later)."),
     retarget: bool = typer.Option(True, "--retarget/--no-retarget",
                                   help="--no-retarget writes the corpus from the pieces already in the cache."),
