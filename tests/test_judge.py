@@ -188,3 +188,14 @@ def test_tutorial_tracker_installed_beside_ours_is_judged_like_ours(tmp_path):
         assert "fell=False" in proc.stdout
     with np.load(outputs["my-policy"]) as mine, np.load(outputs["beyondmimic"]) as ours:
         np.testing.assert_array_equal(mine["dof_pos"], ours["dof_pos"])
+
+
+def test_an_option_a_tracker_does_not_take_is_one_input_error(registry, tmp_path):
+    from uniact_core.errors import UniactInputError
+
+    with pytest.raises(UniactInputError, match="'liar' does not take policy"):
+        registry.tracker("liar", policy="x.onnx")
+    ref = tmp_path / "stand.npz"
+    standing(0.5).save(ref)
+    proc = run_cli("track", str(ref), "--tracker", "liar", "--policy", "x.onnx", env=_liar_distribution(tmp_path))
+    assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr

@@ -10,6 +10,7 @@ Environment:
 
 from __future__ import annotations
 
+import inspect
 import os
 import threading
 from collections.abc import Callable
@@ -20,7 +21,7 @@ from typing import TYPE_CHECKING, Any
 import pluggy
 
 from uniact_core import hookspecs
-from uniact_core.errors import PluginConflictError, PluginError, UniactError
+from uniact_core.errors import PluginConflictError, PluginError, UniactError, UniactInputError
 from uniact_core.tokenizer import ModalityTokenizer
 from uniact_core.tracker import Tracker
 
@@ -144,6 +145,12 @@ class Registry:
             entry = self.trackers[name]
         except KeyError:
             raise PluginError(f"unknown tracker {name!r}; loaded: {', '.join(sorted(self.trackers)) or 'none'}") from None
+        try:  # an option the tracker does not take is the user's mistake: say which, in one line
+            inspect.signature(entry.factory).bind(**options)
+        except TypeError as exc:
+            raise UniactInputError(f"tracker {name!r} does not take {', '.join(sorted(options))}: {exc}") from None
+        except ValueError:  # no signature to check (a builtin): let the call decide
+            pass
         controller = entry.factory(**options)
         if not isinstance(controller, Tracker):
             raise PluginError(f"tracker {name!r} of {_who(entry.plugin)}: its factory returned {controller!r}, "
