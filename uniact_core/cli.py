@@ -202,6 +202,15 @@ def dataset_summary(data: Path) -> dict[str, Any]:
         if genres:
             entry["genres"] = dict(sorted(genres.items()))
         summary["modalities"][modality] = entry
+    sources: dict[str, dict[str, Any]] = {}  # real corpora: clips say which capture they come from
+    for clip in dataset:
+        if "source" in clip.labels:
+            row = sources.setdefault(clip.labels["source"], {"clips": 0, "hours": 0.0, "split": clip.split})
+            row["clips"] += 1
+            row["hours"] = round(row["hours"] + clip.duration / 3600, 4)
+    if sources:
+        summary["sources"] = sources
+        summary["missing"] = dataset.info.get("missing", [])
     return summary
 
 
@@ -226,6 +235,15 @@ def data_show_command(
         table.add_row(modality, str(entry["clips"]), f"{entry['hours']:.2f}", f"{entry['train']}/{entry['test']}",
                       str(entry["groups"]), "; ".join(details))  # fmt: skip
     console.print(table)
+    if "sources" in summary:
+        by_source = Table(title="sources")
+        for column in ("source", "split", "clips", "hours"):
+            by_source.add_column(column)
+        for name, row in summary["sources"].items():
+            by_source.add_row(name, row["split"], str(row["clips"]), f"{row['hours']:.3f}")
+        console.print(by_source)
+        for line in summary["missing"]:
+            console.print(f"not yet retargeted: {line}")
 
 
 def render_command(

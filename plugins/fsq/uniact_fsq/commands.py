@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Optional
 
+import numpy as np
 import typer
 from rich.console import Console
 
@@ -28,6 +29,9 @@ def train_tokenizer_command(
     causal_encoder: bool = typer.Option(False, "--causal-encoder", help="Left-padded encoder, for live reference motion."),
     denoise: float = typer.Option(0.0, "--denoise", help="Share of windows corrupted by the paper's noise model (motion)."),
     augment: bool = typer.Option(False, "--augment", help="The modality's augmentation (motion: mirroring, speed, amplitude)."),
+    share: Optional[list[float]] = typer.Option(None, "--share", min=0.0,
+        help="Share of training windows per --data, in the same order [default: by duration]."),  # fmt: skip
+    eval_every: int = typer.Option(250, "--eval-every", min=1, help="Steps between validation passes."),
 ) -> None:
     """Train an FSQ tokenizer on a dataset; resumable (run the same command again)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -42,6 +46,8 @@ def train_tokenizer_command(
     tokenizer = get_registry().modality(modality)
     if not isinstance(tokenizer, FSQTokenizer):
         raise UniactInputError(f"modality {modality!r} has no FSQ tokenizer to train")
+    if share and (len(share) != len(data) or sum(share) <= 0):
+        raise UniactInputError(f"--share needs one non-negative value per --data ({len(data)}), not all zero")
     datasets = [Dataset(d) for d in data]
     out = out or tokenizer_checkpoint(modality)
     augmentation = tokenizer.training_augmentation() if augment else None
@@ -51,8 +57,9 @@ def train_tokenizer_command(
     config = training_config(
         levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
         seed=seed, batch_size=batch_size, window=window, causal_encoder=causal_encoder, denoise=denoise,
+        eval_every=eval_every,
         extra={"data": [str(d) for d in data], "datasets": [{"name": d.info.get("name"), "scale": d.info.get("scale"),
-               "seed": d.info.get("seed")} for d in datasets], "augment": augment},
+               "seed": d.info.get("seed")} for d in datasets], "augment": augment, "share": share},
     )  # fmt: skip
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                   TimeRemainingColumn(), console=console) as bar:  # fmt: skip
@@ -71,7 +78,13 @@ def train_tokenizer_command(
             shown = " ".join(f"{k}={v:.4g}" for k, v in metrics.items())
             bar.update(task, completed=step, description=f"training {modality} {shown}")
 
+        weights = None
+        if share:  # each dataset's windows get its share, whatever its duration
+            owner = np.array([datasets.index(d) for d, _ in records["train"]])
+            frames = np.array([len(f) for f in features["train"]], dtype=np.float64)
+            totals = np.bincount(owner, weights=frames, minlength=len(datasets))
+            weights = np.array(share)[owner] / np.maximum(totals[owner], 1.0)
         augment_fn, span = augmentation or (None, 1.0)
         final = train_tokenizer(modality, features["train"], features["test"], tokenizer.feature_fps, config, out,
-                                progress, augment=augment_fn, augment_span=span)  # fmt: skip
+                                progress, augment=augment_fn, augment_span=span, clip_weights=weights)  # fmt: skip
     console.print(f"{modality} tokenizer → {out}: " + ", ".join(f"{k} {v:.4g}" for k, v in final.items()))

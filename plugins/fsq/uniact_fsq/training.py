@@ -61,9 +61,12 @@ def _stats(features: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     return mean.astype(np.float32), std.astype(np.float32)
 
 
-def _windows(features: list[np.ndarray], window: int, batch: int, rng: np.random.Generator) -> np.ndarray:
+def _windows(features: list[np.ndarray], window: int, batch: int, rng: np.random.Generator,
+             clip_weights: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
     lengths = np.array([len(f) for f in features])
     weights = np.maximum(lengths - window + 1, 1).astype(np.float64)
+    if clip_weights is not None:
+        weights = weights * clip_weights
     picks = rng.choice(len(features), size=batch, p=weights / weights.sum())
     out = np.empty((batch, window, features[0].shape[1]), dtype=np.float32)
     for row, i in enumerate(picks):
@@ -113,13 +116,15 @@ def train_tokenizer(
     progress: Callable[[int, dict], None] | None = None,
     augment: Augment | None = None,
     augment_span: float = 1.0,
+    clip_weights: np.ndarray | None = None,
 ) -> dict:
     """Train and write a tokenizer checkpoint directory; returns the final metrics.
 
     With ``augment``, windows of ``ceil(window · augment_span)`` frames are drawn and ``augment``
     turns them into ``window`` frames (the modality's plugin decides what that means: mirroring,
     speed, amplitude for motion). Augmentation happens before the noise model, so the denoising
-    target is the augmented clean window."""
+    target is the augmented clean window. ``clip_weights`` multiplies each clip's chance of giving
+    a window (by default proportional to its length), e.g. to give a small real corpus its share."""
     if not train:
         raise UniactInputError(f"no training clips for the {modality} tokenizer")
     out = Path(out)
@@ -165,10 +170,11 @@ def train_tokenizer(
     model.train()
     while step < config.steps:
         if augment is None:
-            clean = _windows(train_raw, config.window, config.batch_size, rng)
+            clean = _windows(train_raw, config.window, config.batch_size, rng, clip_weights)
         else:
             span = int(math.ceil(config.window * augment_span))
-            clean = augment(_windows(train_raw, span, config.batch_size, rng), config.window, rng).astype(np.float32)
+            clean = augment(_windows(train_raw, span, config.batch_size, rng, clip_weights), config.window, rng)
+            clean = clean.astype(np.float32)
         inputs = clean.copy()
         if config.denoise > 0:
             from uniact_core.dataset.noise import NoiseModel
