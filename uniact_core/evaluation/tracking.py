@@ -44,6 +44,7 @@ from typing import Any
 import numpy as np
 import typer
 
+from uniact_core.dataset.format import FPS as DATASET_FPS
 from uniact_core.motion import MotionClip
 from uniact_core.options import name_values
 from uniact_core.provenance import provenance
@@ -56,7 +57,7 @@ SETTING_TITLES = {
     "unseen": "Unseen motions",
     "reconstruction": "Reconstruction",
 }
-REF_FPS = 30.0  # dataset and tokenizer rate; noise bursts are counted in these frames
+REF_FPS = DATASET_FPS  # dataset and tokenizer rate; noise bursts are counted in these frames
 METRICS = ("mpjpe_cm", "joint_vel_err_rad_s", "body_vel_err_cm_s")
 #: The modality whose tokenizer the "+FSQ" route goes through (found in the plugin registry).
 FSQ_MODALITY = "motion"

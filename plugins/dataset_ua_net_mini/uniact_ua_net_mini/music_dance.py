@@ -27,16 +27,14 @@ from typing import ClassVar
 
 import numpy as np
 
-from uniact_core.dataset.format import Sample
+from uniact_core.dataset.format import FPS, Sample
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
+from uniact_ua_net_mini.plausibility import LIMIT_MARGIN, MAX_JOINT_SPEED
 
 SAMPLE_RATE = 15_360
-FPS = 30.0
 HOP = int(SAMPLE_RATE / FPS)  # 512 audio samples per motion frame
 PEAK = 0.8
-MAX_JOINT_SPEED = 9.0  # rad/s, kept under the 10 rad/s spec with margin
-LIMIT_MARGIN = 0.02  # rad inside the joint limits
 EASE_SECONDS = 0.6
 ACCENT = 1.0  # keyframe scale on downbeats
 OFFBEAT = 0.75  # keyframe scale elsewhere

@@ -27,16 +27,14 @@ from typing import Any
 
 import numpy as np
 
-from uniact_core.dataset.format import Sample
+from uniact_core.dataset.format import FPS, Sample
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
+from uniact_ua_net_mini.plausibility import LIMIT_MARGIN, MAX_JOINT_SPEED
 
-FPS = 30.0
 MIN_DURATION = 3.0
 MAX_DURATION = 10.0
-MAX_JOINT_SPEED = 9.0  # rad/s; the hard requirement is 10
 COMPOSITE_FRACTION = 0.15
-LIMIT_MARGIN = 0.02  # rad kept away from every joint limit
 
 SPEEDS = {"slow": 0.65, "normal": 1.0, "fast": 1.45}
 AMPS = {"slightly": 0.6, "normal": 1.0, "big": 1.25}

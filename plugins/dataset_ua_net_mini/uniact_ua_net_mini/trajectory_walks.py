@@ -41,9 +41,6 @@ from uniact_core.odometry import lower_foot, root_from_stance
 from uniact_core.robot import g1
 from uniact_core.rotations import quat_to_mat, rotate_xy, yaw_quat
 
-# base gait seconds, output seconds per scale (``full`` is the paper's 20 min -> 10 h).
-SCALES = {"tiny": (90.0, 60.0), "demo": (240.0, 1200.0), "full": (1200.0, 36000.0)}
-
 FOOT_SITE = np.array([0.04, 0.0, -0.035])  # sole centre in the ankle-roll frame (the foot sites)
 FUTURE = (20, 40, 60)
 BLEND = 10
