@@ -1,8 +1,9 @@
 """The live viewer in a real browser: headless Chromium (Debian's, driven by Playwright) loads the
 page from ``uniact serve``, types an instruction, and the page's own state must show frames
 arriving and the G1's joints moving. Skips only where Chromium is absent; CI installs it
-(Makefile system-deps) and Playwright (pyproject test extra). Writes docs/img/viewer.png and viewer_tracked.png."""
+(Makefile system-deps) and Playwright (pyproject test extra). With UNIACT_UPDATE_DOCS=1 it rewrites docs/img/viewer.png and viewer_tracked.png."""
 
+import os
 import shutil
 import time
 from pathlib import Path
@@ -60,6 +61,15 @@ def page(server):
         browser.close()
 
 
+def screenshot(name: str):
+    """docs/img/NAME when UNIACT_UPDATE_DOCS=1 (refreshing the docs' pictures), else a temp file:
+    a test run must not modify tracked files."""
+    import tempfile
+
+    folder = ROOT / "docs" / "img" if os.environ.get("UNIACT_UPDATE_DOCS") == "1" else Path(tempfile.mkdtemp())
+    return folder / name
+
+
 def test_typed_instruction_moves_the_robot(page):
     before = page.evaluate("window.uniact.joints")
     page.fill("#text", "wave the right hand twice")
@@ -86,9 +96,7 @@ def test_typed_instruction_moves_the_robot(page):
     spread = np.ptp(np.array(samples), axis=0).max()
     assert moved > 0.1 and spread > 0.05, (moved, spread)  # radians: the robot moved, and kept moving
     assert state["latency"]["first_frame_received_ms"] > 0 and first_frame_s < 30
-    out = ROOT / "docs" / "img" / "viewer.png"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(out))
+    page.screenshot(path=str(screenshot("viewer.png")))
     # A second instruction preempts the first one, with the model warm: the delay a user sees while typing.
     page.fill("#text", "raise the left arm")
     page.click("#send")
@@ -145,4 +153,4 @@ def test_tracked_mode_streams_the_simulated_robot(page):
 
     assert np.ptp(np.array(samples), axis=0).max() > 0.02  # the simulated joints move
     assert page.evaluate("window.uniact.error") is None and not page.errors
-    page.screenshot(path=str(ROOT / "docs" / "img" / "viewer_tracked.png"))
+    page.screenshot(path=str(screenshot("viewer_tracked.png")))
