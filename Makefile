@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 PLUGINS := plugins/fsq plugins/dataset_ua_net_mini plugins/modality_text plugins/modality_motion plugins/modality_music plugins/modality_trajectory plugins/tracker_beyondmimic
 
-.PHONY: install system-deps demo test bench clean models ablations results viewer
+.PHONY: install system-deps demo test bench clean models ablations results real viewer
 
 $(PY):
 	python3 -m venv $(VENV)
@@ -52,6 +52,12 @@ models: install
 	$(VENV)/bin/uniact train generator --data $(DATA) --out models/generator $(GEN_ARGS)
 	$(VENV)/bin/uniact train tracker --out runs/tracker_distill_s0 --iterations 6 --seed 0
 
+# The real G1 corpus: motion capture from PyPI packages retargeted with holosoma-retargeting
+# (hours of CPU from scratch, resumable piece by piece; docs/DATASET.md).
+REAL ?= data/real-g1
+real: install
+	$(VENV)/bin/uniact data real --out $(REAL) --workers 2
+
 # The paper's ablations (Tables 1 and 2): motion tokenizers with 0.25x codes and downsample 4, and a
 # generator on each, trained with the shipped models' commands; plus a denoising tokenizer variant.
 ablations: install
@@ -62,7 +68,8 @@ ablations: install
 	$(VENV)/bin/uniact train generator --data $(DATA) --tokenizer motion=runs/tok_motion_ds4 --out runs/gen_ds4 $(GEN_ARGS)
 
 # The paper's three tables on UA-Net-mini (demo) → docs/RESULTS.md, with machine and commit
-# (needs `make ablations` first: its models are the ablation rows).
+# (needs `make ablations` and `make real` first: the ablation rows, and Table 2 (b) "unseen" is the
+# real corpus's held-out sources in 10 s windows).
 results: install
 	mkdir -p runs/results
 	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --tracker beyondmimic \
@@ -70,6 +77,7 @@ results: install
 		--json-out runs/results/generation.json --md-out runs/results/generation.md
 	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,beyondmimic --noise-scale 0,1,8 --clips 10 \
 		--fsq --variant "0.25x codes=runs/tok_motion_c3840" --variant "downsample 4=runs/tok_motion_ds4" \
+		--unseen $(REAL) --no-dance \
 		--json-out runs/results/tracking.json --md-out runs/results/tracking.md
 	$(VENV)/bin/uniact eval latency --instructions 50 --json-out runs/results/latency.json
 	$(VENV)/bin/uniact eval report --results runs/results --out docs/RESULTS.md

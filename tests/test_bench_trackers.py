@@ -175,3 +175,19 @@ def test_an_interrupted_benchmark_resumes_run_for_run(bench_inputs, table, monke
     assert seen[0] == 5  # the five finished runs were not run again
     assert resumed["runs"] == table["runs"]
     assert not any((tmp_path / "cache" / "resume").iterdir())
+
+
+def test_unseen_set_from_a_dataset_is_its_held_out_sources_only(tmp_path):
+    from uniact_core.dataset.format import Sample, write_dataset
+    from uniact_core.evaluation.tracking import unseen_references
+
+    rng = np.random.default_rng(0)
+    samples, splits = [], {}
+    for name, split in (("train-src", "train"), ("test-src", "test"), ("eval-src", "eval")):
+        clip = MotionClip(0.1 * rng.standard_normal((75, 29)), 30.0)  # 2.5 s: two 1 s pieces each
+        samples.append(Sample("motion", name, clip, labels={"source": name}))
+        splits[f"motion:{name}"] = split
+    data = write_dataset(tmp_path / "real", samples, {"name": "real"}, seed=0, splits=splits)
+    refs = unseen_references(1.0, data, dance=False)
+    assert sorted({r.category for r in refs}) == ["eval-src", "test-src"]
+    assert len(refs) == 4 and all(r.clean.num_frames == 30 for r in refs)

@@ -7,8 +7,10 @@ Settings, each run with every tracker and both routes:
 * ``low_quality`` — test clips of each category (text, music, trajectory) corrupted by the paper's
   noise model (``NoiseModel(scale=s)``, supplement "Robustness analysis"), for every scale of the
   sweep; scale 0 is the clean reference (reported in the sweep, not in Table 2 (a)).
-* ``unseen`` — motion the tokenizer never saw: holosoma's embedded 131.5 s dance cut into
-  ``seconds``-long pieces, plus every MotionClip ``.npz`` under ``unseen_dir`` (cut the same way).
+* ``unseen`` — motion the tokenizer never saw, cut into ``seconds``-long pieces: the held-out
+  sources of a dataset given as ``unseen_dir`` (the real corpus: ``lafan-test2`` and the OMOMO
+  evaluation clip), or every MotionClip ``.npz`` under it; plus holosoma's 131.5 s dance unless
+  left out (tokenizer v2 trains on it, so ``make results`` leaves it out).
 * ``reconstruction`` — clean training clips of each category.
 
 All metrics are measured against the **clean** reference (the noisy or decoded clip is only what
@@ -129,7 +131,21 @@ def unseen_references(
 
         pieces = _pieces(holosoma_dance_clip(), seconds)[:limit]
         refs += [Reference("unseen", "holosoma-dance", f"dance-{i:02d}", p) for i, p in enumerate(pieces)]
-    if unseen_dir is not None:
+    if unseen_dir is not None and (Path(unseen_dir) / "index.json").is_file():
+        # A UniAct dataset (e.g. the real corpus): its held-out clips, i.e. whole sources no model trained on.
+        from uniact_core.dataset.format import Dataset
+
+        dataset = Dataset(unseen_dir)
+        held_out = []
+        for record in dataset.select(split="test") + dataset.select(split="eval"):
+            for i, piece in enumerate(_pieces(dataset.motion(record), seconds)):
+                held_out.append(Reference("unseen", record.labels.get("source", "held-out"), f"{record.id}-{i:02d}", piece))
+        if not held_out:
+            from uniact_core.errors import UniactInputError
+
+            raise UniactInputError(f"{unseen_dir}: the dataset has no held-out (test or eval) clips")
+        refs += held_out[:limit]
+    elif unseen_dir is not None:
         files = sorted(Path(unseen_dir).rglob("*.npz"))
         if not files:
             from uniact_core.errors import UniactInputError
@@ -495,7 +511,7 @@ def markdown(result: dict[str, Any]) -> str:
         "",
     ]  # fmt: skip
     scales = [s for s in cfg["noise_scales"] if s > 0]
-    sources = (("holosoma dance pieces", cfg["unseen_dance"]), ("imported clips", cfg["unseen_dir"]))
+    sources = (("holosoma dance pieces", cfg["unseen_dance"]), (f"held-out clips of `{cfg['unseen_dir']}`", cfg["unseen_dir"]))
     unseen = [name for name, used in sources if used]
     notes = {
         "low_quality": f"{cfg['split']} clips + noise ×" + ", ×".join(f"{s:g}" for s in scales) if scales else "none",
@@ -553,7 +569,8 @@ def bench_trackers_command(
     ),
     clips: int = typer.Option(20, "--clips", help="Clips per category (and per setting)."),
     seconds: float = typer.Option(10.0, "--seconds", help="Clip length (s); unseen motion is cut to pieces this long."),
-    unseen: Path | None = typer.Option(None, "--unseen", help="Folder of MotionClip .npz files (unseen set)."),
+    unseen: Path | None = typer.Option(None, "--unseen",
+        help="Unseen set: a dataset's held-out clips (e.g. data/real-g1) or a folder of MotionClip .npz files."),  # fmt: skip
     no_dance: bool = typer.Option(False, "--no-dance", help="Leave holosoma's dance out of the unseen set."),
     unseen_clips: int | None = typer.Option(
         None, "--unseen-clips", help="At most this many pieces per unseen source (default all)."
