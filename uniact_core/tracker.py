@@ -54,12 +54,17 @@ class Observation:
 
     ``robot`` is a read-only view of the simulated robot (joint state, pelvis and torso
     orientation, body-frame velocities, FK of a reference frame); the reference frame comes with
-    its velocity (given, or finite differences of consecutive frames)."""
+    its velocity (given, or finite differences of consecutive frames). ``ref_root_pos`` /
+    ``ref_root_quat`` are the reference's root in *its own* world frame when the reference has
+    one (imported corpus clips, UA-Net-mini trajectory walks), else ``None``: a tracker that
+    walks a path (``holosoma-loco``) reads its velocity from them."""
 
     robot: RobotView
     ref_dof_pos: np.ndarray  # [29]
     ref_dof_vel: np.ndarray  # [29]
     step: int  # control steps since reset
+    ref_root_pos: np.ndarray | None = None  # [3] reference world frame, or None (joints only)
+    ref_root_quat: np.ndarray | None = None  # [4] wxyz, or None
 
 
 @dataclass(frozen=True)

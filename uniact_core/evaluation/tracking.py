@@ -558,7 +558,7 @@ def _floats(text: str) -> list[float]:
 def bench_trackers_command(
     data: Path = typer.Option(..., "--data", help="UniAct dataset folder (e.g. data/ua-net-mini-demo)."),
     split: str = typer.Option("test", "--split", help="Split of the low-quality (noise sweep) references."),
-    trackers: str = typer.Option("pd,holosoma-wbt,beyondmimic", "--trackers", help="Comma-separated tracker names."),
+    trackers: str = typer.Option("pd,holosoma-wbt,holosoma-loco,beyondmimic", "--trackers", help="Comma-separated tracker names."),
     noise_scale: str = typer.Option("0,1,2,4,8", "--noise-scale", help="Noise-model scales; 0 = clean."),
     fsq: bool = typer.Option(False, "--fsq", help="Also route every reference through the motion tokenizer."),
     tokenizer: Path | None = typer.Option(

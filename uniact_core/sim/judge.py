@@ -80,12 +80,16 @@ class Judge:
         self._prev_ref = ref.copy()
         return out
 
-    def step(self, reference_dof_pos: np.ndarray, reference_dof_vel: np.ndarray | None = None) -> StepResult:
+    def step(self, reference_dof_pos: np.ndarray, reference_dof_vel: np.ndarray | None = None,
+             reference_root_pos: np.ndarray | None = None, reference_root_quat: np.ndarray | None = None) -> StepResult:
         """One control step towards one reference frame ``[29]`` (velocity by finite
-        differences when not given), then the fall rule."""
+        differences when not given), then the fall rule. The reference root (its own world
+        frame), when given, is passed on to the tracker; the fall rule never reads it."""
         ref = np.asarray(reference_dof_pos, dtype=np.float64)
         vel = self._ref_vel(ref, reference_dof_vel)
-        action = self.tracker.act(Observation(self.robot, ref, vel, self._step))
+        root_pos = None if reference_root_pos is None else np.asarray(reference_root_pos, dtype=np.float64)
+        root_quat = None if reference_root_quat is None else np.asarray(reference_root_quat, dtype=np.float64)
+        action = self.tracker.act(Observation(self.robot, ref, vel, self._step, root_pos, root_quat))
         if isinstance(action, Torques):
             self.sim.step_torques(action.tau)
         else:
@@ -104,7 +108,8 @@ class Judge:
         rows, errors = [], []
         fall_step, reason = None, None
         for t in range(ref.num_frames):
-            state = self.step(ref.dof_pos[t], vel[t])
+            root = (None, None) if ref.root_pos is None or ref.root_quat is None else (ref.root_pos[t], ref.root_quat[t])
+            state = self.step(ref.dof_pos[t], vel[t], *root)
             rows.append(state)
             errors.append(float(np.abs(state.dof_pos - ref.dof_pos[t]).mean()))
             if state.fell:

@@ -1,5 +1,5 @@
 """UniAct trackers (controllers the core's judge steps in MuJoCo): PD baseline, holosoma's BeyondMimic-style
-tracker, UniAct's distilled 151-D student, and its DAgger training. Imports the core only. See docs/TRACKERS.md."""
+tracker, holosoma's velocity-command walking policy, UniAct's distilled 151-D student, and its DAgger training. Imports the core only. See docs/TRACKERS.md."""
 
 from uniact_core.hookspecs import hookimpl
 
@@ -19,6 +19,12 @@ def _wbt(**options):
     return HolosomaWBTTracker(**options)
 
 
+def _loco(**options):
+    from uniact_beyondmimic.loco import HolosomaLocoTracker
+
+    return HolosomaLocoTracker(**options)
+
+
 def _student(**options):
     from uniact_beyondmimic.trackers import BeyondMimicTracker
 
@@ -29,6 +35,7 @@ def _student(**options):
 def register_trackers(register):
     register("pd", _pd, "reference joints straight to PD targets (baseline)")
     register("holosoma-wbt", _wbt, "holosoma pretrained whole-body tracker (ONNX, 154-D obs, Apache-2.0)")
+    register("holosoma-loco", _loco, "holosoma pretrained velocity-command walking (ONNX, 100-D obs): legs walk the reference's root velocity, arms and waist from the reference")
     register("beyondmimic", _student, "UniAct tracker, 151-D obs without global orientation (distilled student)")
 
 
