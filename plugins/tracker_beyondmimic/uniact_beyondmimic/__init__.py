@@ -35,7 +35,7 @@ def _student(**options):
 def register_trackers(register):
     register("pd", _pd, "reference joints straight to PD targets (baseline)")
     register("holosoma-wbt", _wbt, "holosoma pretrained whole-body tracker (ONNX, 154-D obs, Apache-2.0)")
-    register("holosoma-loco", _loco, "holosoma pretrained velocity-command walking (ONNX, 100-D obs): legs walk the reference's root velocity, arms and waist from the reference")
+    register("holosoma-loco", _loco, "holosoma pretrained velocity-command walking (ONNX, 100-D obs): legs walk the reference's root velocity, arms from the reference")
     register("beyondmimic", _student, "UniAct tracker, 151-D obs without global orientation (distilled student)")
 
 

@@ -3,7 +3,7 @@
 The policy (``ppo_g1_29dof.onnx`` in the ``holosoma-inference`` wheel) knows nothing of reference
 joints: it walks a planar velocity command (vx, vy in the pelvis heading frame, yaw rate) with a
 1 s gait clock. This tracker turns a reference into that command and lets the policy drive the
-legs; the arms (and the waist, see :data:`REFERENCE_JOINTS`) go to the reference via PD targets.
+legs and waist; the arms (:data:`REFERENCE_JOINTS`) go to the reference via PD targets.
 
 Command derivation, per 50 Hz control step:
 
@@ -49,12 +49,15 @@ LOCO_LAYOUT: list[tuple[str, int, float]] = [
 LOCO_ACTION_SCALE = 0.25  # holosoma's locomotion task: q* = default + 0.25·a for every joint
 GAIT_PERIOD_S = 1.0
 WINDOW_S = 1.0  # reference velocity over one gait cycle (two steps): the pelvis sway cancels
-#: Joints whose PD targets come from the reference rather than the policy: arms and waist. The
-#: waist is the reference's too: walking references keep it near zero, and the policy balanced
-#: as well with it (measured: see docs/TRACKERS.md).
-REFERENCE_JOINTS = tuple(n for n in g1().joint_names if n.startswith(("waist_", "left_shoulder", "left_elbow",
-                                                                         "left_wrist", "right_shoulder", "right_elbow",
-                                                                         "right_wrist")))
+#: Joints whose PD targets come from the reference rather than the policy: the arms. The waist
+#: stays the policy's by default (``reference_waist=True`` hands it over): with the reference's
+#: waist the root path RMSE on UA-Net-mini walks grew from 0.41 to 0.70 m (docs/TRACKERS.md).
+REFERENCE_JOINTS = tuple(n for n in g1().joint_names if n.startswith(("left_shoulder", "left_elbow", "left_wrist",
+                                                                         "right_shoulder", "right_elbow", "right_wrist")))
+WAIST_JOINTS = ("waist_yaw_joint", "waist_roll_joint", "waist_pitch_joint")
+#: Lateral command limit (m/s). The metadata allows ±1, but a lateral command that large (position
+#: feedback asks for it after a turn) makes the policy shuffle instead of walk: RMSE 1.04 → 0.70 m.
+MAX_LATERAL = 0.4
 
 
 def _wrap(angle: np.ndarray | float) -> np.ndarray | float:
@@ -102,12 +105,12 @@ class FootOdometer:
 
 class HolosomaLocoTracker(PolicyTracker):
     """holosoma's velocity-command walking policy following the reference's root velocity; legs
-    from the policy, :data:`REFERENCE_JOINTS` from the reference."""
+    from the policy, :data:`REFERENCE_JOINTS` (and with ``reference_waist`` the waist) from the reference."""
 
     name = "holosoma-loco"
 
     def __init__(self, policy=None, kp_pos: float = 2.0, kp_yaw: float = 1.0, dead_band: float = 0.1,
-                 reference_waist: bool = True) -> None:
+                 reference_waist: bool = False) -> None:
         from uniact_core.holosoma_assets import LOCO_ONNX, holosoma_wheel, read_member, read_onnx_metadata
 
         wheel = holosoma_wheel() if policy is None else None
@@ -123,10 +126,11 @@ class HolosomaLocoTracker(PolicyTracker):
         probe.spec = spec
         super().__init__(probe)
         ranges = meta.get("command_ranges") or {}
-        self.max_lin = np.array([max(np.abs(ranges.get("lin_vel_x", [-1, 1]))), max(np.abs(ranges.get("lin_vel_y", [-1, 1])))])
+        self.max_lin = np.array([max(np.abs(ranges.get("lin_vel_x", [-1, 1]))),
+                                 min(MAX_LATERAL, max(np.abs(ranges.get("lin_vel_y", [-1, 1]))))])
         self.max_ang = float(max(np.abs(ranges.get("ang_vel_yaw", [-1, 1]))))
         self.kp_pos, self.kp_yaw, self.dead_band = float(kp_pos), float(kp_yaw), float(dead_band)
-        joints = REFERENCE_JOINTS if reference_waist else tuple(n for n in REFERENCE_JOINTS if not n.startswith("waist_"))
+        joints = REFERENCE_JOINTS + (WAIST_JOINTS if reference_waist else ())
         self.from_reference = np.array([robot.index(n) for n in joints])
         self.odometer = FootOdometer()
         self._window = max(1, round(WINDOW_S * self.control_hz))

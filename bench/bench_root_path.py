@@ -1,0 +1,70 @@
+"""Root path following of the trackers on UA-Net-mini trajectory walks (the references keep their
+root, so ``holosoma-loco`` walks it; the joint trackers ignore it). ``uniact bench trackers``
+measures joints only; this measures where the pelvis went. Prints a markdown table.
+
+    .venv/bin/python bench/bench_root_path.py --data data/ua-net-mini-demo [--clips 3] [--seconds 10]
+        [--trackers pd,holosoma-wbt,holosoma-loco,beyondmimic]
+
+Root path RMSE (m): the reference's planar root path anchored at the robot's start pose (same
+start point, its start heading turned onto the robot's), against the robot's pelvis xy, over the
+frames tracked before a fall. The clips are the benchmark's (same seeded pick of the test split).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import numpy as np
+
+
+def root_path_rmse(robot_pos: np.ndarray, robot_quat: np.ndarray, ref_pos: np.ndarray, ref_quat: np.ndarray) -> tuple[float, float]:
+    """``(RMSE, final error)`` in metres of the robot's planar path against the reference path
+    anchored at the robot's first pose."""
+    from uniact_core.rotations import rotate_xy, yaw_of
+
+    n = len(robot_pos)
+    turn = yaw_of(robot_quat[0]) - yaw_of(ref_quat[0])
+    target = robot_pos[0, :2] + rotate_xy(turn, ref_pos[:n, :2] - ref_pos[0, :2])
+    err = np.linalg.norm(robot_pos[:, :2] - target, axis=1)
+    return float(np.sqrt((err**2).mean())), float(err[-1])
+
+
+def main() -> None:
+    from uniact_core.dataset.format import Dataset
+    from uniact_core.evaluation.tracking import select_clips
+    from uniact_core.motion import MotionClip
+    from uniact_core.plugins import get_registry
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", default="data/ua-net-mini-demo")
+    parser.add_argument("--split", default="test")
+    parser.add_argument("--clips", type=int, default=3)
+    parser.add_argument("--seconds", type=float, default=10.0)
+    parser.add_argument("--trackers", default="pd,holosoma-wbt,holosoma-loco,beyondmimic")
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args()
+
+    dataset = Dataset(args.data)
+    records = select_clips(dataset, "trajectory", args.split, args.clips, args.seed)
+    refs = []
+    for record in records:
+        clip = dataset.motion(record).resample(50.0)
+        n = min(clip.num_frames, round(args.seconds * 50))
+        refs.append((record.id, MotionClip(clip.dof_pos[:n], 50.0, root_pos=clip.root_pos[:n], root_quat=clip.root_quat[:n])))
+    print("| tracker | clip | path m | no fall | tracked s | root path RMSE m | final error m |")
+    print("|---|---|---|---|---|---|---|")
+    for name in [t.strip() for t in args.trackers.split(",") if t.strip()]:
+        judge = get_registry().tracker(name)
+        for clip_id, ref in refs:
+            result = judge.run(ref, seed=args.seed)
+            rmse, final = root_path_rmse(result.root_pos, result.root_quat, ref.root_pos, ref.root_quat)
+            length = float(np.linalg.norm(np.diff(ref.root_pos[:, :2], axis=0), axis=1).sum())
+            print(f"| {name} | {clip_id} | {length:.2f} | {'yes' if not result.fell else 'no'} | "
+                  f"{len(result.root_pos) / 50:.1f} | {rmse:.2f} | {final:.2f} |", flush=True)  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
