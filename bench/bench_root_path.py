@@ -20,23 +20,12 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import numpy as np
 
 
-def root_path_rmse(robot_pos: np.ndarray, robot_quat: np.ndarray, ref_pos: np.ndarray, ref_quat: np.ndarray) -> tuple[float, float]:
-    """``(RMSE, final error)`` in metres of the robot's planar path against the reference path
-    anchored at the robot's first pose."""
-    from uniact_core.rotations import rotate_xy, yaw_of
-
-    n = len(robot_pos)
-    turn = yaw_of(robot_quat[0]) - yaw_of(ref_quat[0])
-    target = robot_pos[0, :2] + rotate_xy(turn, ref_pos[:n, :2] - ref_pos[0, :2])
-    err = np.linalg.norm(robot_pos[:, :2] - target, axis=1)
-    return float(np.sqrt((err**2).mean())), float(err[-1])
-
-
 def main() -> None:
     from uniact_core.dataset.format import Dataset
     from uniact_core.evaluation.tracking import select_clips
     from uniact_core.motion import MotionClip
     from uniact_core.plugins import get_registry
+    from uniact_core.sim.metrics import root_path_error
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default="data/ua-net-mini-demo")
@@ -60,7 +49,7 @@ def main() -> None:
         judge = get_registry().tracker(name)
         for clip_id, ref in refs:
             result = judge.run(ref, seed=args.seed)
-            rmse, final = root_path_rmse(result.root_pos, result.root_quat, ref.root_pos, ref.root_quat)
+            rmse, final = root_path_error(result.root_pos, result.root_quat, ref.root_pos, ref.root_quat)
             length = float(np.linalg.norm(np.diff(ref.root_pos[:, :2], axis=0), axis=1).sum())
             print(f"| {name} | {clip_id} | {length:.2f} | {'yes' if not result.fell else 'no'} | "
                   f"{len(result.root_pos) / 50:.1f} | {rmse:.2f} | {final:.2f} |", flush=True)  # fmt: skip

@@ -96,3 +96,36 @@ def test_foot_odometer_matches_kinematic_root():
     np.testing.assert_allclose(np.stack([xy for xy, _ in online]), root[:, :2], atol=1e-9)
     np.testing.assert_allclose([y for _, y in online], yaw, atol=1e-9)
     assert np.linalg.norm(root[-1, :2] - root[0, :2]) > 1.0  # it did walk somewhere
+
+
+@needs_holosoma
+def test_joints_only_walk_follows_its_foot_odometry():
+    """A generated walk without a root (what a generator streams): the robot walks the path its
+    stance feet imply."""
+    from uniact_ua_net_mini.trajectory_walks import generate_base_gait
+
+    from uniact_core.odometry import kinematic_root
+    from uniact_core.plugins import get_registry
+    from uniact_core.sim.metrics import root_path_error
+
+    clip = MotionClip(generate_base_gait(np.random.default_rng(5), 6.0).dof, 30.0).resample(50.0)
+    root, yaw = kinematic_root(clip.dof_pos)
+    result = get_registry().tracker("holosoma-loco").run(clip, seed=0)
+    assert not result.fell, result.info
+    rmse, _ = root_path_error(result.root_pos, result.root_quat, root, yaw_quat(yaw))
+    assert rmse < 0.35, f"root path RMSE {rmse:.2f} m against the feet's odometry"
+    assert np.linalg.norm(result.root_pos[-1, :2] - result.root_pos[0, :2]) > 0.7
+
+
+def test_root_path_error_anchors_the_reference_at_the_robot_start():
+    from uniact_core.sim.metrics import root_path_error
+
+    t = np.linspace(0, 1, 11)[:, None]
+    ref_pos = np.array([5.0, 5.0, 0.8]) + t * np.array([0.0, 2.0, 0.0])  # walks +y, facing +y
+    ref_quat = np.tile(yaw_quat(np.pi / 2), (11, 1))
+    robot_quat = np.tile(yaw_quat(0.0), (11, 1))
+    same = t * np.array([2.0, 0.0, 0.0])  # the same walk from the origin, facing +x
+    assert root_path_error(same, robot_quat, ref_pos, ref_quat) == pytest.approx((0.0, 0.0), abs=1e-12)
+    behind = t * np.array([1.0, 0.0, 0.0])  # half as far: error grows to 1 m
+    rmse, final = root_path_error(behind, robot_quat, ref_pos, ref_quat)
+    assert final == pytest.approx(1.0) and rmse == pytest.approx(np.sqrt(np.mean(t[:, 0] ** 2)))

@@ -86,3 +86,17 @@ def save_result(path: str | os.PathLike, result: TrackResult, ref: MotionClip) -
         "frames": len(result.dof_pos), "fell": result.fell, "fall_time_s": fall_time,
         "mean_joint_error": float(m["joint_error"].mean()), "mpjpe_cm": float(m["mpjpe_cm"]),
     }
+
+
+def root_path_error(robot_pos: np.ndarray, robot_quat: np.ndarray, ref_pos: np.ndarray, ref_quat: np.ndarray) -> tuple[float, float]:
+    """``(RMSE, final error)`` (m) of the robot's planar pelvis path ``[T, 3]`` against the
+    reference's root path anchored at the robot's first pose (same start point, the reference's
+    start heading turned onto the robot's): where the robot went, not how its joints moved.
+    The reference needs a root (its own, or :func:`uniact_core.odometry.kinematic_root`)."""
+    from uniact_core.rotations import rotate_xy, yaw_of
+
+    n = len(robot_pos)
+    turn = yaw_of(robot_quat[0]) - yaw_of(ref_quat[0])
+    target = robot_pos[0, :2] + rotate_xy(turn, ref_pos[:n, :2] - ref_pos[0, :2])
+    err = np.linalg.norm(robot_pos[:, :2] - target, axis=1)
+    return float(np.sqrt((err**2).mean())), float(err[-1])
