@@ -77,6 +77,8 @@ def train_tokenizer_command(
         def progress(step: int, metrics: dict) -> None:
             shown = " ".join(f"{k}={v:.4g}" for k, v in metrics.items())
             bar.update(task, completed=step, description=f"training {modality} {shown}")
+            if not console.is_terminal and (step % 50 == 0 or step == steps):  # logs of background runs
+                print(f"step {step}/{steps} {shown}", flush=True)
 
         weights = None
         if share:  # each dataset's windows get its share, whatever its duration

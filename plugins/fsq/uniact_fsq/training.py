@@ -53,11 +53,13 @@ class TokenizerTraining:
     extra: dict = field(default_factory=dict)
 
 
-def _stats(features: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+def _stats(features: list[np.ndarray], clip_weights: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Per-feature mean and std of the frames training windows are drawn from (weighted like them)."""
     stacked = np.concatenate(features, axis=0).astype(np.float64)
-    mean = stacked.mean(axis=0)
+    weights = None if clip_weights is None else np.repeat(clip_weights, [len(f) for f in features])
+    mean = np.average(stacked, axis=0, weights=weights)
     # Constant features (e.g. a joint no clip moves) would divide by ~0.
-    std = np.maximum(stacked.std(axis=0), 1e-3)
+    std = np.maximum(np.sqrt(np.average((stacked - mean) ** 2, axis=0, weights=weights)), 1e-3)
     return mean.astype(np.float32), std.astype(np.float32)
 
 
@@ -130,7 +132,7 @@ def train_tokenizer(
     out = Path(out)
     torch.manual_seed(config.seed)
     rng = np.random.default_rng(config.seed)
-    mean, std = _stats(train)
+    mean, std = _stats(train, clip_weights)
     norm = lambda clips: [((c - mean) / std).astype(np.float32) for c in clips]  # noqa: E731
     val_n = norm(val or train[:8])
     train_raw = [np.asarray(c, dtype=np.float32) for c in train]
