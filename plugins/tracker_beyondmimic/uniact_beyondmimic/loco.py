@@ -22,6 +22,7 @@ Command derivation, per 50 Hz control step:
 from __future__ import annotations
 
 from collections import deque
+from pathlib import Path
 
 import numpy as np
 
@@ -111,10 +112,9 @@ class HolosomaLocoTracker(PolicyTracker):
 
     def __init__(self, policy=None, kp_pos: float = 2.0, kp_yaw: float = 1.0, dead_band: float = 0.1,
                  reference_waist: bool = False) -> None:
-        from uniact_core.holosoma_assets import LOCO_ONNX, holosoma_wheel, read_member, read_onnx_metadata
+        from uniact_core.holosoma_assets import LOCO_ONNX, holosoma_wheel, read_member
 
-        wheel = holosoma_wheel() if policy is None else None
-        data = read_member(wheel, LOCO_ONNX) if policy is None else open(policy, "rb").read()
+        data = read_member(holosoma_wheel(), LOCO_ONNX) if policy is None else Path(policy).read_bytes()
         probe = OnnxPolicy(data, spec=_placeholder_spec())  # metadata first: joint names, gains, ranges
         meta = probe.metadata
         names = tuple(meta["dof_names"])
