@@ -55,7 +55,7 @@ def main() -> None:
     args = parser.parse_args()
     from uniact_beyondmimic.trackers import default_student_path
 
-    names = ["pd", "holosoma-wbt"]
+    names = ["pd", "holosoma-wbt", "holosoma-loco"]
     policy = args.policy or (str(default_student_path()) if default_student_path().is_file() else None)
     if policy:
         names.append("beyondmimic")
