@@ -14,6 +14,7 @@ import json
 import os
 import resource
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
@@ -265,6 +266,10 @@ def test_row6_client_failures_exit_nonzero_with_one_line(make_server, cli, tmp_p
     one_line_error(cli("client", "--text", "wave", "--url", server.url, "--token", "wrong", "--seconds", 2), "wrong token")
     one_line_error(cli("client", "--text", "wave", "--url", "notaurl"), "--url")  # was a thread traceback
     one_line_error(cli("client", "--text", "wave", "--url", "ws://127.0.0.1:99999"), "--url")
+    with socket.socket() as probe:  # a free port: nothing listens there
+        probe.bind(("127.0.0.1", 0))
+        nobody = f"ws://127.0.0.1:{probe.getsockname()[1]}"
+    one_line_error(cli("client", "--text", "wave", "--url", nobody, "--seconds", 1), "cannot connect")
     for bad in ("nan", "inf", "0", "-1"):
         one_line_error(cli("client", "--text", "wave", "--url", server.url, "--seconds", bad), "--seconds")
     rc, out, err = cli("client", "--text", "wave the left hand", "--url", server.url, "--token", "sekret", "--seconds", 1)
