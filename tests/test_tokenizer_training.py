@@ -4,12 +4,12 @@ import json
 
 import numpy as np
 import pytest
+from uniact_fsq.training import train_tokenizer, training_config
+from uniact_motion import MotionTokenizer
 
 from uniact_core.errors import MissingCheckpointError, UniactInputError
-from uniact_fsq.training import train_tokenizer, training_config
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
-from uniact_motion import MotionTokenizer
 
 
 def clips(n=12, seed=0):
@@ -24,7 +24,7 @@ def clips(n=12, seed=0):
 
 
 def config(**kw):
-    base = dict(levels=(4, 4, 3), hidden=16, batch_size=4, window=32, lr=1e-3, seed=0, eval_every=20, checkpoint_every=20)
+    base = {"levels": (4, 4, 3), "hidden": 16, "batch_size": 4, "window": 32, "lr": 1e-3, "seed": 0, "eval_every": 20, "checkpoint_every": 20}
     return training_config(**{**base, **kw})
 
 
@@ -75,6 +75,7 @@ def test_cli_trains_on_several_datasets_with_augmentation_and_never_on_eval_clip
     """`uniact train tokenizer motion --data A --data B --augment`: both datasets' train clips are
     used, test clips validate, and an "eval" clip (the real corpus's evaluation clip) is never read."""
     from conftest import run_cli
+
     from uniact_core.dataset.format import Sample, write_dataset
 
     def dataset(name, n, eval_clip=False):

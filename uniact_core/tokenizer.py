@@ -12,9 +12,10 @@ import base64
 import binascii
 import os
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, ClassVar, Literal
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 
@@ -170,7 +171,7 @@ class ModalityTokenizer(abc.ABC):
         decoded with a tokenizer other than the one it was trained on."""
         return None
 
-    def at(self, checkpoint: str | os.PathLike) -> "ModalityTokenizer":
+    def at(self, checkpoint: str | os.PathLike) -> ModalityTokenizer:
         """This tokenizer with its weights read from ``checkpoint`` (trained tokenizers only)."""
         raise UniactInputError(f"modality {self.name!r} has no trained weights to load from {checkpoint}")
 
@@ -204,7 +205,7 @@ class TextTokenizer(ModalityTokenizer):
         """The text model's own special tokens (ids ≥ ``codebook_size``), kept where they are."""
 
     @abc.abstractmethod
-    def restricted(self, num_kept: int, allowed: frozenset[int] | None = None) -> "TextTokenizer":
+    def restricted(self, num_kept: int, allowed: frozenset[int] | None = None) -> TextTokenizer:
         """A tokenizer that emits only ids ``< num_kept`` (and, if given, only ``allowed`` ones):
         words whose tokens were dropped are re-encoded with what is left. Every byte token must
         stay, so any string still encodes."""

@@ -22,9 +22,10 @@ interval.
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -32,10 +33,9 @@ from uniact_core.dataset import Dataset
 from uniact_core.evaluation import metrics
 from uniact_core.motion import MotionClip
 from uniact_core.odometry import kinematic_root
-from uniact_core.rotations import yaw_of
 from uniact_core.provenance import provenance
 from uniact_core.resume import ResumableRun, file_digest
-
+from uniact_core.rotations import yaw_of
 
 
 def evaluated_modalities(vocab, target: str) -> tuple[str, ...]:
@@ -124,7 +124,7 @@ def retrieval_baseline(dataset: Dataset, modality: str, cases: list[Case], evalu
 
 def _resample_path(path: np.ndarray, fps: float, new_fps: float) -> np.ndarray:
     t = np.arange(len(path)) / fps
-    new_t = np.arange(int(round(t[-1] * new_fps)) + 1) / new_fps
+    new_t = np.arange(round(t[-1] * new_fps) + 1) / new_fps
     return np.stack([np.interp(new_t, t, path[:, k]) for k in range(path.shape[1])], axis=1)
 
 

@@ -20,8 +20,9 @@ Everything is numpy; every random choice takes an explicit seed.
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 from scipy import linalg

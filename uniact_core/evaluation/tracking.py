@@ -570,7 +570,7 @@ def bench_trackers_command(
     clips: int = typer.Option(20, "--clips", help="Clips per category (and per setting)."),
     seconds: float = typer.Option(10.0, "--seconds", help="Clip length (s); unseen motion is cut to pieces this long."),
     unseen: Path | None = typer.Option(None, "--unseen",
-        help="Unseen set: a dataset's held-out clips (e.g. data/real-g1) or a folder of MotionClip .npz files."),  # fmt: skip
+        help="Unseen set: a dataset's held-out clips (e.g. data/real-g1) or a folder of MotionClip .npz files."),
     no_dance: bool = typer.Option(False, "--no-dance", help="Leave holosoma's dance out of the unseen set."),
     unseen_clips: int | None = typer.Option(
         None, "--unseen-clips", help="At most this many pieces per unseen source (default all)."

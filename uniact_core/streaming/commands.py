@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 
@@ -13,12 +12,12 @@ from uniact_core.streaming.protocol import DEFAULT_HOST, DEFAULT_LEAD, DEFAULT_P
 def serve_command(
     host: str = typer.Option(DEFAULT_HOST, "--host", help="Bind address; anything but loopback needs --token."),
     port: int = typer.Option(DEFAULT_PORT, "--port"),
-    model: Optional[Path] = typer.Option(None, "--model", help="Generator directory (default: models/generator)."),
-    token: Optional[str] = typer.Option(None, "--token", help="Shared secret clients must present (env UNIACT_SERVE_TOKEN)."),
-    allowed_root: Optional[Path] = typer.Option(None, "--allowed-root", help="Folder file paths in instructions may point into (default: none allowed)."),
+    model: Path | None = typer.Option(None, "--model", help="Generator directory (default: models/generator)."),
+    token: str | None = typer.Option(None, "--token", help="Shared secret clients must present (env UNIACT_SERVE_TOKEN)."),
+    allowed_root: Path | None = typer.Option(None, "--allowed-root", help="Folder file paths in instructions may point into (default: none allowed)."),
     chunk: int = typer.Option(2, "--chunk", help="Motion tokens per decoder push."),
     lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Seconds of motion the server may run ahead of the client (inf: no pacing)."),
-    max_sessions: Optional[int] = typer.Option(None, "--max-sessions", help="Sessions served at once [default: measured, as many as stream in real time]."),
+    max_sessions: int | None = typer.Option(None, "--max-sessions", help="Sessions served at once [default: measured, as many as stream in real time]."),
 ) -> None:
     """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md);
     the same port serves the live viewer page at http://HOST:PORT/ (docs/VIEWER.md)."""
@@ -29,11 +28,11 @@ def serve_command(
 
 def client_command(
     instructions: dict[str, str],
-    record: Optional[Path] = typer.Option(None, "--record", help="Write the executed 50 Hz reference (.npz MotionClip)."),
-    track: Optional[str] = typer.Option(None, "--track", help="Feed every tick to this tracker (e.g. pd, beyondmimic)."),
+    record: Path | None = typer.Option(None, "--record", help="Write the executed 50 Hz reference (.npz MotionClip)."),
+    track: str | None = typer.Option(None, "--track", help="Feed every tick to this tracker (e.g. pd, beyondmimic)."),
     seconds: float = typer.Option(10.0, "--seconds", help="Motion length to ask for and the longest the client runs."),
     url: str = typer.Option(DEFAULT_URL, "--url"),
-    token: Optional[str] = typer.Option(None, "--token", help="Server token (env UNIACT_SERVE_TOKEN)."),
+    token: str | None = typer.Option(None, "--token", help="Server token (env UNIACT_SERVE_TOKEN)."),
     seed: int = typer.Option(0, "--seed"),
 ) -> None:
     """Stream an instruction's motion from `uniact serve` through a 50 Hz cache (optionally into a tracker).
@@ -47,10 +46,10 @@ def client_command(
 
 
 def bench_latency_command(
-    model: Optional[Path] = typer.Option(None, "--model", help="Generator directory (default: models/generator)."),
+    model: Path | None = typer.Option(None, "--model", help="Generator directory (default: models/generator)."),
     instructions: int = typer.Option(50, "--instructions", help="Preempting instructions per chunk size."),
     chunk: str = typer.Option("1,2,4", "--chunk", help="Decoder chunk sizes to compare."),
-    json_out: Optional[Path] = typer.Option(None, "--json-out", help="Also write the results as JSON."),
+    json_out: Path | None = typer.Option(None, "--json-out", help="Also write the results as JSON."),
     lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Server lead over the client playhead (s)."),
 ) -> None:
     """Table 3 latency breakdown: generation, decode, track, transmission, model latency, total delay."""

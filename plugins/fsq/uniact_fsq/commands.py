@@ -4,7 +4,6 @@ tokenizer is an :class:`~uniact_fsq.tokenizer.FSQTokenizer` (motion, music, a th
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import numpy as np
 import typer
@@ -18,19 +17,19 @@ console = Console()
 def train_tokenizer_command(
     modality: str = typer.Argument(..., help="A registered FSQ modality: motion or music."),
     data: list[Path] = typer.Option(..., "--data", help="Dataset directory (uniact data synth / data real); repeat to train on several."),
-    out: Optional[Path] = typer.Option(None, "--out", help="Checkpoint directory [default: models/tokenizers/MODALITY]."),
+    out: Path | None = typer.Option(None, "--out", help="Checkpoint directory [default: models/tokenizers/MODALITY]."),
     steps: int = typer.Option(3000, "--steps"),
     seed: int = typer.Option(0, "--seed"),
-    levels: Optional[str] = typer.Option(None, "--levels", help="FSQ levels, e.g. 8,8,8,6,5 [default: the plugin's]."),
-    downsample: Optional[int] = typer.Option(None, "--downsample", help="Frames per token: 1, 2 or 4."),
+    levels: str | None = typer.Option(None, "--levels", help="FSQ levels, e.g. 8,8,8,6,5 [default: the plugin's]."),
+    downsample: int | None = typer.Option(None, "--downsample", help="Frames per token: 1, 2 or 4."),
     hidden: int = typer.Option(256, "--hidden"),
     batch_size: int = typer.Option(32, "--batch-size"),
     window: int = typer.Option(64, "--window", help="Training window in frames."),
     causal_encoder: bool = typer.Option(False, "--causal-encoder", help="Left-padded encoder, for live reference motion."),
     denoise: float = typer.Option(0.0, "--denoise", help="Share of windows corrupted by the paper's noise model (motion)."),
     augment: bool = typer.Option(False, "--augment", help="The modality's augmentation (motion: mirroring, speed, amplitude)."),
-    share: Optional[list[float]] = typer.Option(None, "--share", min=0.0,
-        help="Share of training windows per --data, in the same order [default: by duration]."),  # fmt: skip
+    share: list[float] | None = typer.Option(None, "--share", min=0.0,
+        help="Share of training windows per --data, in the same order [default: by duration]."),
     eval_every: int = typer.Option(250, "--eval-every", min=1, help="Steps between validation passes."),
 ) -> None:
     """Train an FSQ tokenizer on a dataset; resumable (run the same command again)."""
@@ -39,7 +38,6 @@ def train_tokenizer_command(
     from uniact_core.dataset import Dataset
     from uniact_core.paths import tokenizer_checkpoint
     from uniact_core.plugins import get_registry
-
     from uniact_fsq.tokenizer import FSQTokenizer
     from uniact_fsq.training import train_tokenizer, training_config
 

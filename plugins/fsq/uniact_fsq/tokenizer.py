@@ -81,7 +81,7 @@ class FSQTokenizer(ModalityTokenizer):
 
         return file_digest(self.checkpoint / "model.pt")
 
-    def at(self, checkpoint: str | os.PathLike) -> "FSQTokenizer":
+    def at(self, checkpoint: str | os.PathLike) -> FSQTokenizer:
         return type(self)(checkpoint)
 
     # -- model ---------------------------------------------------------------------------------
@@ -158,7 +158,7 @@ class FSQTokenizer(ModalityTokenizer):
         """Decoded features → the modality's valid range (e.g. joint limits)."""
         return features
 
-    def stream_decoder(self) -> "FeatureStream":
+    def stream_decoder(self) -> FeatureStream:
         """A causal decoder that turns codes into features chunk by chunk (same as one offline decode)."""
         from uniact_fsq.autoencoder import ChunkedDecoder
 

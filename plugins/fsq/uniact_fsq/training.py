@@ -18,9 +18,9 @@ import os
 import shutil
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 import torch
@@ -133,7 +133,7 @@ def train_tokenizer(
     torch.manual_seed(config.seed)
     rng = np.random.default_rng(config.seed)
     mean, std = _stats(train, clip_weights)
-    norm = lambda clips: [((c - mean) / std).astype(np.float32) for c in clips]  # noqa: E731
+    norm = lambda clips: [((c - mean) / std).astype(np.float32) for c in clips]
     val_n = norm(val or train[:8])
     train_raw = [np.asarray(c, dtype=np.float32) for c in train]
     fsq = FSQConfig(
@@ -174,7 +174,7 @@ def train_tokenizer(
         if augment is None:
             clean = _windows(train_raw, config.window, config.batch_size, rng, clip_weights)
         else:
-            span = int(math.ceil(config.window * augment_span))
+            span = math.ceil(config.window * augment_span)
             clean = augment(_windows(train_raw, span, config.batch_size, rng, clip_weights), config.window, rng)
             clean = clean.astype(np.float32)
         inputs = clean.copy()

@@ -8,9 +8,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from uniact_fsq.tokenizer import FSQTokenizer
 
 from uniact_core.errors import UniactInputError
-from uniact_fsq.tokenizer import FSQTokenizer
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
 from uniact_core.tokenizer import Instruction

@@ -7,18 +7,18 @@ from __future__ import annotations
 
 import hashlib
 import os
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
+from uniact_fsq.tokenizer import FSQTokenizer
 
 from uniact_core.atomic import atomic_path
 from uniact_core.errors import UniactInputError
-from uniact_fsq.tokenizer import FSQTokenizer
 from uniact_core.paths import cache_root
 from uniact_core.tokenizer import Instruction, MessageContext
-from uniact_music.features import FEATURE_DIM, FPS, load_audio, music_features, SAMPLE_RATE
-
+from uniact_music.features import FEATURE_DIM, FPS, SAMPLE_RATE, load_audio, music_features
 
 FEATURE_VERSION = 1  # bump when the feature recipe changes: old cache entries are then ignored
 
@@ -40,9 +40,8 @@ def cached_features(path: Path, compute: Callable[[], np.ndarray]) -> np.ndarray
         except (OSError, ValueError):
             entry.unlink(missing_ok=True)  # a damaged entry is recomputed, never trusted
     features = compute()
-    with atomic_path(entry) as tmp:
-        with open(tmp, "wb") as handle:
-            np.save(handle, features)
+    with atomic_path(entry) as tmp, open(tmp, "wb") as handle:
+        np.save(handle, features)
     return features
 
 
