@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 PLUGINS := plugins/fsq plugins/dataset_ua_net_mini plugins/modality_text plugins/modality_motion plugins/modality_music plugins/modality_trajectory plugins/tracker_beyondmimic
 
-.PHONY: install system-deps demo test bench clean models ablations results real viewer
+.PHONY: install system-deps demo test lint bench clean models ablations results real viewer
 
 $(PY):
 	python3 -m venv $(VENV)
@@ -35,6 +35,10 @@ demo: install
 
 test: install
 	$(PY) -m pytest -q
+
+# ruff's default rules (ruff is pinned in the test extra); .ci/run runs it after the tests.
+lint: install
+	$(VENV)/bin/ruff check .
 
 bench: install
 	$(PY) bench/bench_fsq.py
