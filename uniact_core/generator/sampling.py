@@ -76,6 +76,27 @@ def _sample(logits: torch.Tensor, cfg: Sampling, rng: torch.Generator) -> int:
     return int(torch.multinomial(probs / probs.sum(), 1, generator=rng))
 
 
+def _constrained_head(generator: MotionGenerator, lm) -> tuple[torch.Tensor, torch.Tensor, int]:
+    """``(allowed rows, head [n_allowed, hidden], eom index)``, kept on the generator between calls.
+
+    Slicing the 22k-row output matrix cost 5.2 ms per prompt on the 2-core machine, a third of the
+    server's first motion token (issue 16). The key includes the weight's version counter, so a
+    training step (in-place update) or a swapped model recomputes it.
+    """
+    weight = lm.get_output_embeddings().weight
+    key = (id(lm), weight.data_ptr(), weight._version)
+    cached = getattr(generator, "_constrained_head_cache", None)
+    if cached is not None and cached[0] == key:
+        return cached[1]
+    rows = torch.from_numpy(generator.target_rows())
+    with torch.inference_mode(False), torch.no_grad():  # plain tensors, usable outside inference_mode too
+        allowed = torch.cat([rows, torch.tensor([generator.eom_row()])])
+        head = weight.detach()[allowed].contiguous()
+    value = (allowed, head, len(rows))
+    generator._constrained_head_cache = (key, value)
+    return value
+
+
 @torch.inference_mode()
 def generate_tokens(
     generator: MotionGenerator,
@@ -90,11 +111,7 @@ def generate_tokens(
     sampling = sampling or Sampling()
     lm = generator.base_lm().eval()
     rng = torch.Generator().manual_seed(sampling.seed)
-    rows = torch.from_numpy(generator.target_rows())
-    eom_row = generator.eom_row()
-    allowed = torch.cat([rows, torch.tensor([eom_row])])
-    head = lm.get_output_embeddings().weight[allowed].contiguous()  # [n_allowed, hidden]
-    eom_index = len(rows)
+    allowed, head, eom_index = _constrained_head(generator, lm)  # head: [n_allowed, hidden]
     ids = torch.from_numpy(generator.id_map.to_rows(prompt_ids(generator, conditions, history)))[None]
     started = time.perf_counter()
     past = None

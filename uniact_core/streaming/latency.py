@@ -13,6 +13,10 @@ Per instruction:
 * model latency — generation + decode + track (the paper's definition)
 * total delay — client sends the instruction → first 50 Hz tick that executes a frame of it
   (includes the ≤ ``lead`` s of old motion still ahead in the cache)
+
+``stages`` breaks the motion generation down (server ``STAGES``: noticing the instruction, the
+worker's token boundary, model-lock waits, prompt encoding, the ``started`` hand-off, prefill),
+median / p95 per stage in ms.
 """
 
 from __future__ import annotations
@@ -96,6 +100,7 @@ def measure_chunk(generator, chunk: int, instructions: int, registry=None, track
     client = StreamClient(server.url).start()
     player = Player(client.cache, on_tick)
     samples: dict[str, list[float]] = {k: [] for k, _ in COLUMNS}
+    stages: dict[str, list[float]] = {}
     try:
         player.start(seconds=instructions * (interval + 2.0) + 30)
         client.instruct(text=TEXTS[0], seconds=60, min_seconds=60, seed=seed)  # warm-up stream
@@ -128,6 +133,7 @@ def measure_chunk(generator, chunk: int, instructions: int, registry=None, track
         player.stop()
         client.close()
         server.shutdown()
+        pacing = server.lead.as_dict()
     track_ms = float(np.median(track_s)) * 1000 if track_s else float("nan")
     for event in done.values():
         timing = event["timing"]
@@ -136,17 +142,28 @@ def measure_chunk(generator, chunk: int, instructions: int, registry=None, track
         samples["generation_ms"].append(timing["first_token_ms"])
         samples["decode_ms"].append(timing["decode_ms_per_chunk"])
         samples["model_latency_ms"].append(timing["first_token_ms"] + timing["decode_ms_per_chunk"] + track_ms)
+        for stage, ms in (timing.get("stages") or {}).items():
+            stages.setdefault(stage, []).append(ms)
+        if timing.get("prefill_cpu_ms") is not None:  # beside prefill_ms: wall minus this = waiting for a core/GIL
+            stages.setdefault("prefill_cpu_ms", []).append(timing["prefill_cpu_ms"])
     samples["track_ms"] = [1000 * s for s in track_s]
     return {"chunk": chunk, "tracker": tracker, "lead_s": lead, "instructions": instructions,
-            "underruns": client.cache.underruns, "ticks": client.cache.ticks, "samples": samples}  # fmt: skip
+            "underruns": client.cache.underruns, "ticks": client.cache.ticks, "max_cached_s": round(client.cache.max_frames / client.cache.fps, 3),
+            "pacing": pacing, "samples": samples,
+            "stage_samples": stages}  # fmt: skip
+
+
+def _stats(values: list[float]) -> dict[str, Any]:
+    values = np.asarray(values, dtype=np.float64)
+    return {"median": float(np.median(values)) if len(values) else None,
+            "p95": float(np.percentile(values, 95)) if len(values) else None, "n": len(values)}  # fmt: skip
 
 
 def summarize(result: dict[str, Any]) -> dict[str, Any]:
-    out = {k: v for k, v in result.items() if k != "samples"}
+    out = {k: v for k, v in result.items() if k not in ("samples", "stage_samples")}
     for key, _ in COLUMNS:
-        values = np.asarray(result["samples"][key], dtype=np.float64)
-        out[key] = {"median": float(np.median(values)) if len(values) else None,
-                    "p95": float(np.percentile(values, 95)) if len(values) else None, "n": len(values)}  # fmt: skip
+        out[key] = _stats(result["samples"][key])
+    out["stages"] = {stage: _stats(v) for stage, v in result.get("stage_samples", {}).items()}
     return out
 
 
@@ -157,6 +174,10 @@ def markdown_table(summaries: list[dict[str, Any]], title: str) -> str:
     for s in summaries:
         lines.append(f"| {s['chunk']} | " + " | ".join(fmt(s[k]) for k, _ in COLUMNS) + " |")
     lines.append("| paper (H100) | " + " | ".join(f"{PAPER_H100[k]:g}" for k, _ in COLUMNS) + " |")
+    for s in summaries:
+        if s.get("stages"):
+            lines += ["", f"Motion generation by stage, chunk {s['chunk']} — ms, median / p95: "
+                      + ", ".join(f"{k.removesuffix('_ms')} {fmt(v)}" for k, v in s["stages"].items())]  # fmt: skip
     return "\n".join(lines)
 
 

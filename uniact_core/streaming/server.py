@@ -39,6 +39,7 @@ import numpy as np
 from uniact_core import limits
 from uniact_core.errors import UniactError, UniactInputError
 from uniact_core.generator.sequences import HISTORY_TOKENS
+from uniact_core.streaming.pacing import FLOOR, AdaptiveLead
 from uniact_core.streaming.protocol import DEFAULT_HOST, DEFAULT_LEAD, DEFAULT_PORT, FLAG_INSTRUCTION_START, pack_frame
 from uniact_core.tokenizer import MessageContext
 
@@ -71,6 +72,9 @@ class ServerConfig:
     allowed_root: Path | None = None  # None: file paths are refused
     chunk: int = 2  # tokens per decoder push
     lead: float = DEFAULT_LEAD  # seconds of motion the server may run ahead of the client playhead
+    # True: `lead` is the ceiling, the lead used is sized from measured chunk production times
+    # (uniact_core.streaming.pacing); False: always `lead`.
+    adaptive_lead: bool = True
     queue_size: int = 64  # messages per session (frames + events)
     max_sessions: int | None = None  # None: as many as the measured generation rate serves in real time
     max_message_bytes: int = 16 * 2**20  # application limit -> error event
@@ -120,6 +124,20 @@ class Instruction:
     id: int
     fields: dict[str, Any]
     received: float  # time.monotonic() at receipt
+    noticed: float | None = None  # when the busy worker first saw it waiting (stage timing)
+
+
+#: Stages between an ``instruct`` received and its first motion token, in order; each is the time
+#: from the previous stage's end (``InstructionTiming.stages``, ``uniact eval latency --json-out``).
+STAGES = (
+    "notice",  # received -> the worker sees it waiting (it was inside a model step or a pacing sleep)
+    "boundary",  # -> the worker picks it up (rest of the chunk in flight, the old instruction's done)
+    "encode_lock",  # -> the model lock is free for prompt encoding
+    "encode",  # -> conditions encoded (text encoder, audio, trajectory)
+    "started_event",  # -> ``started`` handed to the event loop (a thread hop)
+    "prefill_lock",  # -> the model lock is free for the first step
+    "prefill",  # -> the prompt's forward pass and the first token sampled
+)
 
 
 @dataclass
@@ -130,6 +148,22 @@ class InstructionTiming:
     tokens: int = 0
     frames: int = 0
     decode_s: list[float] = field(default_factory=list)
+    marks: dict[str, float] = field(default_factory=dict)  # stage -> monotonic time it ended
+    prefill_cpu: float | None = None  # the worker thread's CPU seconds during the prefill
+
+    def mark(self, stage: str, at: float | None = None) -> None:
+        self.marks[stage] = time.monotonic() if at is None else at
+
+    def stages(self) -> dict[str, float] | None:
+        """Milliseconds per stage (:data:`STAGES`), each from the end of the one before; they add up
+        to ``first_token_ms``. None when the instruction never reached its first token."""
+        if any(s not in self.marks for s in STAGES):
+            return None
+        out, before = {}, self.received
+        for stage in STAGES:
+            out[f"{stage}_ms"] = round(1000 * (self.marks[stage] - before), 3)
+            before = self.marks[stage]
+        return out
 
     def as_dict(self) -> dict[str, Any]:
         ms = lambda t: None if t is None else round(1000 * (t - self.received), 3)
@@ -139,6 +173,8 @@ class InstructionTiming:
             "decode_ms_per_chunk": round(1000 * float(np.mean(self.decode_s)), 4) if self.decode_s else None,
             "tokens": self.tokens,
             "frames": self.frames,
+            "stages": self.stages(),
+            "prefill_cpu_ms": None if self.prefill_cpu is None else round(1000 * self.prefill_cpu, 3),
         }
 
 
@@ -193,6 +229,9 @@ class Session:
         self.max_queue = 0
         self.paused = 0  # times the worker waited on a full queue
         self.closed = threading.Event()
+        # Set by submit/close: a pacing sleep ends at once when an instruction arrives (it waited up
+        # to 50 ms on `closed` alone, most of the 34 ms first-token time measured for issue 16).
+        self._wake = threading.Event()
         self._cond = threading.Condition()
         self._pending: Instruction | _Stop | None = None
         self.history: deque[int] = deque(maxlen=HISTORY_TOKENS)
@@ -203,6 +242,7 @@ class Session:
         self._reported: tuple[float, float] | None = None  # (client playhead, monotonic time received)
         self._last_two: tuple[np.ndarray, np.ndarray] | None = None  # the two newest frames sent (seam)
         self._seam: _Seam | None = None
+        self._ready_at: float | None = None  # when the last chunk's frames were all sent (adaptive lead)
         self._starved: deque[tuple[float, float]] = deque(maxlen=512)  # (when, seconds the client had nothing)
         self.thread = threading.Thread(target=self._run, name=f"uniact-session-{self.id}", daemon=True)
 
@@ -219,9 +259,11 @@ class Session:
         with self._cond:
             self._pending = item
             self._cond.notify_all()
+        self._wake.set()
 
     def close(self) -> None:
         self.closed.set()
+        self._wake.set()
         with self._cond:
             self._cond.notify_all()
 
@@ -232,7 +274,10 @@ class Session:
 
     # -- worker side -------------------------------------------------------------------------------
     def _preempted(self) -> bool:
-        return self._pending is not None or self.closed.is_set()
+        pending = self._pending
+        if isinstance(pending, Instruction) and pending.noticed is None:
+            pending.noticed = time.monotonic()
+        return pending is not None or self.closed.is_set()
 
     def _put(self, item: str | bytes) -> bool:
         """Blocking, thread-safe put: generation pauses while the client's queue is full."""
@@ -292,7 +337,7 @@ class Session:
         the stream stays within lead + one chunk of real time however often instructions arrive
         (skipping the wait on preemption let 10 instructions/s run 3.5 s ahead).
         """
-        lead = self.config.lead
+        lead = self.server.lead.value
         if not math.isfinite(lead):
             return
         while not self.closed.is_set():
@@ -300,11 +345,15 @@ class Session:
             if self._est is None:
                 self._est, self._est_at = frame_time, now
                 return
-            allowed = lead + (self.server.chunk_seconds if self._pending is not None else 0.0)
+            allowed = lead + (self.server.chunk_seconds if self._preempted() else 0.0)
             gap = frame_time - (self._playhead(now, count_starving) + allowed)
             if gap <= 0:
                 return
-            self.closed.wait(min(gap, 0.05))
+            self._wake.clear()
+            if self._pending is None:  # re-checked after clear: a submit in between is not lost
+                self._wake.wait(min(gap, 0.05))
+            else:  # already waiting: only the widened bound is left to wait for
+                self.closed.wait(min(gap, 0.05))
 
     def _start_seam(self, frames: np.ndarray) -> None:
         """An instruction's first chunk: cross-fade from the previous motion (see :class:`_Seam`)."""
@@ -321,6 +370,8 @@ class Session:
 
     def _emit(self, frames: np.ndarray, first: bool, timing: InstructionTiming) -> bool:
         fps = self.server.fps
+        if self._ready_at is not None:  # the stream went on without a pause: a production time
+            self.server.lead.add(time.monotonic() - self._ready_at)
         if first:
             self._start_seam(frames)
         for i, q in enumerate(frames):
@@ -340,12 +391,15 @@ class Session:
                 timing.first_frame = time.monotonic()
             self.seq += 1
             timing.frames += 1
+        self._ready_at = time.monotonic()
         return True
 
     def _run(self) -> None:
         try:
             while not self.closed.is_set():
                 with self._cond:
+                    if self._pending is None:  # the stream pauses until the next instruction: not production time
+                        self._ready_at = None
                     while self._pending is None and not self.closed.is_set():
                         self._cond.wait(0.5)
                     item, self._pending = self._pending, None
@@ -353,16 +407,19 @@ class Session:
                     break
                 if item is STOP:
                     continue
-                self._execute(item)
+                self._execute(item, picked=time.monotonic())
         except Exception:  # never let a worker die silently
             log.exception("session %s: worker failed", self.id)
         finally:
             self.closed.set()
 
-    def _execute(self, instr: Instruction) -> None:
+    def _execute(self, instr: Instruction, picked: float) -> None:
         server = self.server
+        timing = InstructionTiming(instr.received)
+        timing.mark("notice", instr.noticed or picked)  # an idle worker sees it when it picks it up
+        timing.mark("boundary", picked)
         try:
-            conditions, seconds, min_seconds, seed = server.prepare(instr.fields)
+            conditions, seconds, min_seconds, seed = server.prepare(instr.fields, timing)
         except (UniactError, ValueError, TypeError, KeyError, OverflowError, MemoryError, RecursionError) as exc:
             # MemoryError too: an input that slips past the size checks ends its instruction with
             # an error, never the session's worker (which would leave the client unanswered).
@@ -372,7 +429,7 @@ class Session:
         if self.decoder is None:
             self.decoder = server.target.stream_decoder()
         self.event("started", id=instr.id, first_seq=self.seq, history=len(self.history), server_time=time.monotonic())
-        timing = InstructionTiming(instr.received)
+        timing.mark("started_event")
         tokens = server.token_stream(conditions, list(self.history), seconds, min_seconds, seed)
         pending: list[int] = []
         first, reason = True, "complete"
@@ -382,11 +439,18 @@ class Session:
                     reason = "stopped" if self._pending is STOP else "preempted"
                     break
                 with server.model_lock:
+                    if timing.first_token is None:
+                        timing.mark("prefill_lock")
+                        cpu = time.thread_time()
                     token = next(tokens, None)
                 if token is None:
                     break
                 if timing.first_token is None:
                     timing.first_token = time.monotonic()
+                    timing.mark("prefill", timing.first_token)
+                    # this thread's CPU time in the prefill: far below its wall time means the
+                    # thread waited for a core or the GIL (other threads, other processes)
+                    timing.prefill_cpu = time.thread_time() - cpu
                 timing.tokens += 1
                 self.history.append(int(token))
                 pending.append(int(token))
@@ -464,6 +528,9 @@ class StreamServer:
         # Message field → modality, as each condition's plugin declares it (the core names none).
         self.instruction_fields = {i.field: m for m in self.vocab.conditions if (i := self.vocab.tokenizer(m).instruction())}
         self.model_lock = threading.Lock()
+        # The lead over the client's playhead, shared by the sessions (they share the model lock,
+        # so one's production time is the others' wait): measured, or fixed at --lead.
+        self.lead = AdaptiveLead(self.config.lead, floor=FLOOR if self.config.adaptive_lead else self.config.lead)
         self.sessions: dict[int, Session] = {}
         self.port: int | None = None
         self.stats = {"connections": 0, "errors": 0, "max_queue": 0}
@@ -544,11 +611,14 @@ class StreamServer:
             raise Violation(f"{what}: no file {value!r} under the allowed root")
         return path
 
-    def prepare(self, fields: dict[str, Any]) -> tuple[dict[str, np.ndarray], float, float, int]:
+    def prepare(self, fields: dict[str, Any], timing: InstructionTiming | None = None) -> tuple[dict[str, np.ndarray], float, float, int]:
         """An ``instruct`` message → conditions: each field a modality declares is read by that
-        modality's plugin (``from_message``), which refuses what it cannot take in one line."""
+        modality's plugin (``from_message``), which refuses what it cannot take in one line.
+        ``timing`` gets the ``encode_lock`` and ``encode`` stage marks."""
         cfg = self.config
         conditions: dict[str, np.ndarray] = {}
+        lock_waited = 0.0
+        started = time.monotonic()
         for field_name, modality in self.instruction_fields.items():
             value = fields.get(field_name)
             if value is None:
@@ -556,10 +626,15 @@ class StreamServer:
             tokenizer = self.generator.condition_tokenizer(modality)
             raw = tokenizer.from_message(value, MessageContext(field_name, self._path, cfg))
             if tokenizer.is_text:  # text encoding shares the model's thread budget (as generation)
+                waiting = time.monotonic()
                 with self.model_lock:
+                    lock_waited += time.monotonic() - waiting
                     conditions[modality] = tokenizer.encode(raw)
             else:
                 conditions[modality] = tokenizer.encode(raw)
+        if timing is not None:  # the lock wait is one stage, reading and encoding the fields the next
+            timing.mark("encode_lock", started + lock_waited)
+            timing.mark("encode")
         if not conditions:
             raise Violation(f"instruct needs at least one of {', '.join(self.instruction_fields) or '(no modality loaded)'}")
         seconds = self._seconds(fields.get("seconds", cfg.default_seconds), "seconds")
