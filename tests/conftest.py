@@ -37,6 +37,18 @@ def loaded_registry():
     return registry
 
 
+def meshes_cached() -> bool:
+    """The holosoma-retargeting wheel whose G1 meshes renders and the viewer draw (make install caches it)."""
+    from uniact_core.g1_meshes import meshes_wheel
+    from uniact_core.holosoma_assets import AssetUnavailableError
+
+    try:
+        meshes_wheel(download=False)
+        return True
+    except AssetUnavailableError:
+        return False
+
+
 def wheel_available() -> bool:
     """Whether the holosoma wheel (pretrained G1 policies) is cached; `make install` caches it."""
     from uniact_core.holosoma_assets import AssetUnavailableError, holosoma_wheel

@@ -3,24 +3,13 @@ these fast on software GL; the default size and the camera framing are checked o
 
 import numpy as np
 import pytest
+from conftest import meshes_cached
 
 from uniact_core.errors import UniactInputError
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
 
-
-def _meshes_cached() -> bool:
-    from uniact_core.g1_meshes import meshes_wheel
-    from uniact_core.holosoma_assets import AssetUnavailableError
-
-    try:
-        meshes_wheel(download=False)
-        return True
-    except AssetUnavailableError:
-        return False
-
-
-needs_meshes = pytest.mark.skipif(not _meshes_cached(), reason="holosoma-retargeting wheel not cached (make install)")
+needs_meshes = pytest.mark.skipif(not meshes_cached(), reason="holosoma-retargeting wheel not cached (make install)")
 
 
 def raise_arm(frames=15):
@@ -32,7 +21,7 @@ def raise_arm(frames=15):
 
 def test_meshes_fold_onto_moving_bodies():
     pytest.importorskip("mujoco")
-    if not _meshes_cached():
+    if not meshes_cached():
         pytest.skip("holosoma-retargeting wheel not cached")
     from uniact_core.g1_meshes import visual_geoms
     from uniact_core.g1_model import build_model

@@ -9,19 +9,9 @@ import urllib.request
 
 import numpy as np
 import pytest
+from conftest import meshes_cached
 
 TOKEN = "s3cret viewer;token"  # characters a cookie value cannot hold as such
-
-
-def _meshes_cached() -> bool:
-    from uniact_core.g1_meshes import meshes_wheel
-    from uniact_core.holosoma_assets import AssetUnavailableError
-
-    try:
-        meshes_wheel(download=False)
-        return True
-    except AssetUnavailableError:
-        return False
 
 
 @pytest.fixture(scope="module")
@@ -65,7 +55,7 @@ def test_routes_are_a_fixed_list(server):
         assert get(server, path, auth)[0] == 404, path
 
 
-@pytest.mark.skipif(not _meshes_cached(), reason="holosoma-retargeting wheel not cached (make install)")
+@pytest.mark.skipif(not meshes_cached(), reason="holosoma-retargeting wheel not cached (make install)")
 def test_robot_files(server):
     import xml.etree.ElementTree as ET
 

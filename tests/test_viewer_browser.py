@@ -9,6 +9,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import meshes_cached
 
 ROOT = Path(__file__).resolve().parent.parent
 CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if Path("/usr/bin/chromium").exists() else None)
@@ -21,23 +22,12 @@ ARGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--use-angle=swiftsha
 pytestmark = [pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (apt-get install chromium)"), pytest.mark.slow]
 
 
-def _meshes_cached() -> bool:
-    from uniact_core.g1_meshes import meshes_wheel
-    from uniact_core.holosoma_assets import AssetUnavailableError
-
-    try:
-        meshes_wheel(download=False)
-        return True
-    except AssetUnavailableError:
-        return False
-
-
 @pytest.fixture(scope="module")
 def server():
     from uniact_core.streaming.server import ServerConfig, load_server
 
     # Chromium present means a real run: a missing mesh wheel or Playwright is an install bug, not a skip.
-    assert _meshes_cached(), "the holosoma-retargeting wheel is not cached: run make install"
+    assert meshes_cached(), "the holosoma-retargeting wheel is not cached: run make install"
     instance = load_server(None, ServerConfig(port=0, token="browser-token", max_sessions=4))
     instance.start_in_thread(timeout=60)
     yield instance
