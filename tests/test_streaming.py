@@ -8,6 +8,7 @@ seconds (not the 30 s of a soak test), the switching test 3 s at 10 instructions
 from __future__ import annotations
 
 import base64
+import itertools
 import json
 import socket
 import threading
@@ -381,3 +382,136 @@ def test_player_ticks_are_drift_free_and_count_underruns():
     assert abs(span / (scheduled - 1) - 0.02) < 0.001, (span, scheduled, player.skipped)
     assert cache.underruns > 30  # the second half had no new frames
     assert executed[-1][0] == pytest.approx(1.0)  # held the last frame
+
+
+# -- issue 16: preempting in place, adaptive lead ------------------------------------------------
+
+
+def test_decoder_state_rewinds_to_a_chunk_boundary(generator):
+    """The server keeps the causal decoder's state per chunk: restoring one and pushing the same
+    tokens gives the same frames as the first time (what a cut relies on)."""
+    decoder = generator.vocab.tokenizer(generator.spec.target_modality).stream_decoder()
+    decoder.push([1, 2])
+    state = decoder.state()
+    first = decoder.push([3, 4])
+    decoder.push([5, 6])
+    decoder.restore(state)
+    np.testing.assert_array_equal(decoder.push([3, 4]), first)
+
+
+def test_cache_cut_replaces_unplayed_frames_and_counts_late_ones():
+    cache = MotionCache()
+    for seq in range(10):
+        cache.push(seq, seq / 30, np.full(29, float(seq), dtype=np.float32))
+    cache.read(0.02)
+    cache.read(0.1)  # cursor at 0.1 s: frames 0..3 played or under way
+    cache.push(6, 6 / 30, np.full(29, -6.0, dtype=np.float32), starts_instruction=True, cut=True)
+    assert cache.replaced == 4 and cache.gaps == 0 and cache.late_cuts == 0  # 6..9 replaced
+    cache.push(7, 7 / 30, np.full(29, -7.0, dtype=np.float32))
+    assert cache.gaps == 0 and len(cache) == 8
+    seqs = [cache.read(0.02)[1] for _ in range(10)]
+    assert seqs == sorted(seqs) and seqs[-1] == 7 and cache.read(0.02)[0][0] == pytest.approx(-7.0)
+    cache.push(2, 2 / 30, np.zeros(29, dtype=np.float32), cut=True)  # behind the cursor: too late
+    assert cache.late_cuts == 1
+
+
+def _play_and_switch(server, instructions: int, interval: float, cut: bool = True):
+    """A real client whose cache is played at 50 Hz while new instructions come every ``interval``:
+    (played (seq, q) per tick, events, per-instruction (sent, first tick playing it), client);
+    ``client.max_pending`` is the most motion the cache held unplayed."""
+    client = StreamClient(server.url).start()
+    client.max_pending = 0.0
+    played, firsts = [], []
+    texts = ["wave the left hand", "raise the right arm and wave", "wave the right hand"]
+    try:
+        client.instruct(text=texts[0], seconds=30, min_seconds=30, seed=0, cut=cut)
+        client.wait_event(lambda e: e.get("type") == "started", 20)
+        next_tick = time.monotonic()
+        next_switch, i, waiting = next_tick + 1.0, 0, None
+        while i < instructions or waiting is not None:
+            next_tick += 0.02
+            time.sleep(max(0.0, next_tick - time.monotonic()))
+            q, seq, _ = client.cache.read(0.02)
+            if q is not None:
+                played.append((seq, q))
+                client.max_pending = max(client.max_pending, client.cache.pending_seconds())
+            if waiting is not None:
+                sent, started = waiting
+                if started is None:
+                    started = next((e for e in list(client.events) if e.get("type") == "started" and e["_recv"] >= sent), None)
+                    waiting = (sent, started)
+                if started is not None and seq is not None and seq >= started["first_seq"] and started["first_seq"] in client.cache.instruction_starts:
+                    firsts.append((sent, time.monotonic(), started))
+                    waiting = None
+            if i < instructions and time.monotonic() >= next_switch and waiting is None:
+                i += 1
+                waiting = (client.instruct(text=texts[i % 3], seconds=30, min_seconds=30, seed=i, cut=cut), None)
+                next_switch = time.monotonic() + interval
+    finally:
+        client.close()
+    return played, list(client.events), firsts, client
+
+
+def test_preempting_in_place_replaces_the_cached_lead(make_server):
+    """With "cut": the new instruction's frames replace what the cache holds beyond the cut, so
+    it plays after about the lead instead of after the lead and the chunk in flight; what is
+    played stays contiguous and continuous."""
+    server = make_server(lead=0.3, adaptive_lead=False, max_sessions=4)
+    played, events, firsts, client = _play_and_switch(server, instructions=5, interval=0.6)
+    assert not [e for e in events if e["type"] == "error"], events
+    started = [e for e in events if e["type"] == "started"][1:]
+    assert len(started) == 5 and all(e["replaced"] > 0 for e in started), started
+    assert client.cache.replaced > 0 and client.cache.late_cuts == 0 and client.cache.gaps == 0
+    seqs = [s for s, _ in played]
+    assert all(b - a in (0, 1) for a, b in itertools.pairwise(seqs)), seqs  # 20 ms ticks over 33 ms frames: none skipped
+    q = np.stack([q for _, q in played])
+    assert float(np.abs(np.diff(q, axis=0)).max()) < JUMP_BOUND
+    # played within the lead (0.3 s) + the first chunk's production + a few ticks, well before
+    # the 0.3 s + one chunk (0.27 s here) that a queued instruction waits
+    delays = [played_at - sent for sent, played_at, _ in firsts]
+    assert len(delays) == 5 and max(delays) < 0.3 + 0.2, delays
+
+
+def test_switching_in_place_ten_per_second_stays_seamless_and_paced(make_server):
+    """Preempting in place at 10 Hz for 3 s (adaptive lead): the played stream stays contiguous
+    and under the jump bound, the client never holds more than lead + one chunk ahead."""
+    lead = 0.15
+    server = make_server(lead=lead, max_sessions=4)
+    played, events, _, client = _play_and_switch(server, instructions=30, interval=0.1)
+    assert not [e for e in events if e["type"] == "error"], events
+    assert sum(e["type"] == "started" for e in events) >= 20
+    assert client.cache.gaps == 0 and client.cache.late_cuts == 0
+    seqs = [s for s, _ in played]
+    assert all(b - a in (0, 1) for a, b in itertools.pairwise(seqs)), seqs
+    q = np.stack([q for _, q in played])
+    assert float(np.abs(np.diff(q, axis=0)).max()) < JUMP_BOUND
+    # the pacing bound of tests/test_bad_inputs.py rows 3/4: lead + one chunk, plus a report period
+    assert client.max_pending <= lead + server.chunk_seconds + 0.1, client.max_pending
+
+
+def test_cut_must_be_a_boolean(shared_server):
+    with connect(shared_server.url, open_timeout=5) as ws:
+        ws.send(json.dumps({"type": "instruct", "text": "wave", "cut": "yes"}))
+        event = json.loads(ws.recv(timeout=5))
+    assert event["type"] == "error" and '"cut"' in event["message"]
+
+
+def test_adaptive_lead_follows_the_measured_production_time():
+    from uniact_core.streaming.pacing import MARGIN, MIN_SAMPLES, SAFETY, AdaptiveLead
+
+    lead = AdaptiveLead(0.15)
+    for _ in range(MIN_SAMPLES - 1):
+        lead.add(0.01)
+    assert lead.value == 0.15  # too few samples: the ceiling
+    lead.add(0.01)
+    assert lead.value == pytest.approx(max(0.06, SAFETY * 0.01 + MARGIN))  # the floor here
+    for _ in range(50):
+        lead.add(0.05)
+    assert lead.value == pytest.approx(SAFETY * 0.05 + MARGIN)  # 1.5 x p99 + margin
+    lead.add(1.0)
+    assert lead.value == 0.15  # never above the ceiling
+    assert AdaptiveLead(float("inf")).value == float("inf")
+    fixed = AdaptiveLead(0.2, floor=0.2)
+    for _ in range(100):
+        fixed.add(0.001)
+    assert fixed.value == 0.2

@@ -83,9 +83,14 @@ class MotionCache:
         self.instruction_starts: deque[int] = deque(maxlen=1024)  # seqs flagged as an instruction's first frame
         self._offset = 0.0  # shifts a new stream (after a reconnect) behind the old one
         self.max_frames = 0
+        self.replaced = 0  # frames dropped unplayed by a cut (a new instruction preempting in place)
+        self.late_cuts = 0  # cuts that came after the cursor had passed them (those frames were played)
 
-    def push(self, seq: int, t: float, q: np.ndarray, starts_instruction: bool = False) -> None:
+    def push(self, seq: int, t: float, q: np.ndarray, starts_instruction: bool = False, cut: bool = False) -> None:
+        """One frame; ``cut`` (protocol v2): it replaces every held frame with this ``seq`` or later."""
         with self._lock:
+            if cut and self.last_seq is not None and seq <= self.last_seq:
+                self._truncate(seq)
             if self.last_seq is not None and seq == 0 and self.last_seq > 0:  # new session after reconnect
                 self._offset = (self._t[-1] if self._t else 0.0) + 1.0 / self.fps
             elif self.last_seq is not None and seq != self.last_seq + 1:
@@ -102,6 +107,18 @@ class MotionCache:
             self.max_frames = max(self.max_frames, len(self._t))
             if starts_instruction:
                 self.instruction_starts.append(seq)
+
+    def _truncate(self, seq: int) -> None:
+        """Drop the frames from ``seq`` on (lock held). The server cuts ahead of the playhead it
+        estimates, so normally none of them has been played; when one has (a late cut), the cursor
+        never goes back: the new frames are played from where it is."""
+        while self._seq and self._seq[-1] >= seq:
+            if self.cursor is not None and self._t[-1] <= self.cursor:
+                self.late_cuts += 1
+                break
+            self._t.pop(), self._q.pop(), self._seq.pop()
+            self.replaced += 1
+        self.last_seq = seq - 1
 
     def __len__(self) -> int:
         with self._lock:
@@ -168,7 +185,7 @@ class MotionCache:
 
     def stats(self) -> dict[str, Any]:
         return {"received": self.received, "ticks": self.ticks, "underruns": self.underruns, "gaps": self.gaps,
-                "max_frames": self.max_frames}  # fmt: skip
+                "max_frames": self.max_frames, "replaced": self.replaced, "late_cuts": self.late_cuts}  # fmt: skip
 
 
 class Player:
@@ -354,7 +371,7 @@ class StreamClient:
             except ValueError as exc:
                 log.warning("bad frame: %s", exc)
                 return
-            self.cache.push(frame.seq, frame.time, frame.dof_pos, frame.starts_instruction)
+            self.cache.push(frame.seq, frame.time, frame.dof_pos, frame.starts_instruction, frame.cut)
             return
         try:
             event = json.loads(message)
@@ -387,10 +404,12 @@ class StreamClient:
             raise UniactError(f"connection to {self.url} closed: {self.error or exc}") from None
         return sent
 
-    def instruct(self, seconds: float | None = None, seed: int = 0, **fields: Any) -> float:
+    def instruct(self, seconds: float | None = None, seed: int = 0, cut: bool = True, **fields: Any) -> float:
         """Send an ``instruct`` message; ``fields`` are its instruction fields (``text="..."``, or
-        whatever field a modality declares) and options such as ``min_seconds``; ``None`` ones are left out."""
-        message: dict[str, Any] = {"type": "instruct", "seed": seed}
+        whatever field a modality declares) and options such as ``min_seconds``; ``None`` ones are left out.
+        ``cut``: preempt in place (the new motion replaces what the cache holds beyond the server's
+        cut); False queues it behind the motion already sent."""
+        message: dict[str, Any] = {"type": "instruct", "seed": seed, "cut": cut}
         for key, value in (*fields.items(), ("seconds", seconds)):
             if value is not None:
                 message[key] = value

@@ -50,9 +50,11 @@ def bench_latency_command(
     instructions: int = typer.Option(50, "--instructions", help="Preempting instructions per chunk size."),
     chunk: str = typer.Option("1,2,4", "--chunk", help="Decoder chunk sizes to compare."),
     json_out: Path | None = typer.Option(None, "--json-out", help="Also write the results as JSON."),
-    lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Server lead over the client playhead (s)."),
+    lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Most the server runs ahead of the client playhead (s)."),
+    cut: bool = typer.Option(True, "--cut/--no-cut", help="Preempt in place (protocol v2) or queue behind the motion sent."),
+    adaptive: bool = typer.Option(True, "--adaptive-lead/--fixed-lead", help="Size the lead from measured production times (--lead the ceiling) or keep --lead."),
 ) -> None:
     """Table 3 latency breakdown: generation, decode, track, transmission, model latency, total delay."""
     from uniact_core.streaming.latency import bench_latency_command as run
 
-    run(model, instructions, chunk, json_out, lead)
+    run(model, instructions, chunk, json_out, lead, cut, adaptive)

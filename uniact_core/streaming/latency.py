@@ -64,8 +64,11 @@ def make_tracker(registry, name: str | None = None):
 
 
 def measure_chunk(generator, chunk: int, instructions: int, registry=None, tracker: str | None = None,
-                  lead: float = DEFAULT_LEAD, interval: float = 0.4, seed: int = 0) -> dict[str, Any]:  # fmt: skip
-    """One server with ``chunk``; ``instructions`` preempting instructions; raw samples in ms."""
+                  lead: float = DEFAULT_LEAD, interval: float = 0.4, seed: int = 0, cut: bool = True,
+                  adaptive: bool = True) -> dict[str, Any]:  # fmt: skip
+    """One server with ``chunk``; ``instructions`` preempting instructions (in place when ``cut``,
+    else queued behind the motion sent); raw samples in ms. ``adaptive``: the lead is sized from
+    the measured production times with ``lead`` its ceiling, else fixed at ``lead``."""
     from uniact_core.plugins import get_registry
     from uniact_core.streaming.client import Player, StreamClient
     from uniact_core.streaming.server import ServerConfig, StreamServer
@@ -73,7 +76,7 @@ def measure_chunk(generator, chunk: int, instructions: int, registry=None, track
     registry = registry or get_registry()
     tracker, robot = make_tracker(registry, tracker)
     rng = random.Random(seed)
-    server = StreamServer(generator, ServerConfig(port=0, chunk=chunk, lead=lead))
+    server = StreamServer(generator, ServerConfig(port=0, chunk=chunk, lead=lead, adaptive_lead=adaptive))
     server.start_in_thread()
     lock = threading.Lock()
     track_s: list[float] = []
@@ -93,7 +96,10 @@ def measure_chunk(generator, chunk: int, instructions: int, registry=None, track
         if result.fell:
             robot.reset(q)
         with lock:
-            for s in [s for s in starts if info.seq is not None and info.seq >= s]:
+            # a cut reuses sequence numbers: old frames numbered >= s may play until the cut frame
+            # has arrived, so s counts only once the cache holds the instruction's first frame
+            held = set(client.cache.instruction_starts) if starts else ()
+            for s in [s for s in starts if info.seq is not None and info.seq >= s and s in held]:
                 executed[s] = info.time
                 starts.discard(s)
 
@@ -108,7 +114,7 @@ def measure_chunk(generator, chunk: int, instructions: int, registry=None, track
         time.sleep(1.0)
         sent_at: dict[int, float] = {}
         for i in range(instructions):
-            sent = client.instruct(text=TEXTS[(i + 1) % len(TEXTS)], seconds=60, min_seconds=60, seed=seed + i + 1)
+            sent = client.instruct(text=TEXTS[(i + 1) % len(TEXTS)], seconds=60, min_seconds=60, seed=seed + i + 1, cut=cut)
             started = client.wait_event(lambda e, sent=sent: e.get("type") == "started" and e.get("id") not in sent_at.values() and e["_recv"] >= sent, 30)
             sent_at[i] = started["id"]
             samples["transmission_ms"].append(1000 * (started["_recv"] - started["server_time"]))
@@ -147,7 +153,8 @@ def measure_chunk(generator, chunk: int, instructions: int, registry=None, track
         if timing.get("prefill_cpu_ms") is not None:  # beside prefill_ms: wall minus this = waiting for a core/GIL
             stages.setdefault("prefill_cpu_ms", []).append(timing["prefill_cpu_ms"])
     samples["track_ms"] = [1000 * s for s in track_s]
-    return {"chunk": chunk, "tracker": tracker, "lead_s": lead, "instructions": instructions,
+    return {"chunk": chunk, "tracker": tracker, "lead_s": lead, "adaptive_lead": adaptive, "cut": cut, "instructions": instructions,
+            "replaced_frames": client.cache.replaced, "late_cuts": client.cache.late_cuts, "gaps": client.cache.gaps,
             "underruns": client.cache.underruns, "ticks": client.cache.ticks, "max_cached_s": round(client.cache.max_frames / client.cache.fps, 3),
             "pacing": pacing, "samples": samples,
             "stage_samples": stages}  # fmt: skip
@@ -182,7 +189,8 @@ def markdown_table(summaries: list[dict[str, Any]], title: str) -> str:
 
 
 def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple[int, ...] = (1, 2, 4),
-                json_out: Path | None = None, lead: float = DEFAULT_LEAD, generator=None, registry=None) -> dict[str, Any]:  # fmt: skip
+                json_out: Path | None = None, lead: float = DEFAULT_LEAD, generator=None, registry=None,
+                cut: bool = True, adaptive: bool = True) -> dict[str, Any]:  # fmt: skip
     import platform
 
     import torch
@@ -195,7 +203,7 @@ def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple
     model = Path(model) if model else default_generator_dir()
     if generator is None:
         generator = MotionGenerator.load(model, registry=registry)
-    summaries = [summarize(measure_chunk(generator, c, instructions, registry, lead=lead)) for c in chunks]
+    summaries = [summarize(measure_chunk(generator, c, instructions, registry, lead=lead, cut=cut, adaptive=adaptive)) for c in chunks]
     report = {"model": str(model), "machine": f"{platform.processor() or platform.machine()}, torch {torch.__version__}, "
               f"{torch.get_num_threads()} thread(s)", "results": summaries}  # fmt: skip
     report["made"] = provenance()
@@ -206,7 +214,8 @@ def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple
 
 
 def bench_latency_command(model: Path | None = None, instructions: int = 50, chunk: str = "1,2,4",
-                          json_out: Path | None = None, lead: float = DEFAULT_LEAD) -> None:  # fmt: skip
+                          json_out: Path | None = None, lead: float = DEFAULT_LEAD, cut: bool = True,
+                          adaptive: bool = True) -> None:  # fmt: skip
     import typer
 
     from uniact_core.errors import UniactInputError
@@ -217,7 +226,7 @@ def bench_latency_command(model: Path | None = None, instructions: int = 50, chu
         raise UniactInputError(f"--chunk must be a comma-separated list of integers, got {chunk!r}") from None
     if not chunks or min(chunks) < 1 or not 1 <= instructions <= 10_000:
         raise UniactInputError("--chunk values must be >= 1 and --instructions in 1..10000")
-    report = run_latency(model, instructions, chunks, json_out, lead)
+    report = run_latency(model, instructions, chunks, json_out, lead, cut=cut, adaptive=adaptive)
     typer.echo(report["markdown"])
     if json_out:
         typer.echo(f"wrote {json_out}")

@@ -53,6 +53,9 @@ class AdaptiveLead:
                 need = SAFETY * float(np.percentile(self._samples, QUANTILE)) + MARGIN
                 self._value = min(self.ceiling, max(self.floor, need))
 
+    def __len__(self) -> int:
+        return len(self._samples)
+
     @property
     def value(self) -> float:
         """The lead in seconds (the ceiling until MIN_SAMPLES chunks are measured; inf stays inf)."""

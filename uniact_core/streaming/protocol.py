@@ -5,9 +5,10 @@ binary messages: an 18-byte little-endian header followed by ``n_dof`` float32 j
 
     offset size  field
     0      2     magic  b"UA"
-    2      1     version (1)
-    3      1     flags: bit 0 = first frame of an instruction
-    4      4     uint32 sequence number (per session, contiguous from 0)
+    2      1     version (2)
+    3      1     flags: bit 0 = first frame of an instruction,
+                        bit 1 = cut: replaces every frame the client holds with this seq or later
+    4      4     uint32 sequence number (per session, contiguous from 0; after a cut, from the cut)
     8      8     float64 frame time in s (stream time = seq / 30)
     16     2     uint16 n_dof (29)
     18     4·n   float32 joint positions (rad, G1 joint order)
@@ -21,9 +22,12 @@ from dataclasses import dataclass
 import numpy as np
 
 MAGIC = b"UA"
-VERSION = 1
+#: 2: instructions may preempt in place (``"cut": true``); a frame flagged FLAG_CUT restarts the
+#: sequence at an earlier number, which a version-1 reader would take for duplicates.
+VERSION = 2
 FRAME_HEADER = struct.Struct("<2sBBIdH")
 FLAG_INSTRUCTION_START = 1
+FLAG_CUT = 2
 FPS = 30.0
 #: Motion the server may have in flight ahead of the client's reported playhead. 0.15 s gave no
 #: underrun on the 2-core machine even with a CPU hog beside it (0.1 s did); every new instruction
@@ -45,6 +49,11 @@ class Frame:
     @property
     def starts_instruction(self) -> bool:
         return bool(self.flags & FLAG_INSTRUCTION_START)
+
+    @property
+    def cut(self) -> bool:
+        """This frame replaces the client's frames from its ``seq`` on (docs/STREAMING.md, "Preempting in place")."""
+        return bool(self.flags & FLAG_CUT)
 
 
 def pack_frame(seq: int, time: float, dof_pos: np.ndarray, flags: int = 0) -> bytes:

@@ -40,7 +40,14 @@ from uniact_core import limits
 from uniact_core.errors import UniactError, UniactInputError
 from uniact_core.generator.sequences import HISTORY_TOKENS
 from uniact_core.streaming.pacing import FLOOR, AdaptiveLead
-from uniact_core.streaming.protocol import DEFAULT_HOST, DEFAULT_LEAD, DEFAULT_PORT, FLAG_INSTRUCTION_START, pack_frame
+from uniact_core.streaming.protocol import (
+    DEFAULT_HOST,
+    DEFAULT_LEAD,
+    DEFAULT_PORT,
+    FLAG_CUT,
+    FLAG_INSTRUCTION_START,
+    pack_frame,
+)
 from uniact_core.tokenizer import MessageContext
 
 log = logging.getLogger("uniact.streaming")
@@ -62,6 +69,9 @@ SEAM_MIN_FRAMES = 6
 SEAM_MAX_FRAMES = 30
 SEAM_STEP = 0.15
 SEAM_DAMPING = 0.7  # the previous velocity decays by this per frame in the continuation
+# Preempting in place (instruct "cut": true): decoder states kept, one per chunk boundary, and
+# frames sent, for rewinding to a cut. 8 s of stream, far more than any lead.
+REWIND_SECONDS = 8.0
 
 
 @dataclass
@@ -243,6 +253,12 @@ class Session:
         self._last_two: tuple[np.ndarray, np.ndarray] | None = None  # the two newest frames sent (seam)
         self._seam: _Seam | None = None
         self._ready_at: float | None = None  # when the last chunk's frames were all sent (adaptive lead)
+        # For cuts: (seq, decoder state, history) at every chunk boundary, and the frames sent.
+        self._snapshots: deque[tuple[int, Any, tuple[int, ...]]] = deque()
+        self._sent: deque[tuple[int, np.ndarray]] = deque()
+        self._skip = 0  # decoded frames of the new instruction that fall before its cut (not sent)
+        self._cut_pending = False  # the next frame sent replaces the client's frames from its seq on
+        self._undo: tuple | None = None  # state before a cut, restored if the instruction sends nothing
         self._starved: deque[tuple[float, float]] = deque(maxlen=512)  # (when, seconds the client had nothing)
         self.thread = threading.Thread(target=self._run, name=f"uniact-session-{self.id}", daemon=True)
 
@@ -372,6 +388,12 @@ class Session:
         fps = self.server.fps
         if self._ready_at is not None:  # the stream went on without a pause: a production time
             self.server.lead.add(time.monotonic() - self._ready_at)
+        if self._skip:  # after a cut: the decoder restarted at the chunk boundary before it
+            skip, self._skip = min(self._skip, len(frames)), max(0, self._skip - len(frames))
+            frames = frames[skip:]
+            if not len(frames):
+                return True
+            first = first or timing.frames == 0
         if first:
             self._start_seam(frames)
         for i, q in enumerate(frames):
@@ -384,15 +406,81 @@ class Session:
                 if self._seam.done:
                     self._seam = None
             flags = FLAG_INSTRUCTION_START if (first and i == 0) else 0
+            if self._cut_pending:
+                flags |= FLAG_CUT
             if not self._put(pack_frame(self.seq, t, q, flags)):
                 return False
+            self._cut_pending, self._undo = False, None
             self._last_two = (self._last_two[1] if self._last_two is not None else q, q)
+            self._sent.append((self.seq, q))
             if timing.first_frame is None:
                 timing.first_frame = time.monotonic()
             self.seq += 1
             timing.frames += 1
         self._ready_at = time.monotonic()
+        self._keep_boundary()
         return True
+
+    def _keep_boundary(self) -> None:
+        """A chunk fully sent: its decoder state is where a later cut can restart."""
+        if not hasattr(self.decoder, "state"):  # a target whose stream decoder cannot rewind
+            return
+        keep = int(REWIND_SECONDS * self.server.fps)
+        self._snapshots.append((self.seq, self.decoder.state(), tuple(self.history)))
+        while self._snapshots and self._snapshots[0][0] < self.seq - keep:
+            self._snapshots.popleft()
+        while self._sent and self._sent[0][0] < self.seq - keep:
+            self._sent.popleft()
+
+    def _rewind(self) -> int:
+        """Preempt in place: move the stream back to a cut ahead of the client's playhead.
+
+        The cut is the first frame the new instruction can still reach in time: the playhead plus
+        the lead (which covers producing a chunk, a new prompt included). Frames from the cut on
+        are replaced (the frame at the cut carries FLAG_CUT); the decoder restarts from its state
+        at the last chunk boundary at or before the cut, with the history of that moment, and the
+        new frames before the cut are dropped. Returns how many frames sent are replaced.
+        """
+        lead = self.server.lead.value
+        if self._est is None or not self._snapshots or not math.isfinite(lead):
+            return 0
+        fps = self.server.fps
+        played = self._playhead(time.monotonic(), count_starving=False)
+        cut = max(math.ceil((played + lead) * fps - 1e-9), self._sent[0][0] + 2 if self._sent else 0)
+        if cut >= self.seq:
+            return 0
+        boundaries = [snap for snap in self._snapshots if snap[0] <= cut]
+        if not boundaries:
+            return 0
+        boundary, state, history = boundaries[-1]
+        sent = {seq: q for seq, q in self._sent}
+        if cut - 2 not in sent or cut - 1 not in sent:
+            return 0
+        self._undo = (self.seq, self.decoder.state(), tuple(self.history), self._last_two, self._seam,
+                      list(self._snapshots), list(self._sent))  # fmt: skip
+        replaced = self.seq - cut
+        self.decoder.restore(state)
+        self.history.clear()
+        self.history.extend(history)
+        while self._snapshots and self._snapshots[-1][0] > boundary:
+            self._snapshots.pop()
+        while self._sent and self._sent[-1][0] >= cut:
+            self._sent.pop()
+        self.seq, self._skip, self._cut_pending = cut, cut - boundary, True
+        self._last_two, self._seam = (sent[cut - 2], sent[cut - 1]), None
+        return replaced
+
+    def _undo_cut(self) -> None:
+        """An instruction that sent no frame after its cut: the client still plays the old frames,
+        so the stream goes on from where it was."""
+        if self._undo is None:
+            return
+        seq, state, history, self._last_two, self._seam, snapshots, sent = self._undo
+        self.decoder.restore(state)
+        self.history.clear()
+        self.history.extend(history)
+        self.seq, self._skip, self._cut_pending, self._undo = seq, 0, False, None
+        self._snapshots, self._sent = deque(snapshots), deque(sent)
 
     def _run(self) -> None:
         try:
@@ -428,7 +516,9 @@ class Session:
             return
         if self.decoder is None:
             self.decoder = server.target.stream_decoder()
-        self.event("started", id=instr.id, first_seq=self.seq, history=len(self.history), server_time=time.monotonic())
+        replaced = self._rewind() if instr.fields.get("cut") is True else 0
+        self.event("started", id=instr.id, first_seq=self.seq, replaced=replaced, history=len(self.history),
+                   server_time=time.monotonic())  # fmt: skip
         timing.mark("started_event")
         tokens = server.token_stream(conditions, list(self.history), seconds, min_seconds, seed)
         pending: list[int] = []
@@ -466,6 +556,8 @@ class Session:
             return
         finally:
             tokens.close()
+            if timing.frames == 0:
+                self._undo_cut()
         if self.closed.is_set():
             return
         if timing.tokens == 0:
@@ -496,6 +588,7 @@ class Capacity:
 
     tokens_per_s: float
     token_rate: float  # tokens per second of motion one session needs
+    productions: tuple[float, ...] = ()  # seconds per chunk during the measurement
 
     @property
     def realtime_factor(self) -> float:
@@ -553,6 +646,7 @@ class StreamServer:
         key = (id(self.generator), self.config.chunk)
         if key in _CAPACITY_CACHE:  # one measurement per model and process (tests start many servers)
             self.capacity = _CAPACITY_CACHE[key]
+            self._seed_lead(self.capacity)
             return self.capacity
         decoder = self.target.stream_decoder()
         warm = generate_tokens(self.generator, conditions, None, 4, 4, Sampling(self.config.temperature))
@@ -560,6 +654,8 @@ class StreamServer:
         tokens = 0
         started = time.perf_counter()
         seed = 0
+        productions: list[float] = []  # seconds per chunk (a new prompt's included): seeds the adaptive lead
+        chunk_start = started
         while time.perf_counter() - started < seconds:
             n = max(self.config.chunk, int(4 * self.token_rate))  # ~4 s of motion per prompt
             stream = generate_tokens(self.generator, conditions, None, n, n, Sampling(self.config.temperature, seed=seed))
@@ -571,13 +667,23 @@ class StreamServer:
                     for q in decoder.push(pending):
                         pack_frame(0, 0.0, q)
                     pending = []
+                    now = time.perf_counter()
+                    productions.append(now - chunk_start)
+                    chunk_start = now
                 if time.perf_counter() - started >= seconds:
                     break
             stream.close()
             seed += 1
         elapsed = time.perf_counter() - started
-        self.capacity = _CAPACITY_CACHE[key] = Capacity(tokens / elapsed, self.token_rate)
+        self.capacity = _CAPACITY_CACHE[key] = Capacity(tokens / elapsed, self.token_rate, tuple(productions))
+        self._seed_lead(self.capacity)
         return self.capacity
+
+    def _seed_lead(self, capacity: Capacity) -> None:
+        """Start the adaptive lead from the measurement's chunk production times, not the ceiling."""
+        if self.config.adaptive_lead and not len(self.lead):
+            for seconds in capacity.productions:
+                self.lead.add(seconds)
 
     def falling_behind(self) -> list[int]:
         """Sessions whose clients starved more than STARVING_SHARE of the last few seconds: the
@@ -791,6 +897,8 @@ class StreamServer:
             text = data.get("text")
             if isinstance(text, str) and len(text) > cfg.max_text_chars:  # cheap checks before queueing
                 return self._error(session, f"text has {len(text)} characters; the limit is {cfg.max_text_chars}")
+            if "cut" in data and not isinstance(data["cut"], bool):
+                return self._error(session, f'"cut" must be true or false, got {data["cut"]!r}')
             instr = Instruction(next(self._instr_ids), data, time.monotonic())
             session.submit(instr)
             return None

@@ -401,6 +401,20 @@ class ChunkedDecoder:
         self._cache = {}
         self.tokens_seen = 0
 
+    def state(self) -> tuple[ConvCache, int]:
+        """The stream's state after the last :meth:`push`, for :meth:`restore`.
+
+        A push replaces each cache entry with a new tensor (never writes into one), so a shallow
+        copy of the dict is a snapshot: keeping one per chunk costs no tensor copies.
+        """
+        return dict(self._cache), self.tokens_seen
+
+    def restore(self, state: tuple[ConvCache, int]) -> None:
+        """Rewind to a :meth:`state`: the next push continues from there (a streaming server
+        replacing motion the client has not played yet)."""
+        cache, self.tokens_seen = state
+        self._cache = dict(cache)
+
     def push(self, indices: Tensor | np.ndarray | Sequence[int]) -> Tensor:
         """Append ``n >= 1`` tokens; returns their frames ``[n * downsample, D]`` (``float32``)."""
         device = self.model.dec_in.weight.device

@@ -180,3 +180,10 @@ class FeatureStream:
 
     def reset(self) -> None:
         self.chunked.reset()
+
+    def state(self):
+        """Decoder state after the last push (``ChunkedDecoder.state``): the server keeps one per chunk."""
+        return self.chunked.state()
+
+    def restore(self, state) -> None:
+        self.chunked.restore(state)

@@ -183,7 +183,11 @@ let lastTick = null;
 let instruction = null; // {sent, firstRecv, firstShown, id}
 const poses = [];
 
-function pushFrame(seq, t, q, first) {
+function pushFrame(seq, t, q, first, cut) {
+  // A cut (protocol v2, instruct "cut": true): this frame replaces every frame held from its seq
+  // on; the server cuts ahead of the playhead, so only unplayed frames go (never behind the cursor).
+  if (cut) while (frames.length && frames[frames.length - 1].seq >= seq && (cursor === null || frames[frames.length - 1].t > cursor)) frames.pop();
+  if (frames.length && t <= frames[frames.length - 1].t) return; // a late cut's past frames: times stay increasing
   frames.push({ seq, t, q, first });
   state.framesReceived++;
   if (first && instruction && instruction.firstRecv === undefined) {
@@ -286,7 +290,7 @@ function onBinary(buffer) {
   const t = view.getFloat64(8, true);
   const n = view.getUint16(16, true);
   if (magic === 'UA') {
-    pushFrame(seq, t, new Float32Array(buffer.slice(HEADER, HEADER + 4 * n)), (flags & 1) !== 0);
+    pushFrame(seq, t, new Float32Array(buffer.slice(HEADER, HEADER + 4 * n)), (flags & 1) !== 0, (flags & 2) !== 0);
   } else if (magic === 'UT') {
     const values = new Float32Array(buffer.slice(POSE_HEADER, POSE_HEADER + 4 * n));
     poses.push({ root: values.subarray(0, 3), quat: values.subarray(3, 7), q: values.subarray(7) });
@@ -352,8 +356,9 @@ function trajectoryField(text, name) {
 async function send(event) {
   event.preventDefault();
   try {
+    // cut: preempt in place, the new motion replaces what is buffered beyond the server's cut
     const message = { type: 'instruct', seed: Number(document.getElementById('seed').value) || 0,
-                      seconds: Number(document.getElementById('seconds').value) || 8 };
+                      seconds: Number(document.getElementById('seconds').value) || 8, cut: true };
     const text = document.getElementById('text').value.trim();
     if (text) message.text = text;
     const music = await readFile(document.getElementById('music'), false);
