@@ -394,7 +394,8 @@ class StreamClient:
         """Send one control message; returns the monotonic time it was handed to the socket."""
         loop, ws = self._loop, self._ws
         if loop is None or ws is None:
-            raise UniactError(f"not connected to {self.url}")
+            # The server may have refused us and closed between connecting and this send ("server full").
+            raise UniactError(self.error or f"not connected to {self.url}")
         import websockets
 
         sent = time.monotonic()
