@@ -29,6 +29,7 @@ import os
 import re
 import threading
 import time
+import weakref
 from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -572,7 +573,9 @@ class Session:
         return self._emit(np.asarray(frames, dtype=np.float32), first, timing)
 
 
-_CAPACITY_CACHE: dict[tuple[int, int], Capacity] = {}
+# Keyed by the generator object itself, weakly: an ``id()`` is reused once a model is freed, and a
+# tiny test model's capacity was then handed to the next model loaded at that address.
+_CAPACITY_CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # generator -> {chunk: Capacity}
 
 
 @dataclass
@@ -643,9 +646,9 @@ class StreamServer:
 
         text = self.vocab.tokenizer("text").encode("walk forward and wave") if "text" in self.vocab.modalities else None
         conditions = {"text": text} if text is not None else {}
-        key = (id(self.generator), self.config.chunk)
-        if key in _CAPACITY_CACHE:  # one measurement per model and process (tests start many servers)
-            self.capacity = _CAPACITY_CACHE[key]
+        measured = _CAPACITY_CACHE.setdefault(self.generator, {})
+        if self.config.chunk in measured:  # one measurement per model and process (tests start many servers)
+            self.capacity = measured[self.config.chunk]
             self._seed_lead(self.capacity)
             return self.capacity
         decoder = self.target.stream_decoder()
@@ -675,7 +678,7 @@ class StreamServer:
             stream.close()
             seed += 1
         elapsed = time.perf_counter() - started
-        self.capacity = _CAPACITY_CACHE[key] = Capacity(tokens / elapsed, self.token_rate, tuple(productions))
+        self.capacity = measured[self.config.chunk] = Capacity(tokens / elapsed, self.token_rate, tuple(productions))
         self._seed_lead(self.capacity)
         return self.capacity
 
