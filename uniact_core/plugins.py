@@ -145,12 +145,15 @@ class Registry:
             entry = self.trackers[name]
         except KeyError:
             raise PluginError(f"unknown tracker {name!r}; loaded: {', '.join(sorted(self.trackers)) or 'none'}") from None
-        try:  # an option the tracker does not take is the user's mistake: say which, in one line
-            inspect.signature(entry.factory).bind(**options)
-        except TypeError as exc:
-            raise UniactInputError(f"tracker {name!r} does not take {', '.join(sorted(options))}: {exc}") from None
-        except ValueError:  # no signature to check (a builtin): let the call decide
-            pass
+        try:
+            signature = inspect.signature(entry.factory)
+        except ValueError:  # no signature to check (a builtin): the call itself decides
+            signature = None
+        if signature is not None:  # an option the tracker does not take is the user's mistake: say which
+            try:
+                signature.bind(**options)
+            except TypeError as exc:
+                raise UniactInputError(f"tracker {name!r} does not take {', '.join(sorted(options))}: {exc}") from None
         controller = entry.factory(**options)
         if not isinstance(controller, Tracker):
             raise PluginError(f"tracker {name!r} of {_who(entry.plugin)}: its factory returned {controller!r}, "

@@ -115,17 +115,10 @@ class HolosomaLocoTracker(PolicyTracker):
         from uniact_core.holosoma_assets import LOCO_ONNX, holosoma_wheel, read_member
 
         data = read_member(holosoma_wheel(), LOCO_ONNX) if policy is None else Path(policy).read_bytes()
-        probe = OnnxPolicy(data, spec=_placeholder_spec())  # metadata first: joint names, gains, ranges
-        meta = probe.metadata
-        names = tuple(meta["dof_names"])
+        policy = OnnxPolicy(data, spec=loco_spec)
+        super().__init__(policy)
         robot = g1()
-        default = np.asarray(robot.default_pos)[[robot.index(n) for n in names]]  # same pose as holosoma's config
-        spec = PolicySpec(joint_names=names, kp=np.asarray(meta["kp"], float), kd=np.asarray(meta["kd"], float),
-                          default_pos=default, action_scale=np.full(len(names), LOCO_ACTION_SCALE),
-                          layout=list(LOCO_LAYOUT), format="holosoma-loco")  # fmt: skip
-        probe.spec = spec
-        super().__init__(probe)
-        ranges = meta.get("command_ranges") or {}
+        ranges = policy.metadata.get("command_ranges") or {}
         self.max_lin = np.array([max(np.abs(ranges.get("lin_vel_x", [-1, 1]))),
                                  min(MAX_LATERAL, max(np.abs(ranges.get("lin_vel_y", [-1, 1]))))])
         self.max_ang = float(max(np.abs(ranges.get("ang_vel_yaw", [-1, 1]))))
@@ -218,9 +211,12 @@ class HolosomaLocoTracker(PolicyTracker):
         return target
 
 
-def _placeholder_spec() -> PolicySpec:
-    """A 100-D layout to open the session with before its metadata is read (the real spec
-    replaces it at once; the loco ONNX has no experiment_config, so no format applies)."""
-    names = tuple(g1().joint_names)
-    zeros = np.zeros(len(names))
-    return PolicySpec(names, zeros, zeros, zeros, zeros, list(LOCO_LAYOUT), format="holosoma-loco")
+def loco_spec(meta: dict) -> PolicySpec:
+    """The loco policy's layout from its metadata (joint names, gains): it has no experiment config,
+    so the 100-D layout is holosoma's own (:data:`LOCO_LAYOUT`) and the default pose the G1's."""
+    names = tuple(meta["dof_names"])
+    robot = g1()
+    default = np.asarray(robot.default_pos)[[robot.index(n) for n in names]]  # same pose as holosoma's config
+    return PolicySpec(joint_names=names, kp=np.asarray(meta["kp"], float), kd=np.asarray(meta["kd"], float),
+                      default_pos=default, action_scale=np.full(len(names), LOCO_ACTION_SCALE),
+                      layout=list(LOCO_LAYOUT), format="holosoma-loco")  # fmt: skip

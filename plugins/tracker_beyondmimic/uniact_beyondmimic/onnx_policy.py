@@ -26,6 +26,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -134,7 +135,10 @@ def spec_from_metadata(meta: dict[str, Any]) -> PolicySpec:
 class OnnxPolicy:
     """An ONNX policy on onnxruntime (CPU, one thread by default): ``act(obs) -> actions``."""
 
-    def __init__(self, source: str | os.PathLike | bytes, spec: PolicySpec | None = None, threads: int = 1) -> None:
+    def __init__(self, source: str | os.PathLike | bytes, spec: PolicySpec | Callable[[dict], PolicySpec] | None = None,
+                 threads: int = 1) -> None:  # fmt: skip
+        """``spec``: the observation/action layout, or a function of the model's metadata that makes
+        it (a policy whose metadata has no experiment config); by default read from the metadata."""
         import onnxruntime as ort
 
         what = "policy bytes" if isinstance(source, bytes) else Path(source).name
@@ -152,7 +156,9 @@ class OnnxPolicy:
             reason = str(exc).split(" : ")[-1].strip() or type(exc).__name__
             raise PolicyFormatError(f"{what} is not a loadable ONNX model ({reason})") from None
         self.metadata = {k: _value(v) for k, v in self.session.get_modelmeta().custom_metadata_map.items()}
-        self.spec = spec if spec is not None else spec_from_metadata(self.metadata)
+        if spec is None:
+            spec = spec_from_metadata
+        self.spec = spec(self.metadata) if callable(spec) else spec
         inputs = self.session.get_inputs()
         self._obs_name = inputs[0].name
         self._extra = {}
