@@ -15,22 +15,23 @@ from uniact_core.atomic import atomic_path, check_output, write_text_atomic
 from uniact_core.errors import UniactInputError
 
 
-def _vocabulary(model: Path | None):
+def _lookup(modality: str, model: Path | None, global_ids: bool):
+    """``(tokenizer, vocabulary)``. The vocabulary is built only where ids or a model's layout are
+    asked for: the installed plugins', or the pinned one a generator was trained with (its recorded
+    tokenizers, no weights of the model loaded)."""
+    if model is None and not global_ids:
+        from uniact_core.plugins import get_registry
+
+        return get_registry().modality(modality), None
     if model is None:
         from uniact_core.vocabulary import build_vocabulary
 
-        return build_vocabulary()
-    from uniact_core.generator.model import MotionGenerator
+        vocab = build_vocabulary()
+    else:
+        from uniact_core.generator.model import checkpoint_vocabulary
 
-    return MotionGenerator.load(model).vocab
-
-
-def _tokenizer(modality: str, model: Path | None):
-    from uniact_core.plugins import get_registry
-
-    if model is not None:
-        return _vocabulary(model).tokenizer(modality)
-    return get_registry().modality(modality)
+        vocab = checkpoint_vocabulary(model)
+    return vocab.tokenizer(modality), vocab
 
 
 def tokenize_command(
@@ -42,10 +43,10 @@ def tokenize_command(
 ) -> None:
     """Encode a file into a modality's tokens."""
     check_output(out, (".npy",))
-    tokenizer = _tokenizer(modality, model)
+    tokenizer, vocab = _lookup(modality, model, global_ids)
     codes = np.asarray(tokenizer.encode(tokenizer.load(source)), dtype=np.int64)
     if global_ids:
-        codes = np.asarray(_vocabulary(model).to_global(modality, codes), dtype=np.int64)
+        codes = np.asarray(vocab.to_global(modality, codes), dtype=np.int64)
     with atomic_path(out) as tmp:
         np.save(tmp, codes, allow_pickle=False)
     typer.echo(f"{out}: {codes.size} {modality} {'ids' if global_ids else 'codes'}")
@@ -73,13 +74,12 @@ def detokenize_command(
         raise UniactInputError(f"{codes_file}: not a .npy array (an .npz archive?)")
     if codes.ndim != 1:
         raise UniactInputError(f"{codes_file}: codes must be a 1-D array, got shape {list(codes.shape)}")
+    tokenizer, vocab = _lookup(modality, model, global_ids)
     if global_ids:
-        vocab = _vocabulary(model)
         ids = vocab.range_of(modality)
         if codes.size and (codes.min() < ids.start or codes.max() >= ids.stop):
             raise UniactInputError(f"{codes_file}: ids outside {modality}'s range {ids.start}..{ids.stop - 1}")
         codes = codes - ids.start
-    tokenizer = _tokenizer(modality, model)
     decoded = tokenizer.decode(tokenizer.check_codes(codes))
     if isinstance(decoded, MotionClip):
         if out.suffix.lower() != ".npz":

@@ -239,14 +239,13 @@ def _load_piece(entry: RealSource, start: int, stop: int) -> MotionClip:
                       meta={"source": entry.name, "start_frame": start})  # fmt: skip
 
 
-def check(clip: MotionClip) -> dict[str, float | int]:
-    """Joint limits, foot penetration and joint-velocity spikes of one retargeted clip."""
-    from uniact_core.kinematics import G1Kinematics
-
+def check(clip: MotionClip, kinematics) -> dict[str, float | int]:
+    """Joint limits, foot penetration and joint-velocity spikes of one retargeted clip
+    (``kinematics``: a :class:`uniact_core.kinematics.G1Kinematics`, built once per corpus)."""
     spec = g1()
     over = np.maximum(clip.dof_pos - spec.upper, spec.lower - clip.dof_pos).max(axis=1)
     speed = np.abs(np.diff(clip.dof_pos, axis=0)).max(axis=1) * clip.fps if clip.num_frames > 1 else np.zeros(1)
-    feet = G1Kinematics().feet_heights(clip.dof_pos, clip.root_pos, clip.root_quat)
+    feet = kinematics.feet_heights(clip.dof_pos, clip.root_pos, clip.root_quat)
     lowest = feet.min(axis=1)
     return {
         "frames_beyond_limits": int((over > 1e-3).sum()),
@@ -261,6 +260,9 @@ def check(clip: MotionClip) -> dict[str, float | int]:
 
 def assemble(out: Path, entries: Sequence[RealSource], say: Callable[[str], None]) -> Path:
     """Write every finished piece as one clip of the corpus (10 s each), split by source."""
+    from uniact_core.kinematics import G1Kinematics
+
+    kinematics = G1Kinematics()
     samples, splits, missing = [], {}, []
     for entry in entries:
         pieces = segments(entry)
@@ -270,7 +272,7 @@ def assemble(out: Path, entries: Sequence[RealSource], say: Callable[[str], None
         for start, stop in done:
             clip = _load_piece(entry, start, stop)
             labels = {"source": entry.name, "start_frame": start, "content": entry.content,
-                      "licence": entry.licence, "checks": check(clip)}  # fmt: skip
+                      "licence": entry.licence, "checks": check(clip, kinematics)}  # fmt: skip
             group = f"{entry.name}@{start:06d}"
             splits[f"motion:{group}"] = entry.split
             samples.append(Sample("motion", group, clip, labels=labels))
