@@ -129,3 +129,31 @@ def trained(tiny_world):
     return root, registry, generator
 
 
+@pytest.fixture(scope="module")
+def generator(trained):
+    """The tiny trained generator, on one torch thread: the server serializes inference."""
+    import torch
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield trained[2]
+    torch.set_num_threads(threads)
+
+
+@pytest.fixture
+def make_server(generator):
+    """``make(**ServerConfig options)`` starts a real StreamServer on a free loopback port; all are shut down after."""
+    from uniact_core.streaming.server import ServerConfig, StreamServer
+
+    servers: list = []
+
+    def make(**options):
+        options.setdefault("port", 0)
+        server = StreamServer(generator, ServerConfig(**options))
+        server.start_in_thread(timeout=60)
+        servers.append(server)
+        return server
+
+    yield make
+    for server in servers:
+        server.shutdown()

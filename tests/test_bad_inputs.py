@@ -49,32 +49,6 @@ def rss_peak_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-@pytest.fixture(scope="module")
-def generator(trained):
-    import torch
-
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield trained[2]
-    torch.set_num_threads(threads)
-
-
-@pytest.fixture
-def make_server(generator):
-    servers: list[StreamServer] = []
-
-    def make(**options) -> StreamServer:
-        options.setdefault("port", 0)
-        server = StreamServer(generator, ServerConfig(**options))
-        server.start_in_thread(timeout=60)
-        servers.append(server)
-        return server
-
-    yield make
-    for server in servers:
-        server.shutdown()
-
-
 def until_answer(ws, timeout: float = 30.0) -> tuple[list, list]:
     """Frames and events up to the first done/error/pong."""
     frames, events = [], []

@@ -27,32 +27,6 @@ JUMP_BOUND = 0.5  # rad, largest joint change between consecutive 30 fps frames 
 
 
 @pytest.fixture(scope="module")
-def generator(trained):
-    import torch
-
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)  # the server serializes inference; one thread avoids oversubscription
-    yield trained[2]
-    torch.set_num_threads(threads)
-
-
-@pytest.fixture
-def make_server(generator):
-    servers: list[StreamServer] = []
-
-    def make(**options) -> StreamServer:
-        options.setdefault("port", 0)
-        server = StreamServer(generator, ServerConfig(**options))
-        server.start_in_thread()
-        servers.append(server)
-        return server
-
-    yield make
-    for server in servers:
-        server.shutdown()
-
-
-@pytest.fixture(scope="module")
 def shared_server(generator):
     server = StreamServer(generator, ServerConfig(port=0, lead=float("inf"), queue_size=16, max_message_bytes=64 * 1024))
     server.start_in_thread()
