@@ -206,6 +206,8 @@ def dataset_summary(data: Path) -> dict[str, Any]:
     for clip in dataset:
         if "source" in clip.labels:
             row = sources.setdefault(clip.labels["source"], {"clips": 0, "hours": 0.0, "split": clip.split})
+            if clip.split not in row["split"].split("+"):  # a source split by song (real music) has both
+                row["split"] = "+".join(sorted([*row["split"].split("+"), clip.split], key=("train", "test", "eval").index))
             row["clips"] += 1
             row["hours"] = round(row["hours"] + clip.duration / 3600, 4)
     if sources:

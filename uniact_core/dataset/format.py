@@ -49,7 +49,7 @@ class ClipRecord:
     modality: Modality
     group: str
     split: Literal["train", "test", "eval"]  # "eval": never trained on (a held-out evaluation clip)
-    motion: str  # path relative to the dataset directory
+    motion: str | None  # path relative to the dataset directory; None: audio only (real music, no dance)
     frames: int
     duration: float
     texts: list[str] = field(default_factory=list)
@@ -76,6 +76,8 @@ class Dataset:
         return [c for c in self.clips if (modality is None or c.modality == modality) and (split is None or c.split == split)]
 
     def motion(self, clip: ClipRecord) -> MotionClip:
+        if clip.motion is None:
+            raise UniactInputError(f"{self.root}: clip {clip.id} has no motion (audio only: just a tokenizer of its audio can use it)")
         return MotionClip.load(self.root / clip.motion)
 
     def audio_path(self, clip: ClipRecord) -> Path:
