@@ -156,6 +156,20 @@ class ModalityTokenizer(abc.ABC):
         codes = self.encode(inputs[0])
         return np.bincount(codes, minlength=self.codebook_size) / max(1, len(codes))
 
+    def clip_scores(self, raw: Any, motion: Any) -> dict[str, float]:
+        """Task scores of one motion (a :class:`~uniact_core.motion.MotionClip`) made for this raw
+        input: ``eval generation`` rates every row with them (ground truth, retrieval, each
+        generator) as the mean over the test clips ± a bootstrap interval. Default: none
+        (music scores the Beat Align Score and its half-beat-shifted control)."""
+        return {}
+
+    def held_out_sets(self) -> dict[str, list[dict[str, Any]]]:
+        """Instruction sets this modality ships for evaluation only — never a training input:
+        ``{name: [{"input": raw, "labels": {...}}, ...]}``. ``uniact eval generation --held-out
+        NAME`` generates from each input and checks the motion against its labels (``verb``: a
+        dataset motion class, ``side``, ``part``). Default: none (text ships hand-written paraphrases)."""
+        return {}
+
     def dataset_inputs(self, dataset: Any, record: Any) -> list[Any]:
         """What this modality contributes for one dataset clip, as raw inputs for :meth:`encode`
         (several for paraphrased text; none if the clip has nothing of this modality)."""

@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from uniact_core.dataset import Dataset
+from uniact_core.errors import UniactInputError
 from uniact_core.evaluation import metrics
 from uniact_core.motion import MotionClip
 from uniact_core.odometry import kinematic_root
@@ -43,6 +44,19 @@ def evaluated_modalities(vocab, target: str) -> tuple[str, ...]:
     return tuple(m for m in vocab.conditions if m != target)
 
 
+def held_out_sets(vocab, names: tuple[str, ...]) -> dict[str, tuple[str, list[dict[str, Any]]]]:
+    """``{name: (modality, entries)}`` of the held-out instruction sets the condition plugins ship
+    (:meth:`~uniact_core.tokenizer.ModalityTokenizer.held_out_sets`); an unknown name is an input error."""
+    offered = {}
+    for modality in vocab.conditions:
+        for name, entries in vocab.tokenizer(modality).held_out_sets().items():
+            offered.setdefault(name, (modality, entries))
+    unknown = [n for n in names if n not in offered]
+    if unknown:
+        raise UniactInputError(f"no held-out set {unknown[0]!r}; the plugins ship: {', '.join(sorted(offered)) or 'none'}")
+    return {n: offered[n] for n in names}
+
+
 @dataclass
 class Case:
     """One test instruction and its ground truth."""
@@ -53,6 +67,7 @@ class Case:
     target_path: np.ndarray | None = None  # [N, 2] root path at 30 fps (trajectory clips)
     start_yaw: float = 0.0
     genre: str | None = None
+    raw: Any = None  # the condition as the tokenizer takes it (its clip_scores hook scores motions against it)
 
 
 def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed: int, tokenizer) -> list[Case]:
@@ -69,6 +84,7 @@ def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed
                           None if clip.root_quat is None else clip.root_quat[:n], meta={"id": record.id})  # fmt: skip
         case = Case(record, clip, text=record.texts[0] if record.texts else None, genre=record.labels.get("genre"))
         inputs = tokenizer.dataset_inputs(dataset, record)
+        case.raw = case.text if tokenizer.is_text else (inputs[0] if inputs else None)
         path = tokenizer.target_path(inputs[0]) if inputs and not tokenizer.is_text else None
         if path is not None:
             case.target_path = np.asarray(path, dtype=np.float64)[:n, :2]
@@ -87,7 +103,7 @@ def generate_for(generator, modality: str, case: Case, dataset: Dataset, seed: i
     target = vocab.tokenizer(generator.spec.target_modality)
     rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
     tokenizer = vocab.tokenizer(modality)
-    raw = case.text if tokenizer.is_text else tokenizer.dataset_inputs(dataset, case.record)[0]
+    raw = case.text if tokenizer.is_text else case.raw if case.raw is not None else tokenizer.dataset_inputs(dataset, case.record)[0]
     conditions = {modality: tokenizer.encode(raw)}
     tokens = generate_conditioned(generator, conditions, rates, float(target.token_rate), None, seconds, Sampling(seed=seed))
     frames = list(stream_frames(tokens, target.stream_decoder(), chunk=4))
@@ -128,10 +144,40 @@ def _resample_path(path: np.ndarray, fps: float, new_fps: float) -> np.ndarray:
     return np.stack([np.interp(new_t, t, path[:, k]) for k in range(path.shape[1])], axis=1)
 
 
-def root_error(clip: MotionClip, case: Case) -> float:
+def odometry_path(clip: MotionClip, case: Case) -> np.ndarray:
+    """The root path ``[N, 2]`` at 30 fps that the motion's stance feet imply, started at the target's start pose."""
     root, _ = kinematic_root(clip.resample(30.0).dof_pos, start_xy=case.target_path[0], start_yaw=case.start_yaw)
+    return root[:, :2]
+
+
+def root_error(clip: MotionClip, case: Case) -> float:
+    root = odometry_path(clip, case)
     n = min(len(root), len(case.target_path))
     return metrics.root_rmse(root[:n], case.target_path[:n])
+
+
+def path_scores(cases: list[Case], motions: list[MotionClip], seed: int) -> dict[str, Any]:
+    """Root error (foot odometry) ± bootstrap interval, and whether the walks turn as the targets do:
+    the Pearson r of the net heading change of each target path and of the motion's odometry path
+    (:func:`~uniact_core.evaluation.metrics.net_heading_change`), and the mean absolute net turns."""
+    paths = [odometry_path(m, c) for m, c in zip(motions, cases)]
+    errors = []
+    for path, case in zip(paths, cases):
+        n = min(len(path), len(case.target_path))
+        errors.append(metrics.root_rmse(path[:n], case.target_path[:n]))
+    # the target cut to the motion's length: a walk is judged on the part it had time to walk
+    target = np.array([metrics.net_heading_change(c.target_path[: len(p)], 30.0) for p, c in zip(paths, cases)])
+    made = np.array([metrics.net_heading_change(p, 30.0) for p in paths])
+    out: dict[str, Any] = {"root_error_m": _pm(metrics.bootstrap_mean(errors, seed=seed))}
+    if len(cases) >= 3:
+        out["turn_r"] = _pm(metrics.bootstrap(lambda idx: metrics.pearson(target[idx], made[idx]), len(cases), seed=seed))
+    out["turn_abs_deg"] = _pm(metrics.bootstrap_mean(np.degrees(np.abs(made)), seed=seed))
+    out["target_turn_abs_deg"] = float(np.degrees(np.abs(target)).mean())
+    return out
+
+
+def _pm(rep: metrics.Replicated) -> list[float]:
+    return [float(rep.mean), float(rep.interval)]
 
 
 def success_criterion(tokenizer, case: Case) -> str:
@@ -179,7 +225,14 @@ def score(tokenizer, cases: list[Case], motions: list[MotionClip], gt_features: 
     row["fid"] = metrics.fid(features, gt_features)
     row["mm_dist"] = metrics.mm_dist(query, features)
     if all(c.target_path is not None for c in cases):
-        row["root_error_m"] = float(np.mean([root_error(m, c) for m, c in zip(motions, cases)]))
+        row.update(path_scores(cases, motions, seed))
+    scores = [tokenizer.clip_scores(c.raw, m) if c.raw is not None else {} for c, m in zip(cases, motions)]
+    for key in sorted(set().union(*scores)):
+        # a clip without the score (music in which the beat tracker found no beat) is left out, and said so
+        values = [d[key] for d in scores if key in d]
+        row[key] = _pm(metrics.bootstrap_mean(values, seed=seed))
+        if len(values) < len(cases):
+            row[f"{key}_clips"] = len(values)
     if all(c.genre is not None for c in cases):  # clips labelled with a genre (music)
         row["genre"] = metrics.genre_score(features, [c.genre for c in cases])
     if successes is not None:
@@ -202,6 +255,7 @@ def evaluate_generation(
     resume: bool = True,
     mm_instructions: int = 10,
     mm_repeats: int = 5,
+    held_out: tuple[str, ...] = (),
 ) -> dict[str, Any]:
     from uniact_core.evaluation.commands import default_evaluator_dir
     from uniact_core.evaluation.evaluator import Evaluator
@@ -214,13 +268,16 @@ def evaluate_generation(
     registry = registry or get_registry()
     vocab = build_vocabulary("substitute", registry)
     generators = {name: MotionGenerator.load(path, registry=registry) for name, path in models.items()}
+    first = next(iter(generators.values()))
     if not modalities:
-        first = next(iter(generators.values()))
         modalities = evaluated_modalities(first.vocab, first.spec.target_modality)
+    modalities = tuple(m for m in modalities if m != "none")  # `--modalities none`: the held-out sets only
+    sets = held_out_sets(first.vocab, held_out)
     robot = registry.tracker(tracker) if tracker else None
     result: dict[str, Any] = {"config": {"data": str(data), "models": {k: str(v) for k, v in models.items()}, "clips": clips,
                                          "seconds": seconds, "replications": replications, "seed": seed, "tracker": tracker,
-                                         "mm_instructions": mm_instructions, "mm_repeats": mm_repeats},
+                                         "mm_instructions": mm_instructions, "mm_repeats": mm_repeats,
+                                         "held_out": list(held_out)},
                               "made": provenance(), "cases": {}, "tables": {}}  # fmt: skip
     identity = {**result["config"], "dataset": file_digest(Path(data) / "index.json"),
                 "weights": {k: file_digest(Path(v) / "generator.json") for k, v in models.items()},
@@ -267,29 +324,46 @@ def evaluate_generation(
                 table[name]["multimodality"] = [float(mm.mean), float(mm.interval)]
         result["tables"][modality] = table
         progress(f"{modality}: scored {len(rows)} rows on {len(cases)} test clips")
+    for set_name, (modality, entries) in sets.items():
+        from uniact_core.evaluation.held_out import evaluate_held_out
+
+        result.setdefault("held_out", {})[set_name] = evaluate_held_out(set_name, entries, modality, dataset, generators, evaluator,
+                                                                        run, seed, replications, seconds, progress)  # fmt: skip
     if run.resumed:
         progress(f"resumed {run.resumed} finished pieces of an interrupted run")
     run.finish()
     return result
 
 
+#: the columns of the main table; every other value of a row is a task score (its own table)
+TABLE1_KEYS = ("fid", "diversity", "mm_dist", "r1", "r2", "r3", "multimodality", "root_error_m", "genre", "success_pct")
+
+
+def _cell(row: dict[str, Any], key: str, digits: int = 3) -> str:
+    value = row.get(key)
+    if value is None:
+        return "-"
+    return f"{value[0]:.{digits}f} ± {value[1]:.{digits}f}" if isinstance(value, list) else f"{value:.{digits}f}"
+
+
 def markdown(result: dict[str, Any]) -> str:
     lines = ["| modality | method | FID ↓ | Diversity → | MM-Dist ↓ | R@1 ↑ | R@2 ↑ | R@3 ↑ | MModality ↑ | root error (m) ↓ | Genre ↑ | success % ↑ |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
-
-    def pm(v) -> str:
-        return f"{v[0]:.3f} ± {v[1]:.3f}"
-
-    def opt(row, key) -> str:
-        return f"{row[key]:.3f}" if key in row else "-"
-
     for modality, table in result["tables"].items():
         for name, row in table.items():
-            cells = [modality, name, f"{row['fid']:.3f}", pm(row["diversity"]), f"{row['mm_dist']:.3f}",
-                     pm(row["r1"]), pm(row["r2"]), pm(row["r3"]), pm(row["multimodality"]) if "multimodality" in row else "-",
-                     opt(row, "root_error_m"), opt(row, "genre"),
-                     f"{row['success_pct']:.1f}" if "success_pct" in row else "-"]  # fmt: skip
+            cells = [modality, name] + [_cell(row, k, 1 if k == "success_pct" else 3) for k in TABLE1_KEYS]
             lines.append("| " + " | ".join(cells) + " |")
+    for modality, table in result["tables"].items():  # per-clip task scores: mean ± 95 % bootstrap interval
+        keys = sorted({k for row in table.values() for k in row if k not in TABLE1_KEYS})
+        if not keys:
+            continue
+        lines += ["", f"Task scores, {modality} (mean over the test clips ± 95 % bootstrap interval):", "",
+                  "| method | " + " | ".join(keys) + " |", "|---|" + "---:|" * len(keys)]  # fmt: skip
+        lines += [f"| {name} | " + " | ".join(_cell(row, k) for k in keys) + " |" for name, row in table.items()]
+    for name, held in result.get("held_out", {}).items():
+        from uniact_core.evaluation.held_out import markdown as held_out_markdown
+
+        lines += ["", held_out_markdown(name, held)]
     return "\n".join(lines)
 
 

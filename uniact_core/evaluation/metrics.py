@@ -10,9 +10,10 @@ text-to-motion code) and take features from :class:`uniact_core.evaluation.Evalu
 * :func:`multimodality` — mean distance between generations for one instruction.
 * :func:`replicate` — repeat a seeded measurement, mean ± 95 % interval.
 
-Task metrics: :func:`root_rmse` (trajectory, m, ↓), :func:`genre_score` (music, ↑),
-:func:`mpjpe_clips` / :func:`velocity_error_clips` (m, m/s; the paper's tables show cm, cm/s)
-and :func:`is_success` / :func:`success_rate`. Exact definitions: ``docs/EVALUATION.md``.
+Task metrics: :func:`root_rmse` and :func:`net_heading_change` (trajectory), :func:`genre_score`
+and :func:`beat_align_score` (music, ↑), :func:`mpjpe_clips` / :func:`velocity_error_clips` (m,
+m/s; the paper's tables show cm, cm/s) and :func:`is_success` / :func:`success_rate`;
+:func:`bootstrap` intervals over clips for the per-clip ones. Exact definitions: ``docs/EVALUATION.md``.
 
 Everything is numpy; every random choice takes an explicit seed.
 """
@@ -383,3 +384,135 @@ def success_rate(successes: Sequence[bool]) -> float:
     if s.size == 0:
         raise ValueError("no trials")
     return float(100.0 * s.mean())
+
+
+# -- Intervals over clips --------------------------------------------------------------------------
+
+
+def bootstrap(statistic: Callable[[Array], float], n_items: int, n: int = 1000, seed: int = 0) -> Replicated:
+    """``statistic(indices)`` on all ``n_items`` items, with a 95 % percentile-bootstrap interval.
+
+    Per-clip task metrics (Beat Align Score, root error, turn correlation) have no random batches
+    to replicate: their uncertainty is which clips the test split happened to hold, so clips are
+    resampled with replacement ``n`` times. ``interval`` is half the width of the 2.5–97.5
+    percentile range (a ``mean ± interval`` like :func:`replicate`'s); resamples where the statistic
+    is undefined (NaN, e.g. a correlation of a constant resample) are left out.
+    """
+    if n_items < 1:
+        raise ValueError("bootstrap needs at least one item")
+    rng = np.random.default_rng(np.random.SeedSequence([seed, 0xB005]))
+    full = float(statistic(np.arange(n_items)))
+    values = np.array([statistic(rng.integers(0, n_items, n_items)) for _ in range(n)], dtype=np.float64)
+    values = values[np.isfinite(values)]
+    if len(values) == 0:
+        return Replicated(full, float("nan"), values)
+    lo, hi = np.percentile(values, [2.5, 97.5])
+    return Replicated(full, float(hi - lo) / 2.0, values)
+
+
+def bootstrap_mean(values: Sequence[float], n: int = 1000, seed: int = 0) -> Replicated:
+    """Mean of per-clip values ± 95 % bootstrap interval (:func:`bootstrap`)."""
+    v = np.asarray(values, dtype=np.float64)
+    return bootstrap(lambda idx: float(v[idx].mean()), len(v), n, seed)
+
+
+def pearson(a: Any, b: Any) -> float:
+    """Pearson correlation of two equal-length series; NaN when either is constant."""
+    a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+    if a.shape != b.shape or a.ndim != 1 or len(a) < 2:
+        raise ValueError(f"pearson needs two 1-D series of one length >= 2, got {a.shape} and {b.shape}")
+    a, b = a - a.mean(), b - b.mean()
+    denom = np.sqrt((a * a).sum() * (b * b).sum())
+    return float((a * b).sum() / denom) if denom > 1e-12 else float("nan")
+
+
+# -- Trajectory: turns -----------------------------------------------------------------------------
+
+
+def net_heading_change(path: Any, fps: float, window_s: float = 1.0, still_m: float = 0.05) -> float:
+    """Net change (rad, unwrapped, + = left) of a root path's direction of travel, first to last.
+
+    The direction is that of the displacement over ``window_s``: a walking pelvis sways sideways
+    within every step, and over two steps the sway cancels. A window's direction is the tangent at
+    its middle, so the change is counted from ``window_s / 2`` after the start to as long before
+    the end (a steady 10 s turn reads 90 % of its size). Windows that move less than
+    ``still_m`` (standing, turning on the spot) have no direction and are skipped. The same
+    function measures the target path and a motion's odometry path, so the two are comparable
+    whatever the walk faces (the trajectory tokens encode travel, not facing).
+    """
+    p = np.asarray(path, dtype=np.float64)[:, :2]
+    k = max(1, round(window_s * fps))
+    if len(p) <= k:
+        return 0.0
+    disp = p[k:] - p[:-k]
+    moving = np.linalg.norm(disp, axis=1) > still_m
+    if moving.sum() < 2:
+        return 0.0
+    heading = np.unwrap(np.arctan2(disp[moving, 1], disp[moving, 0]))
+    return float(heading[-1] - heading[0])
+
+
+# -- Music: Beat Align Score (AIST++ / Bailando) ---------------------------------------------------
+
+#: Bailando's ``BA``: ``exp(-d² / 2 / 9)`` with d in frames of AIST++'s 60 fps, i.e. σ = 3 frames = 50 ms.
+BAS_SIGMA_S = 3.0 / 60.0
+#: Bailando's ``calc_db``: ``gaussian_filter(kinetic_vel, 5)`` at 60 fps, i.e. 5 frames = 83 ms.
+BEAT_SMOOTH_S = 5.0 / 60.0
+
+
+def joint_speed(clip: MotionClip, kinematics=None) -> Array:
+    """Mean speed (m/s) of the G1's bodies relative to the pelvis between consecutive frames ``[N-1]``:
+    the AIST++ "kinetic velocity" of keypoints, with the robot's FK bodies as keypoints."""
+    pos = body_positions_local(clip, kinematics)
+    return np.linalg.norm(np.diff(pos, axis=0), axis=2).mean(axis=1) * clip.fps
+
+
+def local_minima(x: Any) -> Array:
+    """Positions of the strict local minima of a series, a flat bottom counted once at its centre.
+
+    ``scipy.signal.argrelextrema(x, np.less)`` (Bailando's call) misses a minimum that falls exactly
+    midway between two samples — they tie — which is where a pose held on a beat of a
+    frame-aligned beat grid puts it. A constant series has none."""
+    x = np.asarray(x, dtype=np.float64)
+    if len(x) < 3:
+        return np.zeros(0)
+    change = np.flatnonzero(np.diff(x) != 0) + 1
+    starts = np.concatenate([[0], change])
+    ends = np.concatenate([change, [len(x)]]) - 1
+    values = x[starts]
+    inner = np.arange(1, len(starts) - 1)
+    low = inner[(values[inner] < values[inner - 1]) & (values[inner] < values[inner + 1])]
+    return (starts[low] + ends[low]) / 2.0
+
+
+def kinematic_beats(clip: MotionClip, smooth_s: float = BEAT_SMOOTH_S, kinematics=None) -> Array:
+    """Times (s) of the local minima of the smoothed joint speed: the moments a dance "hits" a pose."""
+    from scipy.ndimage import gaussian_filter1d
+
+    if clip.num_frames < 4:
+        return np.zeros(0)
+    speed = gaussian_filter1d(joint_speed(clip, kinematics), smooth_s * clip.fps)
+    # speed[i] is the motion between frames i and i+1: its time is the midpoint
+    return (local_minima(speed) + 0.5) / clip.fps
+
+
+def beat_align_score(kinematic: Any, music: Any, sigma_s: float = BAS_SIGMA_S) -> float:
+    """Beat Align Score (↑, in [0, 1]): mean over kinematic beats of ``exp(-d² / 2σ²)``, d the
+    distance (s) to the nearest music beat (AIST++'s definition, Li et al. 2021, eq. 5). A motion
+    with no kinematic beat (it never slows down, or never moves) scores 0."""
+    k, m = np.asarray(kinematic, np.float64).ravel(), np.asarray(music, np.float64).ravel()
+    if len(m) == 0:
+        raise ValueError("beat_align_score needs at least one music beat")
+    if len(k) == 0:
+        return 0.0
+    d = np.abs(k[:, None] - m[None, :]).min(axis=1)
+    return float(np.exp(-(d**2) / (2 * sigma_s**2)).mean())
+
+
+def beat_align_scores(clip: MotionClip, music_beats: Any, sigma_s: float = BAS_SIGMA_S) -> dict[str, float]:
+    """BAS of ``clip`` against ``music_beats`` (s), and of the same dance delayed by half the music's
+    median beat interval: the control, which keeps every property of the dance but its phase."""
+    m = np.asarray(music_beats, np.float64).ravel()
+    k = kinematic_beats(clip)
+    half = 0.5 * float(np.median(np.diff(m))) if len(m) >= 2 else 0.0
+    return {"bas": beat_align_score(k, m, sigma_s), "bas_half_beat": beat_align_score(k + half, m, sigma_s)}

@@ -76,6 +76,13 @@ class MusicTokenizer(FSQTokenizer):
     def dataset_inputs(self, dataset, record) -> list:
         return [dataset.audio_path(record)] if record.audio else []
 
+    def clip_scores(self, raw: Any, motion: Any) -> dict[str, float]:
+        """Beat Align Score of a dance for this music, and its half-beat-shifted control."""
+        from uniact_music.beats import beat_scores
+
+        audio, sr = self.load(raw) if isinstance(raw, (str, os.PathLike)) else raw
+        return beat_scores(audio, int(sr), motion)
+
     def retrieval_key(self, dataset, record) -> np.ndarray:
         """Mean librosa features: finer than a histogram of 6,144 codes over a few seconds."""
         return self.features(dataset.audio_path(record)).mean(axis=0)

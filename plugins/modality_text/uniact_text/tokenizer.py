@@ -192,3 +192,9 @@ class QwenTextTokenizer(TextTokenizer):
 
     def dataset_inputs(self, dataset, record) -> list[str]:
         return list(record.texts)
+
+    def held_out_sets(self) -> dict[str, list[dict[str, Any]]]:
+        """``paraphrases``: the hand-written instructions of ``paraphrases.yaml`` (never trained on)."""
+        from uniact_text.paraphrases import paraphrases
+
+        return {"paraphrases": [dict(e, labels=dict(e["labels"])) for e in paraphrases()]}
