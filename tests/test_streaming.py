@@ -489,3 +489,102 @@ def test_adaptive_lead_follows_the_measured_production_time():
     for _ in range(100):
         fixed.add(0.001)
     assert fixed.value == 0.2
+
+
+# -- stop: act now, settle, rest -----------------------------------------------------------------
+
+
+def test_stop_cuts_the_queued_lead_settles_and_rests(make_server):
+    """A stop voids the motion queued ahead of the playhead (with a 0.5 s lead, most of it), the
+    robot decelerates from where it is and then holds one pose, without counting underruns; a
+    new instruction then starts from that pose. What is played stays one seamless stream."""
+    from uniact_core.streaming.server import SETTLE_FRAMES
+
+    server = make_server(lead=0.5, adaptive_lead=False, max_sessions=4)
+    client = StreamClient(server.url).start()
+    played = []  # (seq, q, underrun) per 50 Hz tick
+    marks = {}
+    try:
+        client.instruct(text="wave the left hand", seconds=30, min_seconds=30, seed=0)
+        client.wait_event(lambda e: e.get("type") == "started", 20)
+        next_tick = time.monotonic()
+        phase_end = next_tick + 1.5
+        for phase in ("playing", "stopping", "resumed"):
+            while time.monotonic() < phase_end:
+                next_tick += 0.02
+                time.sleep(max(0.0, next_tick - time.monotonic()))
+                q, seq, underrun = client.cache.read(0.02)
+                if q is not None:
+                    played.append((seq, q, underrun))
+            if phase == "playing":
+                marks["playing"], marks["held"] = played[-1][0], client.cache.last_seq
+                client.stop_motion()
+                phase_end = time.monotonic() + 1.5
+            elif phase == "stopping":
+                marks["resting"], marks["rest_ticks"], marks["frames"] = client.cache.resting(), len(played), dict(client.cache.held())
+                client.instruct(text="wave the right hand", seconds=30, min_seconds=30, seed=1)
+                phase_end = time.monotonic() + 1.0
+    finally:
+        client.close()
+    events = list(client.events)
+    assert not [e for e in events if e["type"] == "error"], events
+    stopped = next(e for e in events if e["type"] == "stopped")
+    done = next(e for e in events if e["type"] == "done")
+    assert done["reason"] == "stopped" and stopped["id"] == done["id"]
+    # the cut: after the frame playing when the stop was sent, before the newest one queued
+    assert marks["playing"] < stopped["first_seq"] < marks["held"], (marks, stopped)
+    assert client.cache.replaced >= stopped["replaced"] > 0 and client.cache.late_cuts == 0 and client.cache.gaps == 0
+    rest = stopped["rest_seq"]
+    assert rest == stopped["first_seq"] + SETTLE_FRAMES - 1 and marks["resting"]
+    assert done["next_seq"] == rest + 1
+    # at rest: every tick plays the same pose and none is an underrun
+    resting = [(q, u) for seq, q, u in played[: marks["rest_ticks"]] if seq == rest]
+    assert len(resting) > 10 and not any(u for _, u in resting)
+    # (the tick entering the rest frame interpolates between two equal frames: rounding only)
+    np.testing.assert_allclose(np.stack([q for q, _ in resting]), np.broadcast_to(resting[-1][0], (len(resting), 29)), atol=1e-6)
+    # the settle decelerates from the frame before the cut to a standstill: each step smaller than
+    # the one before, the last one zero
+    frames = marks["frames"]
+    steps = [float(np.abs(frames[s + 1] - frames[s]).max()) for s in range(stopped["first_seq"] - 1, rest)]
+    assert all(b <= a + 1e-6 for a, b in itertools.pairwise(steps[1:])) and steps[-1] == 0.0, steps
+    # one stream throughout: contiguous played sequence numbers, no jump; the new instruction moves
+    seqs = [s for s, _, _ in played]
+    assert all(b - a in (0, 1) for a, b in itertools.pairwise(seqs)), seqs
+    q = np.stack([q for _, q, _ in played])
+    assert float(np.abs(np.diff(q, axis=0)).max()) < JUMP_BOUND
+    assert seqs[-1] > rest + 10 and client.cache.rests == 1
+
+
+def test_stop_without_cut_settles_after_the_queued_frames(make_server):
+    """A client that never asked for cuts (protocol version 1 behaviour) keeps every frame sent: the
+    settle follows them, sequence numbers never repeat, the last frame rests; stopping again at
+    rest, or before any motion, sends no frame; a non-boolean cut is refused."""
+    server = make_server(lead=0.3, adaptive_lead=False)
+    with connect(server.url, open_timeout=5) as ws:
+        ws.send(json.dumps({"type": "stop", "cut": "now"}))
+        assert json.loads(ws.recv(timeout=5))["type"] == "error"
+        ws.send(json.dumps({"type": "stop"}))
+        first = json.loads(ws.recv(timeout=5))
+        assert first["type"] == "stopped" and first["rest_seq"] is None and first["first_seq"] == 0
+        ws.send(json.dumps({"type": "instruct", "text": "wave the left hand", "seconds": 10, "min_seconds": 10}))
+        frames, events = [], []
+        deadline = time.monotonic() + 20
+        while len(frames) < 30:
+            assert time.monotonic() < deadline
+            message = ws.recv(timeout=10)
+            (frames.append(unpack_frame(message)) if isinstance(message, bytes) else events.append(json.loads(message)))
+        ws.send(json.dumps({"type": "stop"}))
+        more, more_events = collect(ws, timeout=20)  # until the stopped instruction's done
+        ws.send(json.dumps({"type": "stop"}))
+        again = json.loads(ws.recv(timeout=5))
+    frames += more
+    stopped = next(e for e in more_events if e["type"] == "stopped")
+    assert stopped["replaced"] == 0 and not any(f.cut for f in frames)
+    assert [f.seq for f in frames] == list(range(len(frames)))
+    assert frames[-1].rest and frames[-1].seq == stopped["rest_seq"] and not any(f.rest for f in frames[:-1])
+    np.testing.assert_array_equal(frames[-1].dof_pos, frames[-2].dof_pos)
+    assert more_events[-1]["type"] == "done" and more_events[-1]["reason"] == "stopped"
+    assert more_events[-1]["next_seq"] == len(frames)
+    assert again["type"] == "stopped" and again["rest_seq"] == stopped["rest_seq"] and again["replaced"] == 0
+    q = np.stack([f.dof_pos for f in frames])
+    assert float(np.abs(np.diff(q, axis=0)).max()) < JUMP_BOUND

@@ -85,9 +85,13 @@ class MotionCache:
         self.max_frames = 0
         self.replaced = 0  # frames dropped unplayed by a cut (a new instruction preempting in place)
         self.late_cuts = 0  # cuts that came after the cursor had passed them (those frames were played)
+        self._rest_seq: int | None = None  # a stop's rest frame (FLAG_REST): holding it is no underrun
+        self.rests = 0  # rest frames received (stops that settled)
 
-    def push(self, seq: int, t: float, q: np.ndarray, starts_instruction: bool = False, cut: bool = False) -> None:
-        """One frame; ``cut`` (protocol v2): it replaces every held frame with this ``seq`` or later."""
+    def push(self, seq: int, t: float, q: np.ndarray, starts_instruction: bool = False, cut: bool = False,
+             rest: bool = False) -> None:  # fmt: skip
+        """One frame; ``cut`` (protocol v2): it replaces every held frame with this ``seq`` or later;
+        ``rest``: a stop's last frame, held without counting underruns until the next frame."""
         with self._lock:
             if cut and self.last_seq is not None and seq <= self.last_seq:
                 self._truncate(seq)
@@ -107,6 +111,8 @@ class MotionCache:
             self.max_frames = max(self.max_frames, len(self._t))
             if starts_instruction:
                 self.instruction_starts.append(seq)
+            if rest:
+                self._rest_seq, self.rests = seq, self.rests + 1
 
     def _truncate(self, seq: int) -> None:
         """Drop the frames from ``seq`` on (lock held). The server cuts ahead of the playhead it
@@ -118,6 +124,8 @@ class MotionCache:
                 break
             self._t.pop(), self._q.pop(), self._seq.pop()
             self.replaced += 1
+        if self._rest_seq is not None and self._rest_seq >= seq:
+            self._rest_seq = None
         self.last_seq = seq - 1
 
     def __len__(self) -> int:
@@ -143,6 +151,16 @@ class MotionCache:
                 return None
             return self.cursor - self._offset
 
+    def held(self) -> list[tuple[int, np.ndarray]]:
+        """``(seq, joints)`` of the frames held: the last ``keep_seconds`` played and those not yet played."""
+        with self._lock:
+            return [(seq, q.copy()) for seq, q in zip(self._seq, self._q)]
+
+    def resting(self) -> bool:
+        """The cursor holds a stop's rest frame (the robot stands still by design)."""
+        with self._lock:
+            return bool(self._t) and self._seq[-1] == self._rest_seq and self.cursor is not None and self.cursor >= self._t[-1] - 1e-9
+
     def drained(self) -> bool:
         with self._lock:
             return self.cursor is not None and bool(self._t) and self.cursor >= self._t[-1] - 1e-9
@@ -159,7 +177,7 @@ class MotionCache:
                 self.cursor += dt
             underrun = False
             if self.cursor >= self._t[-1]:
-                if self.cursor > self._t[-1] + 1e-9:
+                if self.cursor > self._t[-1] + 1e-9 and self._seq[-1] != self._rest_seq:
                     underrun = True
                     self.underruns += 1
                 self.cursor = self._t[-1]
@@ -185,7 +203,7 @@ class MotionCache:
 
     def stats(self) -> dict[str, Any]:
         return {"received": self.received, "ticks": self.ticks, "underruns": self.underruns, "gaps": self.gaps,
-                "max_frames": self.max_frames, "replaced": self.replaced, "late_cuts": self.late_cuts}  # fmt: skip
+                "max_frames": self.max_frames, "replaced": self.replaced, "late_cuts": self.late_cuts, "rests": self.rests}  # fmt: skip
 
 
 class Player:
@@ -371,7 +389,7 @@ class StreamClient:
             except ValueError as exc:
                 log.warning("bad frame: %s", exc)
                 return
-            self.cache.push(frame.seq, frame.time, frame.dof_pos, frame.starts_instruction, frame.cut)
+            self.cache.push(frame.seq, frame.time, frame.dof_pos, frame.starts_instruction, frame.cut, frame.rest)
             return
         try:
             event = json.loads(message)
@@ -417,8 +435,11 @@ class StreamClient:
         self._last_instruction, self._active_done = message, False
         return self.send(message)
 
-    def stop_motion(self) -> float:
-        return self.send({"type": "stop"})
+    def stop_motion(self, cut: bool | None = None) -> float:
+        """Send ``stop``: the motion settles to a still pose and rests (a ``stopped`` event follows).
+        ``cut``: drop the frames queued ahead of the playhead first (None: the server cuts when the
+        last instruction did, as ``instruct`` does by default)."""
+        return self.send({"type": "stop"} if cut is None else {"type": "stop", "cut": cut})
 
     def ping(self, timeout: float = 2.0) -> float:
         """Round-trip time of a ping (s)."""

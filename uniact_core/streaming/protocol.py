@@ -7,7 +7,8 @@ binary messages: an 18-byte little-endian header followed by ``n_dof`` float32 j
     0      2     magic  b"UA"
     2      1     version (2)
     3      1     flags: bit 0 = first frame of an instruction,
-                        bit 1 = cut: replaces every frame the client holds with this seq or later
+                        bit 1 = cut: replaces every frame the client holds with this seq or later,
+                        bit 2 = rest: a stop's last frame; the motion holds it (no underrun)
     4      4     uint32 sequence number (per session, contiguous from 0; after a cut, from the cut)
     8      8     float64 frame time in s (stream time = seq / 30)
     16     2     uint16 n_dof (29)
@@ -28,6 +29,9 @@ VERSION = 2
 FRAME_HEADER = struct.Struct("<2sBBIdH")
 FLAG_INSTRUCTION_START = 1
 FLAG_CUT = 2
+#: A stop settled here: the stream holds this pose until the next instruction (a reader that
+#: ignores the bit sees a hold at the newest frame, i.e. an underrun).
+FLAG_REST = 4
 FPS = 30.0
 #: Motion the server may have in flight ahead of the client's reported playhead. 0.15 s gave no
 #: underrun on the 2-core machine even with a CPU hog beside it (0.1 s did); every new instruction
@@ -54,6 +58,11 @@ class Frame:
     def cut(self) -> bool:
         """This frame replaces the client's frames from its ``seq`` on (docs/STREAMING.md, "Preempting in place")."""
         return bool(self.flags & FLAG_CUT)
+
+    @property
+    def rest(self) -> bool:
+        """A stop's last frame: the motion rests on it (docs/STREAMING.md, "Stopping")."""
+        return bool(self.flags & FLAG_REST)
 
 
 def pack_frame(seq: int, time: float, dof_pos: np.ndarray, flags: int = 0) -> bytes:

@@ -40,13 +40,14 @@ import numpy as np
 from uniact_core import limits
 from uniact_core.errors import UniactError, UniactInputError
 from uniact_core.generator.sequences import HISTORY_TOKENS
-from uniact_core.streaming.pacing import FLOOR, AdaptiveLead
+from uniact_core.streaming.pacing import FLOOR, MARGIN, AdaptiveLead
 from uniact_core.streaming.protocol import (
     DEFAULT_HOST,
     DEFAULT_LEAD,
     DEFAULT_PORT,
     FLAG_CUT,
     FLAG_INSTRUCTION_START,
+    FLAG_REST,
     pack_frame,
 )
 from uniact_core.tokenizer import MessageContext
@@ -73,6 +74,12 @@ SEAM_DAMPING = 0.7  # the previous velocity decays by this per frame in the cont
 # Preempting in place (instruct "cut": true): decoder states kept, one per chunk boundary, and
 # frames sent, for rewinding to a cut. 8 s of stream, far more than any lead.
 REWIND_SECONDS = 8.0
+# Stop (docs/STREAMING.md, "Stopping"): the motion settles over SETTLE_FRAMES frames, its velocity
+# damped by SEAM_DAMPING per frame (to 3 % of it), and rests on the last one. The settle needs no
+# model step, so a cutting stop only has to stay ahead of the client's cursor and the staleness of
+# the server's estimate of it: STOP_AHEAD (the adaptive lead's margin), not the lead.
+SETTLE_FRAMES = 10
+STOP_AHEAD = MARGIN
 
 
 @dataclass
@@ -189,7 +196,13 @@ class InstructionTiming:
         }
 
 
-class _Stop:
+@dataclass
+class Stop:
+    """A ``stop`` message. ``cut``: drop the client's frames ahead of the playhead (None: as the
+    session's last instruction did, i.e. when the client has shown it handles cut frames)."""
+
+    received: float
+    cut: bool | None = None
     id = None
 
 
@@ -224,7 +237,6 @@ class _Seam:
         return self.k >= self.frames
 
 
-STOP = _Stop()
 
 
 class Session:
@@ -244,7 +256,9 @@ class Session:
         # to 50 ms on `closed` alone, most of the 34 ms first-token time measured for issue 16).
         self._wake = threading.Event()
         self._cond = threading.Condition()
-        self._pending: Instruction | _Stop | None = None
+        self._pending: Instruction | Stop | None = None
+        self._cuts = False  # the last instruction preempted in place: its client handles cut frames
+        self._rest = False  # the last frame sent is a stop's rest frame
         self.history: deque[int] = deque(maxlen=HISTORY_TOKENS)
         self.decoder = None
         self.seq = 0
@@ -272,7 +286,7 @@ class Session:
         except (AttributeError, TypeError, ValueError):  # no socket (closed, or a test double)
             return "?"
 
-    def submit(self, item: Instruction | _Stop) -> None:
+    def submit(self, item: Instruction | Stop) -> None:
         with self._cond:
             self._pending = item
             self._cond.notify_all()
@@ -411,7 +425,7 @@ class Session:
                 flags |= FLAG_CUT
             if not self._put(pack_frame(self.seq, t, q, flags)):
                 return False
-            self._cut_pending, self._undo = False, None
+            self._cut_pending, self._undo, self._rest = False, None, False
             self._last_two = (self._last_two[1] if self._last_two is not None else q, q)
             self._sent.append((self.seq, q))
             if timing.first_frame is None:
@@ -433,11 +447,12 @@ class Session:
         while self._sent and self._sent[0][0] < self.seq - keep:
             self._sent.popleft()
 
-    def _rewind(self) -> int:
+    def _rewind(self, ahead: float | None = None) -> int:
         """Preempt in place: move the stream back to a cut ahead of the client's playhead.
 
         The cut is the first frame the new instruction can still reach in time: the playhead plus
-        the lead (which covers producing a chunk, a new prompt included). Frames from the cut on
+        ``ahead`` (default the lead, which covers producing a chunk, a new prompt included; a stop's
+        settle needs no model time). Frames from the cut on
         are replaced (the frame at the cut carries FLAG_CUT); the decoder restarts from its state
         at the last chunk boundary at or before the cut, with the history of that moment, and the
         new frames before the cut are dropped. Returns how many frames sent are replaced.
@@ -445,9 +460,10 @@ class Session:
         lead = self.server.lead.value
         if self._est is None or not self._snapshots or not math.isfinite(lead):
             return 0
+        ahead = lead if ahead is None else ahead
         fps = self.server.fps
         played = self._playhead(time.monotonic(), count_starving=False)
-        cut = max(math.ceil((played + lead) * fps - 1e-9), self._sent[0][0] + 2 if self._sent else 0)
+        cut = max(math.ceil((played + ahead) * fps - 1e-9), self._sent[0][0] + 2 if self._sent else 0)
         if cut >= self.seq:
             return 0
         boundaries = [snap for snap in self._snapshots if snap[0] <= cut]
@@ -483,6 +499,55 @@ class Session:
         self.seq, self._skip, self._cut_pending, self._undo = seq, 0, False, None
         self._snapshots, self._sent = deque(snapshots), deque(sent)
 
+    def _take_stop(self) -> Stop | None:
+        with self._cond:
+            if isinstance(self._pending, Stop):
+                item, self._pending = self._pending, None
+                return item
+        return None
+
+    def _stop_cuts(self, stop: Stop) -> bool:
+        return stop.cut if stop.cut is not None else self._cuts
+
+    def _stop_motion(self, stop: Stop, instr_id: int | None = None) -> None:
+        """Stop now: with a cut, void the frames queued beyond ``playhead + STOP_AHEAD``; then
+        settle from the last two frames that stay (their velocity, clipped to SEAM_STEP and damped
+        by SEAM_DAMPING per frame) and rest: the last settle frame repeats the one before it and
+        carries FLAG_REST. Then a ``stopped`` event. A new instruction or stop arriving meanwhile
+        ends the settle (a new instruction cuts into its frames like into any others)."""
+        if self._last_two is None or self._rest:  # nothing sent yet, or already resting
+            self.event("stopped", id=instr_id, first_seq=self.seq, replaced=0, rest_seq=self.seq - 1 if self._rest else None)
+            return
+        replaced = self._rewind(ahead=STOP_AHEAD) if self._stop_cuts(stop) else 0
+        # no decoder frames follow (the settle is computed from the frames sent): nothing to skip,
+        # and nothing to undo; a cut of the instruction being stopped still applies (_cut_pending)
+        self._skip, self._undo, self._seam = 0, None, None
+        first_seq = self.seq
+        before, last = self._last_two
+        settle = _Seam(last, np.clip(last - before, -SEAM_STEP, SEAM_STEP))
+        postprocess = getattr(self.server.target, "postprocess", None)  # the motion's joint limits
+        rest_seq, q = None, last
+        for k in range(SETTLE_FRAMES):
+            if self._pending is not None or self.closed.is_set():
+                break
+            rest = k == SETTLE_FRAMES - 1
+            if not rest:
+                q = settle.continuation(k)
+                q = postprocess(q[None])[0].astype(np.float32) if postprocess is not None else q
+            t = self.seq / self.server.fps
+            self._pace(t, count_starving=False)
+            flags = (FLAG_CUT if self._cut_pending else 0) | (FLAG_REST if rest else 0)
+            if not self._put(pack_frame(self.seq, t, q, flags)):
+                return
+            self._cut_pending = False
+            self._last_two = (self._last_two[1], q)
+            self._sent.append((self.seq, q))
+            if rest:
+                rest_seq, self._rest = self.seq, True
+            self.seq += 1
+        self._ready_at = None  # not production time: the next chunk after it starts a new stream
+        self.event("stopped", id=instr_id, first_seq=first_seq, replaced=replaced, rest_seq=rest_seq)
+
     def _run(self) -> None:
         try:
             while not self.closed.is_set():
@@ -494,7 +559,8 @@ class Session:
                     item, self._pending = self._pending, None
                 if item is None or self.closed.is_set():
                     break
-                if item is STOP:
+                if isinstance(item, Stop):  # nothing generating: the motion sent still settles
+                    self._stop_motion(item)
                     continue
                 self._execute(item, picked=time.monotonic())
         except Exception:  # never let a worker die silently
@@ -517,7 +583,8 @@ class Session:
             return
         if self.decoder is None:
             self.decoder = server.target.stream_decoder()
-        replaced = self._rewind() if instr.fields.get("cut") is True else 0
+        self._cuts = instr.fields.get("cut") is True
+        replaced = self._rewind() if self._cuts else 0
         self.event("started", id=instr.id, first_seq=self.seq, replaced=replaced, history=len(self.history),
                    server_time=time.monotonic())  # fmt: skip
         timing.mark("started_event")
@@ -527,7 +594,7 @@ class Session:
         try:
             while True:
                 if self._preempted():
-                    reason = "stopped" if self._pending is STOP else "preempted"
+                    reason = "stopped" if isinstance(self._pending, Stop) else "preempted"
                     break
                 with server.model_lock:
                     if timing.first_token is None:
@@ -549,8 +616,13 @@ class Session:
                     if not self._decode_emit(pending, first, timing):
                         return
                     pending, first = [], False
+            stop = self._take_stop() if reason == "stopped" else None
+            if stop is not None and self._stop_cuts(stop):
+                pending = []  # past the cut: the rewind restores a decoder state consistent with the history
             if pending and not self.closed.is_set():  # keep decoder state == history
                 self._decode_emit(pending, first, timing)
+            if stop is not None:
+                self._stop_motion(stop, instr.id)
         except Exception as exc:  # a failed generation ends this instruction, not the session
             log.warning("session %s: instruction %s failed: %s", self.id, instr.id, exc, exc_info=not isinstance(exc, UniactError))
             self.event("error", id=instr.id, message=server.public(f"generation failed: {exc}"))
@@ -888,7 +960,9 @@ class StreamServer:
         if kind == "auth":
             return {"type": "auth", "ok": True}
         if kind == "stop":
-            session.submit(STOP)
+            if "cut" in data and not isinstance(data["cut"], bool):
+                return self._error(session, f'"cut" must be true or false, got {data["cut"]!r}')
+            session.submit(Stop(time.monotonic(), data.get("cut")))
             return None
         if kind == "playhead":
             played = data.get("t")
