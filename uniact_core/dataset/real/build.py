@@ -119,13 +119,19 @@ class Job:
 SPLIT_PRIORITY = {"eval": 0, "test": 1, "train": 2}
 
 
-def pending_jobs(entries: Sequence[RealSource]) -> list[Job]:
-    """Round robin over sources (piece 0 of every source, then piece 1, ...): a build stopped
-    early still holds every kind of motion, not all of one source."""
+def build_order(entries: Sequence[RealSource], max_pieces: int | None = None) -> list[Job]:
+    """Every piece to retarget, round robin over sources (piece 0 of every source, then piece 1,
+    ...): a build stopped early still holds every kind of motion, not all of one source. The order
+    is fixed, so the first ``max_pieces`` are the same corpus on every machine."""
     ordered = sorted((e for e in entries if e.kind != "g1"), key=lambda e: SPLIT_PRIORITY[e.split])
     jobs = [(k, SPLIT_PRIORITY[e.split], Job(e, a, b)) for e in ordered for k, (a, b) in enumerate(segments(e))]
     jobs.sort(key=lambda item: item[:2])
-    return [job for _, _, job in jobs if not piece_path(job.entry, job.start, job.stop).is_file() and not _running(job)]
+    return [job for _, _, job in jobs][:max_pieces]
+
+
+def pending_jobs(entries: Sequence[RealSource], max_pieces: int | None = None) -> list[Job]:
+    return [job for job in build_order(entries, max_pieces)
+            if not piece_path(job.entry, job.start, job.stop).is_file() and not _running(job)]  # fmt: skip
 
 
 def _pid_file(job: Job) -> Path:
@@ -172,11 +178,12 @@ def write_dance_pieces(entry: RealSource) -> None:
         os.replace(partial, out)
 
 
-def retarget(entries: Sequence[RealSource], workers: int, minutes: float | None, say: Callable[[str], None]) -> list[Job]:
+def retarget(entries: Sequence[RealSource], workers: int, minutes: float | None, say: Callable[[str], None],
+             max_pieces: int | None = None) -> list[Job]:  # fmt: skip
     """Run the pending pieces, ``workers`` processes at a time; returns the pieces still pending.
 
     With ``minutes`` set, no new piece starts after that budget (running ones finish)."""
-    jobs = pending_jobs(entries)
+    jobs = pending_jobs(entries, max_pieces)
     if not jobs:
         return []
     python = environment()
@@ -221,7 +228,7 @@ def retarget(entries: Sequence[RealSource], workers: int, minutes: float | None,
             rate = done_frames / (time.monotonic() - started)
             say(f"{job.entry.name} [{job.start}, {job.stop}) in {time.monotonic() - begun:.0f} s; "
                 f"{done_frames}/{total} frames, {rate:.2f} frames/s")  # fmt: skip
-    return pending_jobs(entries)
+    return pending_jobs(entries, max_pieces)
 
 
 # ----------------------------------------------------------------------------- checks and assembly
@@ -258,14 +265,16 @@ def check(clip: MotionClip, kinematics) -> dict[str, float | int]:
     }
 
 
-def assemble(out: Path, entries: Sequence[RealSource], say: Callable[[str], None]) -> Path:
-    """Write every finished piece as one clip of the corpus (10 s each), split by source."""
+def assemble(out: Path, entries: Sequence[RealSource], say: Callable[[str], None], max_pieces: int | None = None) -> Path:
+    """Write every finished piece as one clip of the corpus (10 s each), split by source; with
+    ``max_pieces``, only the first pieces of the build order (and every already-G1 source)."""
     from uniact_core.kinematics import G1Kinematics
 
     kinematics = G1Kinematics()
+    chosen = {(j.entry.name, j.start, j.stop) for j in build_order(entries, max_pieces)}
     samples, splits, missing = [], {}, []
     for entry in entries:
-        pieces = segments(entry)
+        pieces = [(a, b) for a, b in segments(entry) if entry.kind == "g1" or (entry.name, a, b) in chosen]
         done = [(a, b) for a, b in pieces if piece_path(entry, a, b).is_file()]
         if len(done) < len(pieces):
             missing.append(f"{entry.name} ({len(done)}/{len(pieces)} pieces)")
@@ -278,7 +287,8 @@ def assemble(out: Path, entries: Sequence[RealSource], say: Callable[[str], None
             samples.append(Sample("motion", group, clip, labels=labels))
     if not samples:
         raise UniactInputError("no retargeted pieces yet: run `uniact data real` without --no-retarget first")
-    info = {"name": "real-g1", "scale": "real", "sources": [e.name for e in entries], "missing": missing}
+    info = {"name": "real-g1", "scale": "real", "sources": [e.name for e in entries], "missing": missing,
+            "max_pieces": max_pieces}  # fmt: skip
     write_dataset(out, samples, info, seed=0, splits=splits)
     for line in missing:
         say(f"not yet retargeted: {line}")
@@ -286,7 +296,7 @@ def assemble(out: Path, entries: Sequence[RealSource], say: Callable[[str], None
 
 
 def build(out: Path, names: Sequence[str] | None, workers: int, minutes: float | None, retarget_pieces: bool,
-          say: Callable[[str], None]) -> Path:  # fmt: skip
+          say: Callable[[str], None], max_pieces: int | None = None) -> Path:  # fmt: skip
     try:
         entries = [source(n) for n in names] if names else list(SOURCES)
     except KeyError as error:
@@ -296,7 +306,7 @@ def build(out: Path, names: Sequence[str] | None, workers: int, minutes: float |
         for entry in entries:
             if entry.kind == "g1":
                 write_dance_pieces(entry)
-        left = retarget(entries, workers, minutes, say)
+        left = retarget(entries, workers, minutes, say, max_pieces)
         if left:
             say(f"{len(left)} pieces still to retarget: run the same command again to continue")
-    return assemble(out, entries, say)
+    return assemble(out, entries, say, max_pieces)

@@ -15,6 +15,8 @@ def data_real_command(
                                             help="Start no new piece after this many minutes (resume later)."),
     retarget: bool = typer.Option(True, "--retarget/--no-retarget",
                                   help="--no-retarget writes the corpus from the pieces already in the cache."),
+    max_pieces: int | None = typer.Option(None, "--max-pieces", min=1,
+        help="Only the first N pieces of the fixed build order (round robin over sources): a smaller, reproducible corpus."),
     list_sources: bool = typer.Option(False, "--list", help="List the sources, their split and licence, and exit."),
 ) -> None:
     """Build the real G1 corpus: motion capture from PyPI packages, retargeted with holosoma-retargeting.
@@ -33,5 +35,5 @@ def data_real_command(
     if out is None:
         raise typer.BadParameter("--out DIR is required (or --list)", param_hint="--out")
     names = [n.strip() for n in sources.split(",") if n.strip()] if sources else None
-    path = build(out, names, workers, minutes, retarget, say=typer.echo)
+    path = build(out, names, workers, minutes, retarget, say=typer.echo, max_pieces=max_pieces)
     typer.echo(f"wrote {path}")

@@ -1,0 +1,54 @@
+"""The real corpus build (`uniact data real`) without its hours of retargeting: the build order,
+a reproducible prefix of it, splits by source and the per-clip checks, on the holosoma dance (G1
+motion already, read from the cached holosoma wheel) and pieces written the way the worker does."""
+
+import numpy as np
+import pytest
+from conftest import run_cli, wheel_available
+
+from uniact_core.dataset import Dataset
+from uniact_core.dataset.real.build import build, build_order, piece_path, write_dance_pieces
+from uniact_core.dataset.real.sources import SOURCES, segments, source
+from uniact_core.robot import g1
+
+
+def test_build_order_is_round_robin_with_held_out_pieces_first():
+    order = build_order(SOURCES)
+    retargeted = [s for s in SOURCES if s.kind != "g1"]
+    assert len(order) == sum(len(segments(s)) for s in retargeted)
+    first_round = order[: len(retargeted)]
+    assert {j.entry.name for j in first_round} == {s.name for s in retargeted}
+    assert first_round[0].entry.split == "eval" and first_round[1].entry.split == "test"
+    # A prefix is the same prefix whatever N: `--max-pieces N` names one corpus on every machine.
+    assert [(j.entry.name, j.start) for j in build_order(SOURCES, 7)] == [(j.entry.name, j.start) for j in order[:7]]
+
+
+@pytest.mark.skipif(not wheel_available(), reason="needs the cached holosoma wheel (make install)")
+def test_max_pieces_assembles_only_the_prefix_split_by_source(tmp_path):
+    dance = source("holosoma-dance")
+    write_dance_pieces(dance)
+    first = np.load(piece_path(dance, *segments(dance)[0]))
+    qpos = first["qpos"]
+    assert qpos.shape == (300, 36) and np.allclose(np.linalg.norm(qpos[:, 3:7], axis=1), 1.0)
+    # Stand-ins for two retargeted pieces: real G1 frames in the worker's file layout.
+    order = build_order(SOURCES)
+    for job in order[1:3]:
+        out = piece_path(job.entry, job.start, job.stop)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        np.savez(out, qpos=qpos[: job.stop - job.start], joint_names=np.array(g1().joint_names))
+    corpus = build(tmp_path / "corpus", None, 1, None, False, say=lambda _: None, max_pieces=2)
+    dataset = Dataset(corpus)
+    groups = {r.group.split("@")[0]: r for r in dataset.select(modality="motion")}
+    # Piece 2 of the order exists in the cache but lies outside the prefix.
+    assert order[1].entry.name in groups and order[2].entry.name not in groups
+    assert {r.split for r in dataset.select(modality="motion") if r.group.startswith("holosoma-dance@")} == {"train"}
+    assert groups[order[1].entry.name].split == order[1].entry.split == "test"
+    assert dataset.info["max_pieces"] == 2
+    checks = groups["holosoma-dance"].labels["checks"]
+    assert checks["velocity_spikes"] == 0 and checks["frames_beyond_limits"] == 0
+
+
+def test_unknown_source_is_one_line_and_exit_2(tmp_path):
+    result = run_cli("data", "real", "--out", str(tmp_path / "x"), "--sources", "no-such-source", "--no-retarget")
+    assert result.returncode == 2, result.stderr
+    assert "unknown real source 'no-such-source'" in result.stderr and "Traceback" not in result.stderr
