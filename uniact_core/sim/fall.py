@@ -3,8 +3,9 @@ step (terms as small functions, mjlab style; see docs/TRACKERS.md).
 
 1. **Torso tilt**: ``|g_z(robot torso) − g_z(reference torso)| > gravity_z_threshold`` (0.8),
    where ``g_z`` is the z component of world gravity in the ``torso_link`` frame (BeyondMimic's
-   anchor-orientation termination). The reference torso comes from FK with an upright pelvis and
-   the lowest sole on the floor, so a deep squat (torso 0.45 m, pelvis pitched by the waist) is
+   anchor-orientation termination). The reference torso comes from FK with an upright pelvis (or,
+   when the reference has a root, its root orientation) and the lowest sole on the floor, so a
+   deep squat (torso 0.45 m, pelvis pitched by the waist) or a box lift (pelvis pitched ~40°) is
    compared with itself, not with "standing", and is no fall.
 2. **Floor contact**: a body touches the floor that the reference does not put near it. The
    feet are always allowed; any other body only while the reference has that body's origin
@@ -56,10 +57,12 @@ def floor_contact(sim: G1Sim, frame: dict, config: FallConfig) -> str | None:
 TERMS = (torso_tilt, floor_contact)
 
 
-def fall_reason(sim: G1Sim, ref_dof_pos: np.ndarray, config: FallConfig | None = None) -> str | None:
-    """Why the robot in ``sim`` has fallen while tracking ``ref_dof_pos``, or ``None``."""
+def fall_reason(sim: G1Sim, ref_dof_pos: np.ndarray, config: FallConfig | None = None,
+                ref_root_quat: np.ndarray | None = None) -> str | None:  # fmt: skip
+    """Why the robot in ``sim`` has fallen while tracking ``ref_dof_pos``, or ``None``. With the
+    reference's root orientation the reference frame is oriented by it instead of upright."""
     config = config or FallConfig()
-    frame = sim.reference_frame(ref_dof_pos)
+    frame = sim.reference_frame(ref_dof_pos, ref_root_quat)
     for term in TERMS:
         reason = term(sim, frame, config)
         if reason is not None:

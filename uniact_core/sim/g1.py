@@ -137,6 +137,39 @@ class G1Sim:
         self.model.body_ipos[self._torso] = ipos
         self._next_push = rng.uniform(*r.push_interval_s) if r.push_interval_s else np.inf
 
+    def set_state(self, root_pos: np.ndarray, root_quat: np.ndarray, dof_pos: np.ndarray,
+                  root_lin_vel: np.ndarray | None = None, root_ang_vel_b: np.ndarray | None = None,
+                  dof_vel: np.ndarray | None = None) -> None:  # fmt: skip
+        """Put the robot in a given state (after :meth:`reset`, which drew the randomization):
+        training starts episodes on the reference's own pose and velocity (BeyondMimic), not
+        standing still. Joints are clipped to their limits; the robot is lifted so that no sole
+        is below the floor (a reference root a few mm low would start in penetration)."""
+        q = self.spec.clip(np.asarray(dof_pos, dtype=np.float64))
+        quat = np.asarray(root_quat, dtype=np.float64)
+        quat = quat / np.linalg.norm(quat)
+        pos = np.asarray(root_pos, dtype=np.float64).copy()
+        lowest = float(self.kinematics.feet_heights(q, pos, quat).min())
+        pos[2] += max(0.0, -lowest)
+        d = self.data
+        d.qpos[0:3], d.qpos[3:7], d.qpos[JOINT_QPOS] = pos, quat, q
+        d.qvel[:] = 0.0
+        if root_lin_vel is not None:
+            d.qvel[0:3] = root_lin_vel
+        if root_ang_vel_b is not None:
+            d.qvel[3:6] = root_ang_vel_b
+        if dof_vel is not None:
+            d.qvel[JOINT_QVEL] = dof_vel
+        mujoco.mj_forward(self.model, d)
+
+    def body_states(self, bodies: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """World position ``[B, 3]``, orientation ``[B, 4]``, linear and angular velocity ``[B, 3]``
+        of model bodies ``bodies`` (at their frame origins)."""
+        d, m = self.data, self.model
+        vel = np.empty((len(bodies), 6))
+        for k, b in enumerate(bodies):
+            mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, int(b), vel[k], 0)
+        return d.xpos[bodies].copy(), d.xquat[bodies].copy(), vel[:, 3:], vel[:, :3]
+
     def push(self, velocity_xy: np.ndarray) -> None:
         """Add a pelvis velocity (world xy, m/s): a push."""
         self.data.qvel[0:2] += velocity_xy
@@ -164,13 +197,22 @@ class G1Sim:
             self._next_push = self.time + self.rng.uniform(*r.push_interval_s)
 
     # -- reference and fall rule ------------------------------------------------------------
-    def reference_frame(self, ref_dof_pos: np.ndarray) -> dict:
-        """FK of a reference frame on the floor (pelvis upright at the origin): torso
-        orientation and body-origin heights. Cached for the last frame asked."""
-        key = np.asarray(ref_dof_pos, dtype=np.float64).tobytes()
+    def reference_frame(self, ref_dof_pos: np.ndarray, ref_root_quat: np.ndarray | None = None) -> dict:
+        """FK of a reference frame on the floor (lowest sole at z = 0): torso orientation and
+        body-origin heights. The pelvis is upright at the origin, or, when the reference has a
+        root, oriented as the reference's root (a box lift pitches the pelvis ~40°: upright FK
+        puts its torso and hands where they are not). Cached for the last frame asked."""
+        q = np.asarray(ref_dof_pos, dtype=np.float64)
+        rq = None if ref_root_quat is None else np.asarray(ref_root_quat, dtype=np.float64)
+        key = q.tobytes() + (b"" if rq is None else rq.tobytes())
         if self._ref_cache is not None and self._ref_cache[0] == key:
             return self._ref_cache[1]
-        pos, quat = self.kinematics.forward(np.frombuffer(key), on_floor=True)
+        if rq is None:
+            pos, quat = self.kinematics.forward(q, on_floor=True)
+        else:
+            pos, quat = self.kinematics.forward(q, np.zeros(3), rq)
+            pos = pos.copy()
+            pos[:, 2] -= self.kinematics.feet_heights(q, np.zeros(3), rq).min()
         frame = {"torso_quat": quat[self._torso_k], "body_z": pos[:, 2]}
         self._ref_cache = (key, frame)
         return frame
@@ -184,10 +226,10 @@ class G1Sim:
                 bodies.append(int(self.model.geom_bodyid[other]))
         return bodies
 
-    def fallen(self, ref_dof_pos: np.ndarray) -> bool:
-        """The fall rule (:mod:`uniact_core.sim.fall`) against ``ref_dof_pos``; sets
-        :attr:`last_fall_reason`."""
-        self.last_fall_reason = fall_reason(self, ref_dof_pos, self.config.fall)
+    def fallen(self, ref_dof_pos: np.ndarray, ref_root_quat: np.ndarray | None = None) -> bool:
+        """The fall rule (:mod:`uniact_core.sim.fall`) against ``ref_dof_pos`` (and the
+        reference's root orientation when it has one); sets :attr:`last_fall_reason`."""
+        self.last_fall_reason = fall_reason(self, ref_dof_pos, self.config.fall, ref_root_quat)
         return self.last_fall_reason is not None
 
 
@@ -228,10 +270,10 @@ class RobotView:
         """``torso_link`` orientation ``[4]`` (world, wxyz): BeyondMimic's anchor body."""
         return self._sim.torso_quat()
 
-    def reference_frame(self, ref_dof_pos: np.ndarray) -> dict:
-        """FK of a reference frame with an upright pelvis and the lowest sole on the floor:
-        ``{"torso_quat": [4], "body_z": [B]}`` (copies)."""
-        frame = self._sim.reference_frame(ref_dof_pos)
+    def reference_frame(self, ref_dof_pos: np.ndarray, ref_root_quat: np.ndarray | None = None) -> dict:
+        """FK of a reference frame with an upright pelvis (or the given root orientation) and the
+        lowest sole on the floor: ``{"torso_quat": [4], "body_z": [B]}`` (copies)."""
+        frame = self._sim.reference_frame(ref_dof_pos, ref_root_quat)
         return {k: v.copy() for k, v in frame.items()}
 
     @property

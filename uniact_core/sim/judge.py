@@ -84,7 +84,8 @@ class Judge:
              reference_root_pos: np.ndarray | None = None, reference_root_quat: np.ndarray | None = None) -> StepResult:
         """One control step towards one reference frame ``[29]`` (velocity by finite
         differences when not given), then the fall rule. The reference root (its own world
-        frame), when given, is passed on to the tracker; the fall rule never reads it."""
+        frame), when given, is passed on to the tracker; the fall rule reads only its orientation
+        (the reference's lean), never its position."""
         ref = np.asarray(reference_dof_pos, dtype=np.float64)
         vel = self._ref_vel(ref, reference_dof_vel)
         root_pos = None if reference_root_pos is None else np.asarray(reference_root_pos, dtype=np.float64)
@@ -98,7 +99,7 @@ class Judge:
                 raise PluginError(f"tracker {self.name!r} returned PD targets of shape {target.shape} (need 29 finite values)")
             self.sim.step(target)
         self._step += 1
-        return self._state(self.sim.fallen(ref))
+        return self._state(self.sim.fallen(ref, root_quat))
 
     def run(self, reference: MotionClip, seed: int | None = None) -> TrackResult:
         """Track a whole clip, resampled to ``control_hz``; stops at the first fall."""

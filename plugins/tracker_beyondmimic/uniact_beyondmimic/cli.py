@@ -12,8 +12,13 @@ def train_tracker_command(
     out: Path = typer.Option(..., "--out", help="Output folder (checkpoint, data, policy.onnx)."),
     iterations: int = typer.Option(6, "--iterations"),
     seed: int = typer.Option(0, "--seed"),
-    data: Path | None = typer.Option(None, "--data", help="Folder of MotionClip .npz files (e.g. UA-Net-mini)."),
-    references: int = typer.Option(40, "--references", help="Random references per iteration."),
+    data: Path | None = typer.Option(None, "--data", help="UniAct dataset (train split used), e.g. UA-Net-mini."),
+    real: Path | None = typer.Option(None, "--real", help="Real corpus (`uniact data real`): its train sources, whole clips."),
+    composed: int = typer.Option(0, "--composed", help="Composed upper/lower-body references added to the library."),
+    dataset_fraction: float = typer.Option(0.5, "--library-fraction", help="Share of episodes from --data/--real."),
+    references: int = typer.Option(40, "--references", help="Episodes per iteration."),
+    seconds: float = typer.Option(8.0, "--seconds", help="Episode length (s)."),
+    workers: int = typer.Option(2, "--workers", help="Rollout processes (0: this one)."),
     hidden: str = typer.Option("512,256,128", "--hidden", help="Actor widths; 'paper' = 2048,1024,512,256,128."),
     no_randomization: bool = typer.Option(False, "--no-randomization"),
     evaluate_n: int = typer.Option(20, "--evaluate", help="Fresh references to evaluate the student on (0: skip)."),
@@ -21,13 +26,20 @@ def train_tracker_command(
     """Distill the holosoma-wbt teacher into UniAct's 151-D tracker (DAgger); resumable."""
     import json
 
-    from uniact_beyondmimic.distill import PAPER_HIDDEN, DistillConfig, evaluate, train
+    from uniact_beyondmimic.distill import DistillConfig, evaluate, train
     from uniact_beyondmimic.trackers import BeyondMimicTracker
+    from uniact_core.errors import UniactInputError
 
-    widths = PAPER_HIDDEN if hidden == "paper" else tuple(int(h) for h in hidden.split(","))
+    widths = _widths(hidden)
+    for path in (data, real):
+        if path is not None and not (path / "index.json").is_file():
+            raise UniactInputError(f"{path}: not a UniAct dataset directory (no index.json)")
+    if not 0 <= dataset_fraction <= 1 or workers < 0 or references < 1 or seconds <= 0:
+        raise UniactInputError("need 0 ≤ --library-fraction ≤ 1, --workers ≥ 0, --references ≥ 1, --seconds > 0")
     config = DistillConfig(
-        iterations=iterations, seed=seed, data=str(data) if data else None, references_per_iter=references,
-        hidden=widths, randomize=not no_randomization,
+        iterations=iterations, seed=seed, data=str(data) if data else None, real=str(real) if real else None,
+        composed=composed, dataset_fraction=dataset_fraction, references_per_iter=references, seconds=seconds,
+        hidden=widths, randomize=not no_randomization, workers=workers,
     )
     train(out, config, log=typer.echo)
     if evaluate_n:
@@ -37,7 +49,77 @@ def train_tracker_command(
                    f"mean joint error {result['mean_joint_error']:.3f} rad")
 
 
+def _widths(text: str) -> tuple[int, ...]:
+    from uniact_beyondmimic.distill import PAPER_HIDDEN
+    from uniact_core.errors import UniactInputError
+
+    if text == "paper":
+        return PAPER_HIDDEN
+    try:
+        widths = tuple(int(h) for h in text.split(","))
+    except ValueError:
+        raise UniactInputError(f"--hidden {text!r}: give comma-separated widths, e.g. 512,256,128") from None
+    if not widths or min(widths) < 1:
+        raise UniactInputError(f"--hidden {text!r}: widths must be positive")
+    return widths
+
+
+def train_tracker_ppo_command(
+    out: Path = typer.Option(..., "--out", help="Output folder (checkpoint.pt, policy.onnx, summary.json)."),
+    init: Path | None = typer.Option(None, "--init", help="Student ONNX to start the actor from (e.g. a DAgger policy.onnx)."),
+    real: Path | None = typer.Option(None, "--real", help="Real corpus: its train sources, whole clips."),
+    data: Path | None = typer.Option(None, "--data", help="UniAct dataset (train split), e.g. UA-Net-mini."),
+    composed: int = typer.Option(0, "--composed", help="Composed upper/lower-body references."),
+    procedural: int = typer.Option(0, "--procedural", help="Procedural references (10 s each)."),
+    max_clips: int | None = typer.Option(None, "--max-clips", help="Cap on --data clips (seeded pick)."),
+    iterations: int = typer.Option(1000, "--iterations"),
+    envs: int = typer.Option(32, "--envs", help="Parallel environments."),
+    workers: int = typer.Option(2, "--workers", help="Simulation processes (0: this one)."),
+    device: str = typer.Option("cpu", "--device", help="Torch device of the policy update (cpu, cuda)."),
+    steps: int = typer.Option(24, "--steps", help="Steps per environment per iteration."),
+    save_every: int = typer.Option(10, "--save-every"),
+    init_std: float = typer.Option(0.3, "--init-std", help="Initial action noise std."),
+    learning_rate: float = typer.Option(1e-3, "--lr"),
+    body_frame: str = typer.Option("world", "--body-frame", help="world or anchor (BeyondMimic's relative body terms)."),
+    hidden: str = typer.Option("512,256,128", "--hidden", help="Actor widths (must match --init)."),
+    no_randomization: bool = typer.Option(False, "--no-randomization"),
+    seed: int = typer.Option(0, "--seed"),
+) -> None:
+    """Fine-tune the tracker with PPO (rsl-rl-lib): BeyondMimic rewards, asymmetric critic; resumable."""
+    from uniact_beyondmimic.motions import LibraryConfig
+    from uniact_beyondmimic.ppo import PPOConfig, train_ppo
+    from uniact_beyondmimic.ppo_env import EnvConfig
+    from uniact_core.errors import UniactInputError
+
+    for path in (data, real):
+        if path is not None and not (path / "index.json").is_file():
+            raise UniactInputError(f"{path}: not a UniAct dataset directory (no index.json)")
+    if init is not None and not init.is_file():
+        raise UniactInputError(f"--init {init}: no such file")
+    if body_frame not in ("world", "anchor"):
+        raise UniactInputError(f"--body-frame {body_frame!r}: world or anchor")
+    if envs < 1 or workers < 0 or steps < 1 or iterations < 1 or save_every < 1:
+        raise UniactInputError("need --envs ≥ 1, --workers ≥ 0, --steps ≥ 1, --iterations ≥ 1, --save-every ≥ 1")
+    if device.startswith("cuda"):
+        import torch
+
+        if not torch.cuda.is_available():
+            raise UniactInputError(f"--device {device}: no CUDA device here")
+    library = LibraryConfig(real=str(real) if real else None, data=str(data) if data else None, composed=composed,
+                            procedural=procedural, max_dataset_clips=max_clips, seed=seed)  # fmt: skip
+    config = PPOConfig(iterations=iterations, num_envs=envs, workers=min(workers, envs), device=device, steps_per_env=steps,
+                       save_every=save_every, seed=seed, init=str(init) if init else None, actor_hidden=_widths(hidden),
+                       init_std=init_std, learning_rate=learning_rate, library=library,
+                       env=EnvConfig(randomize=not no_randomization, body_frame=body_frame))  # fmt: skip
+    summary = train_ppo(out, config, log=typer.echo)
+    last = summary["history"][-1] if summary["history"] else {}
+    typer.echo(f"wrote {out / 'policy.onnx'} (iteration {last.get('iteration')}, "
+               f"{last.get('env_steps_per_s')} env steps/s)")
+
+
 def register(app: typer.Typer) -> None:
     from uniact_core.cli import group
 
-    group(app, "train").command("tracker")(train_tracker_command)
+    train = group(app, "train")
+    train.command("tracker")(train_tracker_command)
+    train.command("tracker-ppo")(train_tracker_ppo_command)

@@ -1,10 +1,14 @@
-"""DAgger distillation of the ``holosoma-wbt`` teacher into UniAct's 151-D student.
+"""DAgger distillation of the privileged ``holosoma-wbt`` teacher into UniAct's 151-D student.
 
-Per iteration ``i``: roll out ``references_per_iter`` random references (8 s each, domain
-randomization on); at each step the executed action is the teacher's with probability
-``β = 0.5**i``, else the student's; every visited state is labelled with the teacher action
-(teacher sees its own 154-D observation of the same state). The data set is aggregated over
-iterations and the student is fitted for ``epochs`` epochs (MSE). Checkpoints are written
+Per iteration ``i``: roll out ``references_per_iter`` episodes of ``seconds`` (domain
+randomization and pushes on), each a piece of a library reference (real corpus train sources,
+UA-Net-mini train clips, composed upper/lower-body clips; start time drawn by BeyondMimic's
+adaptive sampler from the failures seen so far) or a fresh procedural one. Library pieces keep
+their root, so the teacher sees the reference's **true** torso orientation; the student never
+does. At each step the executed action is the teacher's with probability ``β = 0.5**i``, else the
+student's; every visited state is labelled with the teacher action. Episodes run in ``workers``
+spawned processes (one teacher each). The data set is aggregated over iterations and the student
+is fitted for ``epochs`` epochs (MSE). Checkpoints (with the sampler's state) are written
 atomically after every iteration, so a killed run resumes where it stopped.
 """
 
@@ -21,7 +25,7 @@ import torch
 from torch import nn
 
 from uniact_beyondmimic.onnx_io import mlp_to_onnx
-from uniact_beyondmimic.references import dataset_clips, random_reference
+from uniact_beyondmimic.references import random_reference
 from uniact_core.robot import g1
 from uniact_core.sim import Judge, RandomizationConfig, SimConfig
 from uniact_core.sim.observations import build_observation
@@ -52,8 +56,12 @@ class DistillConfig:
     hidden: tuple[int, ...] = (512, 256, 128)
     seed: int = 0
     randomize: bool = True
-    data: str | None = None
-    dataset_fraction: float = 0.5  # share of references drawn from --data when given
+    data: str | None = None  # UniAct dataset (train split), e.g. UA-Net-mini
+    real: str | None = None  # real corpus (its train sources, whole clips)
+    composed: int = 0  # composed upper/lower-body references added to the library
+    max_dataset_clips: int | None = None
+    dataset_fraction: float = 0.5  # share of episodes from the library (--data/--real) when given
+    workers: int = 2  # rollout processes (0: in this process)
 
 
 class Student(nn.Module):
@@ -157,16 +165,78 @@ def rollout(teacher, student: Student | None, reference, beta: float, rng: np.ra
     return np.stack(mix.obs_s), np.stack(mix.act_t), result.fell, float(result.joint_error.mean())
 
 
-def train(out: str | os.PathLike, config: DistillConfig, log=print) -> dict:
+# -- rollouts in worker processes (one teacher per process) ----------------------------------------
+
+_WORKER: dict = {}
+
+
+def _init_worker(hidden: tuple[int, ...], randomize: bool) -> None:
     from uniact_beyondmimic.trackers import HolosomaWBTTracker
+
+    torch.set_num_threads(1)
+    _WORKER["teacher"] = HolosomaWBTTracker()
+    _WORKER["student"] = Student(hidden=hidden)
+    _WORKER["sim"] = SimConfig(randomization=RandomizationConfig.paper() if randomize else RandomizationConfig())
+
+
+def _rollout_task(task: dict) -> dict:
+    student = None
+    if task["student"] is not None:
+        student = _WORKER["student"]
+        student.load_state_dict(task["student"])
+    rng = np.random.default_rng(task["seed"])
+    o, a, fell, err = rollout(_WORKER["teacher"], student, task["clip"], task["beta"], rng, seed=task["seed"],
+                              sim_config=_WORKER["sim"])  # fmt: skip
+    return {"obs": o, "act": a, "fell": fell, "err": err, "key": task["key"], "frames": len(o)}
+
+
+def _episodes(config: DistillConfig, library, sampler, rng: np.random.Generator, it: int) -> list[dict]:
+    """This iteration's references: library clips at adaptively sampled start times (with their
+    root, so the teacher gets the true torso orientation) or fresh procedural ones."""
+    n = round(config.seconds * 50)
+    out = []
+    for e in range(config.references_per_iter):
+        if library and rng.random() < config.dataset_fraction:
+            r, start = sampler.sample(rng)
+            ref = library[r]
+            start = min(start, max(0, ref.num_frames - 50))  # at least one second left
+            clip, key = ref.clip(start, start + n), (r, start)
+        else:
+            clip, key = random_reference(rng, config.seconds), None
+        out.append({"clip": clip, "key": key, "seed": int(rng.integers(2**31))})
+    return out
+
+
+def _library(config: DistillConfig):
+    from uniact_beyondmimic.motions import LibraryConfig, reference_library
+
+    if not (config.real or config.data):
+        return []
+    return reference_library(LibraryConfig(real=config.real, data=config.data, composed=config.composed,
+                                           max_dataset_clips=config.max_dataset_clips, seed=config.seed))  # fmt: skip
+
+
+def _progress(total: int, desc: str):
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="ep", mininterval=5.0, dynamic_ncols=True, leave=False)
+
+
+def train(out: str | os.PathLike, config: DistillConfig, log=print) -> dict:
+    import multiprocessing as mp
+
+    from uniact_beyondmimic.motions import AdaptiveSampler, source_weights
 
     torch.set_num_threads(1)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    sim_config = SimConfig(randomization=RandomizationConfig.paper() if config.randomize else RandomizationConfig())
-    teacher = HolosomaWBTTracker()
     student = Student(hidden=tuple(config.hidden))
     optimizer = torch.optim.Adam(student.parameters(), lr=config.lr)
+    library = _library(config)
+    sampler = AdaptiveSampler([r.num_frames for r in library], source_weights(library)) if library else None
+    if library:
+        frames = sum(r.num_frames for r in library)
+        log(f"{len(library)} library references ({frames / 3000:.1f} min, {sum(r.has_root for r in library)} with a root)")
     ckpt_path = out / "checkpoint.pt"
     history: list[dict] = []
     start_iter = 0
@@ -177,60 +247,82 @@ def train(out: str | os.PathLike, config: DistillConfig, log=print) -> dict:
         student.load_state_dict(state["student"])
         optimizer.load_state_dict(state["optimizer"])
         start_iter, history = state["iteration"] + 1, state["history"]
+        if sampler is not None and "sampler" in state:
+            sampler.load(state["sampler"])
         log(f"resumed from {ckpt_path} after iteration {state['iteration']}")
-    pool = dataset_clips(config.data, config.seconds) if config.data else []
-    if config.data:
-        log(f"{len(pool)} dataset pieces from {config.data}")
-    for it in range(start_iter, config.iterations):
-        t0 = time.time()
-        rng = np.random.default_rng([config.seed, it])
-        beta = 0.5**it
-        obs, act, falls, errs = [], [], 0, []
-        for e in range(config.references_per_iter):
-            if pool and rng.random() < config.dataset_fraction:
-                ref = pool[rng.integers(len(pool))]
-            else:
-                ref = random_reference(rng, config.seconds)
-            o, a, fell, err = rollout(teacher, student if it > 0 else None, ref, beta, rng, seed=int(rng.integers(2**31)),
-                                      sim_config=sim_config)
-            obs.append(o), act.append(a), errs.append(err)
-            falls += fell
-        obs, act = np.concatenate(obs), np.concatenate(act)
-        np.savez(out / f".data_{it:02d}.tmp.npz", obs=obs, act=act)
-        os.replace(out / f".data_{it:02d}.tmp.npz", out / f"data_{it:02d}.npz")
-        all_obs = np.concatenate([np.load(out / f"data_{i:02d}.npz")["obs"] for i in range(it + 1)])
-        all_act = np.concatenate([np.load(out / f"data_{i:02d}.npz")["act"] for i in range(it + 1)])
-        if it == 0:
-            student.set_normalization(all_obs)
-        X, Y = torch.from_numpy(all_obs), torch.from_numpy(all_act)
-        g = torch.Generator().manual_seed(config.seed * 1000 + it)
-        loss_sum = 0.0
-        for _ in range(config.epochs):
-            perm = torch.randperm(len(X), generator=g)
-            total, n = 0.0, 0
-            for b in range(0, len(X), config.batch_size):
-                idx = perm[b : b + config.batch_size]
-                loss = ((student(X[idx]) - Y[idx]) ** 2).mean()
-                optimizer.zero_grad()
-                loss.backward()
-                optimizer.step()
-                total, n = total + loss.item() * len(idx), n + len(idx)
-            loss_sum = total / n
-        row = {
-            "iteration": it, "beta": beta, "samples": len(X), "rollout_falls": falls,
-            "rollout_joint_error": float(np.mean(errs)), "loss": loss_sum, "seconds": time.time() - t0,
-        }
-        history.append(row)
-        log(json.dumps(row))
-        _save_torch(
-            {"student": student.state_dict(), "optimizer": optimizer.state_dict(), "iteration": it,
-             "history": history, "config": asdict(config)},
-            ckpt_path,
-        )
-        export_onnx(student, out / "policy.onnx", {"distill_config": asdict(config), "iteration": it})
+    pool = None
+    if config.workers > 0 and start_iter < config.iterations:
+        pool = mp.get_context("spawn").Pool(config.workers, _init_worker, (tuple(config.hidden), config.randomize))
+    else:
+        _init_worker(tuple(config.hidden), config.randomize)
+    try:
+        for it in range(start_iter, config.iterations):
+            t0 = time.time()
+            rng = np.random.default_rng([config.seed, it])
+            beta = 0.5**it
+            weights = {k: v.clone() for k, v in student.state_dict().items()} if it > 0 else None
+            tasks = [t | {"beta": beta, "student": weights} for t in _episodes(config, library, sampler, rng, it)]
+            results = []
+            with _progress(len(tasks), f"DAgger {it + 1}/{config.iterations}") as bar:
+                runs = pool.imap(_rollout_task, tasks) if pool else map(_rollout_task, tasks)
+                for result in runs:
+                    results.append(result)
+                    bar.update(1)
+            rollout_s = time.time() - t0
+            for result in results:
+                if result["key"] is not None and sampler is not None:
+                    r, start = result["key"]
+                    sampler.update(r, start, start + result["frames"] - 1, result["fell"])
+            obs = np.concatenate([r["obs"] for r in results])
+            act = np.concatenate([r["act"] for r in results])
+            falls = sum(r["fell"] for r in results)
+            errs = [r["err"] for r in results]
+            np.savez(out / f".data_{it:02d}.tmp.npz", obs=obs, act=act)
+            os.replace(out / f".data_{it:02d}.tmp.npz", out / f"data_{it:02d}.npz")
+            all_obs = np.concatenate([np.load(out / f"data_{i:02d}.npz")["obs"] for i in range(it + 1)])
+            all_act = np.concatenate([np.load(out / f"data_{i:02d}.npz")["act"] for i in range(it + 1)])
+            if it == 0:
+                student.set_normalization(all_obs)
+            loss_sum = _fit(student, optimizer, all_obs, all_act, config, it)
+            row = {
+                "iteration": it, "beta": beta, "samples": len(all_obs), "new_samples": len(obs),
+                "rollout_falls": falls, "rollout_joint_error": float(np.mean(errs)), "loss": loss_sum,
+                "rollout_seconds": round(rollout_s, 2), "samples_per_s": round(len(obs) / rollout_s, 1),
+                "seconds": time.time() - t0,
+            }  # fmt: skip
+            history.append(row)
+            log(json.dumps(row))
+            _save_torch(
+                {"student": student.state_dict(), "optimizer": optimizer.state_dict(), "iteration": it,
+                 "history": history, "config": asdict(config),
+                 "sampler": sampler.state() if sampler is not None else None},
+                ckpt_path,
+            )  # fmt: skip
+            export_onnx(student, out / "policy.onnx", {"distill_config": asdict(config), "iteration": it})
+    finally:
+        if pool is not None:
+            pool.terminate()
     summary = {"config": asdict(config), "history": history}
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     return summary
+
+
+def _fit(student: Student, optimizer, all_obs: np.ndarray, all_act: np.ndarray, config: DistillConfig, it: int) -> float:
+    X, Y = torch.from_numpy(all_obs), torch.from_numpy(all_act)
+    g = torch.Generator().manual_seed(config.seed * 1000 + it)
+    loss_sum = 0.0
+    for _ in range(config.epochs):
+        perm = torch.randperm(len(X), generator=g)
+        total, n = 0.0, 0
+        for b in range(0, len(X), config.batch_size):
+            idx = perm[b : b + config.batch_size]
+            loss = ((student(X[idx]) - Y[idx]) ** 2).mean()
+            optimizer.zero_grad()
+            loss.backward()
+            optimizer.step()
+            total, n = total + loss.item() * len(idx), n + len(idx)
+        loss_sum = total / n
+    return loss_sum
 
 
 def evaluate(tracker, n: int = 20, seed: int = 12345, seconds: float = 8.0) -> dict:

@@ -97,3 +97,19 @@ def mlp_to_onnx(
     for key, value in (metadata or {}).items():
         model += _bytes(14, _bytes(1, key) + _bytes(2, json.dumps(value)))
     return model
+
+
+def read_mlp(path) -> tuple[list[tuple[np.ndarray, np.ndarray]], np.ndarray, np.ndarray]:
+    """``(layers, obs_mean, obs_std)`` of an ONNX file written by :func:`mlp_to_onnx` (reads it
+    with the ``onnx`` package, which rsl-rl-lib brings), e.g. to start PPO from a distilled student."""
+    import onnx
+    from onnx import numpy_helper
+
+    init = {t.name: numpy_helper.to_array(t) for t in onnx.load(str(path)).graph.initializer}
+    if "obs_mean" not in init or "w0" not in init:
+        raise ValueError(f"{path}: not an MLP policy written by uniact_beyondmimic (no obs_mean / w0)")
+    layers, i = [], 0
+    while f"w{i}" in init:
+        layers.append((init[f"w{i}"].astype(np.float32), init[f"b{i}"].astype(np.float32)))
+        i += 1
+    return layers, init["obs_mean"].astype(np.float32), init["obs_std"].astype(np.float32)

@@ -80,10 +80,19 @@ class PolicyTracker(Tracker):
 # -- the concrete trackers -------------------------------------------------------------------
 
 
+def true_torso_quat(ref_root_quat: np.ndarray, local_torso_quat: np.ndarray, heading: float) -> np.ndarray:
+    """The reference's torso orientation in the robot's world: its root orientation ⊗ the FK
+    torso (upright pelvis), the reference's start heading turned onto ``heading``."""
+    return quat_mul(yaw_quat(heading), quat_mul(ref_root_quat, local_torso_quat))
+
+
 class HolosomaWBTTracker(PolicyTracker):
     """holosoma's pretrained BeyondMimic-style tracker (``ppo_g1_29dof_dancing.onnx``) on any
-    reference: 154-D observation, reference torso orientation from FK (upright pelvis at the
-    robot's yaw), ``time_step`` input held at 0 (the actions depend on ``obs`` only)."""
+    reference: 154-D observation, ``time_step`` input held at 0 (the actions depend on ``obs``
+    only). Reference torso orientation: the reference's **true** one (root quaternion ⊗ FK torso,
+    its start heading turned onto the robot's) when the reference has a root
+    (``Observation.ref_root_quat``), else FK with an upright pelvis at the robot's yaw. It is a
+    privileged teacher: the student (``beyondmimic``) sees no global orientation."""
 
     name = "holosoma-wbt"
 
@@ -91,15 +100,21 @@ class HolosomaWBTTracker(PolicyTracker):
         self,
         policy: str | os.PathLike | None = None,
         embedded_orientation: bool = False,
+        root_orientation: bool = True,
     ) -> None:
         super().__init__(OnnxPolicy(policy if policy is not None else wbt_onnx_bytes()))
         #: Use the dance's own recorded torso orientation (frame = step index) instead of FK with
         #: an upright pelvis: only meaningful when the reference *is* the embedded dance.
         self.embedded_orientation = embedded_orientation
+        #: Use the reference's root orientation when it has one: with it the teacher stays up on a
+        #: real box lift whose pelvis pitches ~40° (FK with an upright pelvis: falls at 0.7 s).
+        self.root_orientation = root_orientation
         self._frame = 0
+        self._heading: float | None = None
 
     def reset(self, seed: int | None = None) -> None:
         self._frame = 0
+        self._heading = None
         super().reset(seed)
 
     def context(self, obs: Observation) -> ObsContext:
@@ -108,6 +123,11 @@ class HolosomaWBTTracker(PolicyTracker):
             quats = dance_arrays()[2]
             t = min(self._frame, len(quats) - 1)
             ctx.__dict__["ref_torso_quat"] = quat_mul(yaw_quat(-yaw_of(quats[0])), quats[t])
+        elif self.root_orientation and obs.ref_root_quat is not None:
+            if self._heading is None:  # the reference's start heading onto the robot's
+                self._heading = float(yaw_of(obs.robot.root_quat()) - yaw_of(obs.ref_root_quat))
+            local = obs.robot.reference_frame(obs.ref_dof_pos)["torso_quat"]
+            ctx.__dict__["ref_torso_quat"] = true_torso_quat(obs.ref_root_quat, local, self._heading)
         self._frame += 1
         return ctx
 
