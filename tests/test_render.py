@@ -118,3 +118,28 @@ def test_cli_render_and_track_render(tmp_path):
                    "--render", str(side), "--size", "160x120")
     assert done.returncode == 0, done.stderr
     assert np.asarray(Image.open(side)).shape == (120, 320, 3)  # reference | tracked
+
+
+@needs_meshes
+def test_a_recorded_target_is_drawn_without_asking(tmp_path):
+    """`uniact generate --trajectory` saves the target path in the clip: `uniact render CLIP` draws it
+    (orange) beside the walked root (blue) with no --trajectory."""
+    from PIL import Image
+
+    from uniact_core.render import recorded_target
+
+    clip = raise_arm(30)
+    clip.root_pos = np.stack([np.linspace(0, 1, 30), np.zeros(30), np.full(30, 0.757)], axis=1).astype(np.float32)
+    clip.root_quat = np.tile(np.array([1, 0, 0, 0], dtype=np.float32), (30, 1))
+    clip.meta["target_path"] = [[0.0, -0.4], [2.0, -0.4]]
+    clip.save(tmp_path / "walk.npz")
+    from conftest import run_cli
+
+    out = tmp_path / "walk.png"
+    done = run_cli("render", str(tmp_path / "walk.npz"), "--out", str(out), "--size", "160x120", "--camera", "side", "--strip", "1")
+    assert done.returncode == 0, done.stderr
+    image = np.asarray(Image.open(out)).astype(int)
+    assert int((np.abs(image - np.array((255, 140, 25))).max(axis=2) < 60).sum()) >= 10
+    clip.meta["target_path"] = [[0.0, "x"]]
+    with pytest.raises(UniactInputError, match="target_path"):
+        recorded_target(clip)

@@ -8,7 +8,7 @@ from uniact_core.kinematics import G1Kinematics
 from uniact_core.robot import g1
 from uniact_core.rotations import rotate_xy, yaw_quat
 
-BASE_SECONDS, TOTAL_SECONDS = 60.0, 100.0
+BASE_SECONDS, TOTAL_SECONDS = 60.0, 200.0
 
 
 @pytest.fixture(scope="module")
@@ -74,6 +74,8 @@ def test_clips_shape_and_labels(samples):
         assert s.motion.root_pos.shape == (s.motion.num_frames, 3)
         assert np.allclose(np.linalg.norm(s.motion.root_quat, axis=1), 1.0, atol=1e-5)
         assert s.labels["kind"] in ("walk", "mixed")
+        assert set(s.labels["manoeuvres"]) <= set(tw.MANOEUVRE_SHARES)
+        assert (s.labels["kind"] == "mixed") == any(m in tw.MIXED for m in s.labels["manoeuvres"])
         assert 0.2 <= s.labels["speed_mean"] <= 1.2
         assert len(s.labels["segments"]) >= 2  # motion matching stitched several base clips
         assert s.group.startswith("trajectory-walk-")
@@ -119,3 +121,70 @@ def test_trajectory_tokens_see_the_turns(samples):
         assert len(codes) >= 45
         assert (codes != 0).mean() > 0.1
         assert len(set(codes.tolist())) >= 3
+
+
+def test_stance_foot_does_not_twist(samples, feet):
+    """A planted foot keeps its yaw too: hip pitch and roll tilt the hip-yaw axis, and before the
+    legs were solved for the foot's yaw (and the pelvis yaw read back from the planted foot) the
+    stance foot turned ~2 degrees a step on the floor."""
+    from uniact_core.odometry import lower_foot
+    from uniact_core.rotations import yaw_of
+
+    twists = []
+    for s in samples:
+        m = s.motion
+        _, quat = feet.forward(m.dof_pos, m.root_pos, m.root_quat)
+        rel, _ = feet.forward(m.dof_pos, np.zeros(3), np.array([1.0, 0, 0, 0]))
+        stance = lower_foot(rel)
+        foot_yaw = np.unwrap(yaw_of(quat), axis=0)
+        for side in (0, 1):
+            idx = np.flatnonzero(stance == side)
+            for part in np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1):
+                if len(part) > 1:
+                    twists.append(np.ptp(foot_yaw[part, side]))
+    assert np.degrees(max(twists)) < 0.5
+
+
+def test_foot_odometry_reads_the_clip_root(samples):
+    """The root of every clip is the one its stance feet imply: scoring a generated walk by foot
+    odometry scores ground truth at ~0 m (it was 0.35 m while the feet twisted)."""
+    from uniact_core.odometry import kinematic_root
+    from uniact_core.rotations import yaw_of
+
+    for s in samples:
+        m = s.motion
+        root, yaw = kinematic_root(m.dof_pos, start_xy=m.root_pos[0, :2], start_yaw=float(yaw_of(m.root_quat[0])))
+        assert np.linalg.norm(root[:, :2] - m.root_pos[:, :2], axis=1).max() < 0.01
+        assert np.abs(np.unwrap(yaw) - np.unwrap(yaw_of(m.root_quat))).max() < np.radians(1.0)
+
+
+def test_walks_are_varied(samples):
+    found = {m for s in samples for m in s.labels["manoeuvres"]}
+    assert {"curve", "u_turn", "s_bend", "stop"} <= found
+    turns = [abs(s.labels["turn_rate_mean"]) * s.motion.duration for s in samples]
+    assert max(turns) > np.radians(150)  # some clip turns around
+
+
+def _walk(v, w, fps=30.0):
+    """Root xy and yaw of a unicycle driven by per-frame forward speed ``v`` and turn rate ``w``."""
+    yaw = np.cumsum(w) / fps
+    xy = np.cumsum(np.asarray(v)[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=1), axis=0) / fps
+    return xy, yaw
+
+
+@pytest.mark.parametrize(
+    ("v", "w", "expected"),
+    [
+        (np.full(300, 0.7), np.zeros(300), set()),
+        (np.full(300, 0.5), np.r_[np.zeros(60), np.full(150, np.pi / 5), np.zeros(90)], {"curve", "u_turn"}),
+        (np.full(300, 0.6), np.r_[np.full(75, 0.6), np.full(75, -0.6), np.zeros(150)], {"curve", "s_bend"}),
+        (np.r_[np.full(120, 0.6), np.zeros(60), np.full(120, 0.6)], np.zeros(300), {"stop"}),
+        (np.r_[np.full(150, 0.3), np.full(150, 0.9)], np.zeros(300), {"speed_change"}),
+        (np.full(300, -0.3), np.zeros(300), {"back"}),
+        (np.full(300, 0.02), np.full(300, 0.6), {"turn_in_place"}),
+    ],
+    ids=["straight", "u-turn", "s-bend", "stop", "speed-change", "back", "turn-in-place"],
+)
+def test_manoeuvres_read_from_the_path(v, w, expected):
+    xy, yaw = _walk(v, w)
+    assert set(tw.path_manoeuvres(xy, yaw)) == expected

@@ -12,7 +12,7 @@ import numpy as np
 
 from uniact_core.g1_model import FOOT_SITES
 from uniact_core.kinematics import G1Kinematics
-from uniact_core.rotations import rotate_xy, yaw_of
+from uniact_core.rotations import rotate_xy, yaw_of, yaw_quat
 
 
 def lower_foot(feet_rel: np.ndarray, hysteresis: float = 1e-3) -> np.ndarray:
@@ -62,15 +62,64 @@ def root_from_stance(feet_rel: np.ndarray, yaw: np.ndarray, stance: np.ndarray, 
 def kinematic_root(dof_pos: np.ndarray, start_xy=(0.0, 0.0), start_yaw: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Root positions ``[N, 3]`` and yaw ``[N]`` implied by the stance feet of ``dof_pos [N, 29]``."""
     dof_pos = np.asarray(dof_pos, dtype=np.float64)
-    n = len(dof_pos)
     kin = G1Kinematics(body_names=FOOT_SITES)
     feet, quats = kin.forward(dof_pos, root_pos=np.zeros(3), root_quat=np.array([1.0, 0, 0, 0]))
-    rel_yaw = yaw_of(quats)  # [N, 2] foot yaw in the pelvis frame
     stance = lower_foot(feet)
-    yaw = np.empty(n)
-    foot_yaw = start_yaw + rel_yaw[0, stance[0]]  # world yaw of the planted foot
-    for t in range(n):
-        if t and stance[t] != stance[t - 1]:
-            foot_yaw = yaw[t - 1] + rel_yaw[t, stance[t]]
-        yaw[t] = foot_yaw - rel_yaw[t, stance[t]]
+    yaw = yaw_from_stance(yaw_of(quats), stance, start_yaw)
     return root_from_stance(feet, yaw, stance, start=start_xy), yaw
+
+
+def yaw_from_stance(rel_yaw: np.ndarray, stance: np.ndarray, start_yaw: float = 0.0) -> np.ndarray:
+    """Pelvis yaw ``[N]`` that keeps the stance foot from twisting on the floor.
+
+    ``rel_yaw [N, 2]`` is each foot's yaw in the pelvis frame. While a foot is planted its world
+    yaw stays what it was when it became the stance foot; the pelvis turns about it."""
+    stance = np.asarray(stance)
+    rel = np.asarray(rel_yaw, dtype=np.float64)[np.arange(len(stance)), stance]  # the planted foot's
+    change = np.flatnonzero(np.diff(stance)) + 1
+    # At a change frame the pelvis yaw still follows from the old foot (as root_from_stance anchors
+    # positions); the new foot's world yaw is that yaw plus its own relative yaw. Anchoring it on the
+    # pelvis yaw of the frame before lost one frame of turning per step (6 degrees over a 12 s walk).
+    steps = np.zeros(len(change) + 1)
+    steps[1:] = rel[change] - np.asarray(rel_yaw, dtype=np.float64)[change, stance[change - 1]]
+    foot_yaw = start_yaw + rel[0] + np.cumsum(steps)
+    run = np.searchsorted(change, np.arange(len(stance)), side="right")
+    return foot_yaw[run] - rel
+
+
+def path_start(path: np.ndarray) -> tuple[tuple[float, float], float]:
+    """Where a target path ``[K, 2|3]`` starts and the heading of its first move (0 if it never moves)."""
+    path = np.asarray(path, dtype=np.float64)[:, :2]
+    moves = np.diff(path, axis=0)
+    moving = np.flatnonzero(np.linalg.norm(moves, axis=1) > 1e-6)
+    yaw = float(np.arctan2(moves[moving[0], 1], moves[moving[0], 0])) if len(moving) else 0.0
+    return (float(path[0, 0]), float(path[0, 1])), yaw
+
+
+def walked_root(dof_pos: np.ndarray, start_xy=(0.0, 0.0), start_yaw: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Root pose of a root-less motion, ``root_pos [N, 3]`` and ``root_quat [N, 4]`` (wxyz).
+
+    Horizontal position and yaw from the stance feet (:func:`kinematic_root`); the height is the
+    one that puts the lowest sole point on the floor (:meth:`G1Kinematics.ground_root`), whose
+    upright orientation carries no yaw, so the yaw composes with it directly. A generated walk
+    saved with this root is drawn, scored and tracked along the path it implies.
+    """
+    dof_pos = np.asarray(dof_pos, dtype=np.float64)
+    grounded, _ = G1Kinematics().ground_root(dof_pos)
+    walked, yaw = kinematic_root(dof_pos, start_xy=start_xy, start_yaw=start_yaw)
+    root = np.array(grounded, dtype=np.float64)
+    root[:, :2] = walked[:, :2]
+    return root, yaw_quat(yaw)
+
+
+def thin_path(points: np.ndarray, step: float = 0.05) -> np.ndarray:
+    """Points at least ``step`` m apart, first and last kept: a path small enough to draw with
+    MuJoCo's geom budget or to record in a clip's metadata."""
+    points = np.asarray(points, dtype=np.float64)
+    kept = [points[0]]
+    for p in points[1:]:
+        if np.linalg.norm(p[:2] - kept[-1][:2]) >= step:
+            kept.append(p)
+    if len(points) > 1 and np.any(kept[-1] != points[-1]):
+        kept.append(points[-1])
+    return np.asarray(kept)

@@ -6,10 +6,11 @@ shell, a floor and a sun that casts shadows. On a machine without a GPU MuJoCo r
 
 Where the robot stands: a clip's own root when it has one (tracked robots, trajectories); otherwise
 the pelvis upright on the floor (:meth:`G1Kinematics.ground_root`), or, when a target path is
-given, the root its stance feet imply (:func:`uniact_core.odometry.kinematic_root`), so a generated
-walk really walks. The camera follows the pelvis and frames the whole body.
+given, the root its stance feet imply (:func:`uniact_core.odometry.walked_root`), so a generated
+walk really walks (``uniact generate --trajectory`` saves that root with the clip). The camera follows the pelvis and frames the whole body.
 
-Floor overlays: the target path (orange) and the path the pelvis has walked so far (blue).
+Floor overlays: the target path (orange; by default the one the clip records in
+``meta["target_path"]``) and the path the pelvis has walked so far (blue).
 Outputs: ``.mp4`` (H.264 through imageio-ffmpeg's bundled ffmpeg), ``.gif`` and ``.png`` (a strip
 of frames spread over the clip). :func:`render_side_by_side` puts a reference and the tracked
 robot next to each other, each panel followed by its own camera.
@@ -62,32 +63,32 @@ def _place(clip: MotionClip, target_path: np.ndarray | None) -> _Placed:
     if clip.root_pos is not None:
         quat = clip.root_quat if clip.root_quat is not None else np.tile([1.0, 0, 0, 0], (clip.num_frames, 1))
         return _Placed(clip.dof_pos, clip.root_pos.astype(np.float64), quat.astype(np.float64))
+    if target_path is not None and len(target_path) > 1:
+        from uniact_core.odometry import path_start, walked_root
+
+        # Start where the path starts, facing its first move: the walk is then drawn over its target.
+        start, yaw0 = path_start(target_path)
+        root_pos, root_quat = walked_root(clip.dof_pos, start_xy=start, start_yaw=yaw0)
+        return _Placed(clip.dof_pos, root_pos, root_quat)
     from uniact_core.kinematics import G1Kinematics
 
     root_pos, root_quat = G1Kinematics().ground_root(clip.dof_pos)
-    root_pos, root_quat = np.array(root_pos, dtype=np.float64), np.array(root_quat, dtype=np.float64)
-    if target_path is not None and len(target_path) > 1:
-        from uniact_core.odometry import kinematic_root
-
-        # Start where the path starts, facing its first move: the walk is then drawn over its target.
-        start = np.asarray(target_path[0][:2], dtype=np.float64)
-        moves = np.diff(np.asarray(target_path)[:, :2], axis=0)
-        moving = np.flatnonzero(np.linalg.norm(moves, axis=1) > 1e-6)
-        yaw0 = math.atan2(moves[moving[0], 1], moves[moving[0], 0]) if len(moving) else 0.0
-        walked, yaw = kinematic_root(clip.dof_pos, start_xy=tuple(start), start_yaw=yaw0)
-        root_pos[:, :2] = walked[:, :2]
-        # Ground-root tilt stays; the heading comes from the stance feet.
-        half = yaw / 2
-        yaw_quat = np.stack([np.cos(half), np.zeros_like(half), np.zeros_like(half), np.sin(half)], axis=1)
-        root_quat = _quat_mul(yaw_quat, root_quat)
-    return _Placed(clip.dof_pos, root_pos, root_quat)
+    return _Placed(clip.dof_pos, np.array(root_pos, dtype=np.float64), np.array(root_quat, dtype=np.float64))
 
 
-def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    aw, ax, ay, az = np.moveaxis(a, -1, 0)
-    bw, bx, by, bz = np.moveaxis(b, -1, 0)
-    return np.stack([aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
-                     aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw], axis=-1)  # fmt: skip
+def recorded_target(clip: MotionClip) -> np.ndarray | None:
+    """The target path ``[K, 2]`` a clip records in ``meta["target_path"]`` (``uniact generate
+    --trajectory`` writes it), so a render draws the walk beside what it was asked to walk."""
+    value = clip.meta.get("target_path")
+    if value is None:
+        return None
+    try:
+        path = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        path = np.zeros((0, 0))
+    if path.ndim != 2 or path.shape[1] != 2 or len(path) < 2 or not np.isfinite(path).all():
+        raise UniactInputError("the clip's meta target_path must be a list of at least 2 finite [x, y] points")
+    return path
 
 
 def _yaw(quat: np.ndarray) -> float:
@@ -138,15 +139,6 @@ def _add_segments(scene, points: np.ndarray, rgba: np.ndarray, width: float = 0.
         scene.ngeom += 1
 
 
-def _thin(points: np.ndarray, step: float = 0.05) -> np.ndarray:
-    """Points at least ``step`` m apart (keeps the overlay within MuJoCo's geom budget)."""
-    kept = [points[0]]
-    for p in points[1:]:
-        if np.linalg.norm(p[:2] - kept[-1][:2]) >= step:
-            kept.append(p)
-    return np.asarray(kept)
-
-
 def render_frames(
     clip: MotionClip,
     fps: float = 15.0,
@@ -160,9 +152,12 @@ def render_frames(
     import mujoco
 
     from uniact_core.g1_model import JOINT_QPOS
+    from uniact_core.odometry import thin_path
     from uniact_core.render_scene import render_model, scene_option
 
     clip = clip.resample(fps)
+    if target_path is None:
+        target_path = recorded_target(clip)
     target = None if target_path is None else np.asarray(target_path, dtype=np.float64)
     placed = _place(clip, target)
     model = render_model()
@@ -180,7 +175,7 @@ def render_frames(
     frames = range(clip.num_frames) if picks is None else [int(i) for i in picks]
     view = _Camera(camera, placed.root_pos[frames[0], :2], _yaw(placed.root_quat[frames[0]]))
     smooth = 1.0 if picks is not None else min(1.0, 3.0 / fps)  # ~1/3 s lag in a video; none in stills
-    target_line = None if target is None else _thin(target)
+    target_line = None if target is None else thin_path(target)
     images = []
     try:
         for t in frames:
@@ -194,7 +189,7 @@ def render_frames(
                 _add_segments(renderer.scene, target_line, TARGET_RGBA)
             walked = placed.root_pos[: t + 1]
             if np.ptp(placed.root_pos[:, :2], axis=0).max() > 0.05 and len(walked) > 1:
-                _add_segments(renderer.scene, _thin(walked), WALKED_RGBA, width=0.016, height=0.008)
+                _add_segments(renderer.scene, thin_path(walked), WALKED_RGBA, width=0.016, height=0.008)
             images.append(renderer.render().copy())
     finally:
         renderer.close()
@@ -303,6 +298,8 @@ def render_side_by_side(
     plays on. A ``.png`` is the middle frame of the tracked run."""
     out = _check_out(out)
     fps = _check_rate(reference, fps, size if out.suffix.lower() != ".png" else (1, 1), panels=2)
+    if target_path is None:
+        target_path = recorded_target(reference)  # the tracked panel is judged against the same path
     n_ref, n_tracked = reference.resample(fps).num_frames, tracked.resample(fps).num_frames
     picks = np.arange(n_ref)
     if out.suffix.lower() == ".png":

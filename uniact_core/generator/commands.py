@@ -140,6 +140,15 @@ def generate_command(
         clip, timing, n = run(conditions)
     wall = time.perf_counter() - started
     clip.meta.update({"text": text, "seed": seed})
+    # An instruction with a path to follow (a trajectory): the clip carries the root its stance feet
+    # imply, started on the path, and the path itself, so render and track see both.
+    paths = [p for m, raw in raws.items() if (p := vocab.tokenizer(m).target_path(raw)) is not None]
+    if paths:
+        from uniact_core.odometry import path_start, thin_path, walked_root
+
+        start, yaw = path_start(paths[0])
+        clip.root_pos, clip.root_quat = (a.astype(np.float32) for a in walked_root(clip.dof_pos, start, yaw))
+        clip.meta.update({"root": "odometry", "target_path": np.round(thin_path(paths[0], 0.01), 4).tolist()})
     clip.save(out)
     rtf = clip.duration / wall if wall else float("inf")
     typer.echo(
@@ -149,7 +158,5 @@ def generate_command(
     if render:
         from uniact_core.render import render_clip
 
-        # An instruction with a path to follow (a trajectory): drawn on the floor beside the walk.
-        paths = [p for m, raw in raws.items() if (p := vocab.tokenizer(m).target_path(raw)) is not None]
-        render_clip(clip, render, target_path=paths[0] if paths else None)
+        render_clip(clip, render)  # a target path the clip records is drawn beside the walk
         typer.echo(f"rendered {render}")

@@ -37,7 +37,7 @@ import numpy as np
 
 from uniact_core.dataset.format import FPS, Sample
 from uniact_core.motion import MotionClip
-from uniact_core.odometry import lower_foot, root_from_stance
+from uniact_core.odometry import lower_foot, root_from_stance, yaw_from_stance
 from uniact_core.robot import g1
 from uniact_core.rotations import quat_to_mat, rotate_xy, yaw_quat
 
@@ -103,6 +103,28 @@ class LegKinematics:
         """Foot sites (sole centres) of both feet in the pelvis frame, ``[N, 2, 3]``."""
         return np.stack([self.foot(s, dof[:, self.joints[s]]) for s in (0, 1)], axis=1)
 
+    def feet_yaw(self, dof: np.ndarray) -> np.ndarray:
+        """Yaw of both feet in the pelvis frame, ``[N, 2]`` (rad). Hip pitch and roll tilt the hip-yaw
+        axis, so this is not the hip-yaw angle: the pelvis yaw is derived from it (no foot twist)."""
+        out = []
+        for side in (0, 1):
+            _, r = self.chain(side, dof[:, self.joints[side]], 6)
+            out.append(np.arctan2(r[:, 1, 0], r[:, 0, 0]))
+        return np.stack(out, axis=1)
+
+    def ik_yaw(self, side: int, target: np.ndarray, foot_yaw: np.ndarray, rounds: int = 3,
+               start: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
+        """:meth:`ik` with the foot's yaw in the pelvis frame equal to ``foot_yaw``. Hip pitch and roll
+        tilt the hip-yaw axis, so the hip-yaw angle alone left the planted foot twisting by ~2 degrees a
+        step against the planned pelvis turn, which foot odometry then read as a different turn."""
+        hip_yaw = np.array(foot_yaw, dtype=np.float64) if start is None else np.asarray(start, dtype=np.float64)[:, 2].copy()
+        q = self.ik(side, target, hip_yaw, 8 if start is None else 3, start)
+        for _ in range(rounds):
+            _, r = self.chain(side, q, 6)
+            hip_yaw = hip_yaw + _wrap(foot_yaw - np.arctan2(r[:, 1, 0], r[:, 0, 0]))
+            q = self.ik(side, target, hip_yaw, 3, q)  # warm: the hip-yaw step is small
+        return q
+
     def soles(self, dof: np.ndarray) -> np.ndarray:
         """Height of the lowest sole point of each foot in the (upright) pelvis frame, ``[N, 2]``."""
         out = []
@@ -113,10 +135,12 @@ class LegKinematics:
             out.append(np.min(lows, axis=0))
         return np.stack(out, axis=1)
 
-    def ik(self, side: int, target: np.ndarray, hip_yaw: np.ndarray, iters: int = 8) -> np.ndarray:
-        """Leg angles ``[N, 6]`` putting the ankle at ``target`` (pelvis frame), sole level."""
+    def ik(self, side: int, target: np.ndarray, hip_yaw: np.ndarray, iters: int = 8,
+           start: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
+        """Leg angles ``[N, 6]`` putting the ankle at ``target`` (pelvis frame), sole level; Newton
+        steps from ``start`` (leg angles near the answer: fewer ``iters`` do) or a bent knee."""
         n = len(target)
-        x = np.tile([-0.312, 0.0, 0.669], (n, 1))
+        x = np.tile([-0.312, 0.0, 0.669], (n, 1)) if start is None else np.asarray(start, dtype=np.float64)[:, [0, 1, 3]].copy()
         q = np.zeros((n, 6))
         q[:, 2] = hip_yaw
         cols = (0, 1, 3)
@@ -169,7 +193,7 @@ def _modes(rng: np.random.Generator, n_steps: int) -> list[tuple[int, float, flo
         steps = int(rng.integers(6, 17))
         if r < 0.55:
             v = rng.uniform(0.3, 1.0)
-            w = rng.uniform(-0.7, 0.7) if rng.random() < 0.6 else 0.0
+            w = rng.uniform(-0.9, 0.9) if rng.random() < 0.6 else 0.0  # U-turns ask for up to 0.85 rad/s
             plan.append((steps, v, 0.0, w, "forward"))
         elif r < 0.68:
             plan.append((steps, -rng.uniform(0.2, 0.4), 0.0, rng.uniform(-0.3, 0.3), "back"))
@@ -248,12 +272,15 @@ def generate_base_gait(rng: np.random.Generator, seconds: float, legs: LegKinema
     z[rows, stance] = z_nom + z_off
     z[rows, 1 - stance] = z_nom + z_off + lift[k] * bump
     yaw_leg[rows, stance] = delta[k] * (0.5 - s)
-    yaw_leg[rows, 1 - stance] = -0.5 * delta[kp] + (0.5 * delta[kn] + 0.5 * delta[kp]) * _smoothstep(s)
+    # the swing foot's yaw, like its position, is world-still while it lifts and lands (the pelvis
+    # turns by delta[k] over the step): a foot turning on the floor would be read as a turn by odometry
+    g1d = g[:, 0]
+    yaw_leg[rows, 1 - stance] = (1 - g1d) * (-0.5 * delta[kp] - delta[k] * s) + g1d * (0.5 * delta[kn] + delta[k] * (1 - s))
 
     dof = np.tile(spec.default_pos.astype(np.float64), (n, 1))
     for side in (0, 1):
         target = np.concatenate([targets_xy[:, side], z[:, side : side + 1]], axis=1)
-        dof[:, legs.joints[side]] = legs.ik(side, target, yaw_leg[:, side])
+        dof[:, legs.joints[side]] = legs.ik_yaw(side, target, yaw_leg[:, side])
     # arms against the legs, a little waist counter-rotation and forward lean
     swing_l = targets_xy[:, 0, 0] - nominal[0][0]
     swing_r = targets_xy[:, 1, 0] - nominal[1][0]
@@ -265,9 +292,10 @@ def generate_base_gait(rng: np.random.Generator, seconds: float, legs: LegKinema
     dof[:, spec.index("waist_pitch_joint")] = 0.06 * np.clip(np.interp(t, t_start[:-1], vel[:, 0]), 0, 1)
     dof = np.clip(dof, spec.lower, spec.upper)
 
-    yaw_k = np.concatenate([[0.0], np.cumsum(delta)])
-    yaw = float(rng.uniform(-math.pi, math.pi)) + yaw_k[k] + delta[k] * s
+    # The planned turn (delta per step about the stance foot) is what the legs were solved for; the
+    # yaw itself is read back from the planted (lower) foot, so the root is the one foot odometry finds.
     feet_rel = legs.feet(dof)
+    yaw = yaw_from_stance(legs.feet_yaw(dof), lower_foot(feet_rel), float(rng.uniform(-math.pi, math.pi)))
     root = root_from_stance(feet_rel, yaw, stance, soles=legs.soles(dof))
     kinds = sorted({names[i] for i in np.unique(k)})
     return BaseSequence(dof, root, yaw, stance, feet_rel, kind="walk" if kinds == ["forward"] else "mixed",
@@ -408,28 +436,104 @@ class MotionDatabase:
         return int(self.candidates[rng.choice(best)])
 
 
-def _target_path(rng: np.random.Generator, n: int) -> tuple[np.ndarray, np.ndarray, bool]:
-    """A random curvy path: piecewise speed/turn commands (rare stops, back steps), low-passed."""
+#: Manoeuvres a target path is made of, with their share: (seconds, forward m/s, turn rad/s) pieces.
+MANOEUVRE_SHARES = {"straight": 0.12, "curve": 0.2, "u_turn": 0.13, "s_bend": 0.15, "stop": 0.1,
+                    "speed_change": 0.12, "back": 0.08, "turn_in_place": 0.1}  # fmt: skip
+#: Manoeuvres after which a clip's description mentions pausing and stepping back.
+MIXED = ("stop", "back", "turn_in_place")
+
+
+def _manoeuvre(rng: np.random.Generator, name: str) -> list[tuple[float, float, float]]:
+    side = float(rng.choice([-1.0, 1.0]))
+    if name == "curve":
+        return [(rng.uniform(3.0, 6.0), rng.uniform(0.4, 0.9), side * rng.uniform(0.25, 0.7))]
+    if name == "u_turn":  # half a circle of radius v / w (0.4-1 m): the time follows from the turn rate
+        w = rng.uniform(0.6, 0.85)
+        return [(math.pi / w, rng.uniform(0.3, 0.6), side * w)]
+    if name == "s_bend":
+        half, v, w = rng.uniform(1.5, 3.0), rng.uniform(0.4, 0.8), side * rng.uniform(0.4, 0.8)
+        return [(half, v, w), (half, v, -w)]
+    if name == "stop":
+        return [(rng.uniform(1.2, 2.5), 0.0, 0.0)]
+    if name == "speed_change":
+        slow, fast = rng.uniform(0.3, 0.5), rng.uniform(0.8, 1.0)
+        pair = [(rng.uniform(2.0, 4.0), slow, 0.0), (rng.uniform(2.0, 4.0), fast, 0.0)]
+        return pair if rng.random() < 0.5 else pair[::-1]
+    if name == "back":
+        return [(rng.uniform(2.0, 4.0), -rng.uniform(0.2, 0.4), rng.uniform(-0.2, 0.2))]
+    if name == "turn_in_place":
+        return [(rng.uniform(2.0, 4.0), rng.uniform(0.0, 0.1), side * rng.uniform(0.5, 0.8))]
+    return [(rng.uniform(2.0, 5.0), rng.uniform(0.3, 1.0), 0.0)]  # straight
+
+
+def _target_path(rng: np.random.Generator, n: int) -> np.ndarray:
+    """A random path of manoeuvres (:data:`MANOEUVRE_SHARES`): curves, U-turns, S-bends, stops,
+    speed changes, back steps and turns in place, low-passed into commands a gait can follow.
+    Returns ``[n, 3]``: x, y, heading."""
+    names, shares = list(MANOEUVRE_SHARES), np.array(list(MANOEUVRE_SHARES.values()))
     v = np.empty(n)
     w = np.empty(n)
-    i, mixed = 0, False
+    i = 0
     while i < n:
-        length = int(rng.uniform(2.0, 6.0) * FPS)
-        r = rng.random()
-        if r < 0.06:
-            cmd, mixed = (0.0, 0.0), True
-        elif r < 0.12:
-            cmd, mixed = (-rng.uniform(0.2, 0.4), rng.uniform(-0.2, 0.2)), True
-        else:
-            cmd = (rng.uniform(0.3, 1.0), rng.uniform(-0.6, 0.6) if rng.random() < 0.8 else 0.0)
-        v[i : i + length], w[i : i + length] = cmd
-        i += length
-    alpha = 1.0 / (0.6 * FPS)
+        for seconds, speed, turn in _manoeuvre(rng, str(rng.choice(names, p=shares / shares.sum()))):
+            length = max(1, round(seconds * FPS))
+            v[i : i + length], w[i : i + length] = speed, turn
+            i += length
+    alpha = 1.0 / (0.4 * FPS)  # ~0.4 s to settle: a stop still comes to a stand
     for arr in (v, w):  # first-order low pass, closed form per segment is not worth it
         arr[:] = _lowpass(arr, alpha)
     heading = np.cumsum(w) / FPS
     pos = np.cumsum(v[:, None] * np.stack([np.cos(heading), np.sin(heading)], axis=1), axis=0) / FPS
-    return np.concatenate([pos, heading[:, None]], axis=1), v, mixed
+    return np.concatenate([pos, heading[:, None]], axis=1)
+
+
+def _windows(x: np.ndarray, width: int) -> np.ndarray:
+    """Sums of ``x`` over every window of ``width`` samples (empty if shorter)."""
+    c = np.concatenate([[0.0], np.cumsum(x)])
+    return c[width:] - c[:-width] if len(x) >= width else np.zeros(0)
+
+
+def path_manoeuvres(root_xy: np.ndarray, yaw: np.ndarray, fps: float = FPS) -> list[str]:
+    """Which manoeuvres a root path ``[N, 2]`` with pelvis yaw ``[N]`` performs, read from the path
+    itself, not from the commands it was made for:
+
+    * ``curve``: 3 s turning at >= 0.2 rad/s on average while walking >= 0.3 m/s;
+    * ``u_turn``: >= 150 degrees within 6 s while covering >= 1 m;
+    * ``s_bend``: >= 25 degrees one way within 2 s, and >= 25 degrees the other way 2-6 s apart, walking;
+    * ``stop``: a 1 s stand (< 0.08 m/s) in a clip that also walks (> 0.3 m/s);
+    * ``speed_change``: 1 s mean speeds at least 0.5 m/s apart within 4 s, the slower one >= 0.25 m/s;
+    * ``back``: 1 s walking backwards (>= 0.12 m/s against the pelvis heading);
+    * ``turn_in_place``: >= 60 degrees within 3 s covering < 0.3 m.
+    """
+    xy = np.asarray(root_xy, dtype=np.float64)[:, :2]
+    yaw = np.unwrap(np.asarray(yaw, dtype=np.float64))
+    step, dyaw = np.diff(xy, axis=0), np.diff(yaw)
+    forward = step[:, 0] * np.cos(yaw[:-1]) + step[:, 1] * np.sin(yaw[:-1])
+    dist = np.linalg.norm(step, axis=1)
+    sec = round(fps)
+    found = []
+    if np.any((np.abs(_windows(dyaw, 3 * sec)) >= 0.6) & (_windows(dist, 3 * sec) >= 0.9)):
+        found.append("curve")
+    if np.any((np.abs(_windows(dyaw, 6 * sec)) >= math.radians(150)) & (_windows(dist, 6 * sec) >= 1.0)):
+        found.append("u_turn")
+    lobe, walk2 = _windows(dyaw, 2 * sec), _windows(dist, 2 * sec)
+    left = np.flatnonzero((lobe >= math.radians(25)) & (walk2 >= 0.5))
+    right = np.flatnonzero((lobe <= -math.radians(25)) & (walk2 >= 0.5))
+    if len(left) and len(right):
+        gaps = np.abs(left[:, None] - right[None, :])
+        if np.any((gaps >= 2 * sec) & (gaps <= 6 * sec)):
+            found.append("s_bend")
+    speed = _windows(dist, sec)  # metres in 1 s = mean speed over it
+    if np.any(speed < 0.08) and np.any(speed > 0.3):
+        found.append("stop")
+    a, b = np.meshgrid(np.arange(len(speed)), np.arange(len(speed)), indexing="ij", sparse=True)
+    if len(speed) and np.any((np.abs(a - b) <= 4 * sec) & (speed[a] - speed[b] >= 0.5) & (speed[b] >= 0.25)):
+        found.append("speed_change")
+    if np.any(_windows(forward, sec) <= -0.12):
+        found.append("back")
+    if np.any((np.abs(_windows(dyaw, 3 * sec)) >= math.radians(60)) & (_windows(dist, 3 * sec) < 0.3)):
+        found.append("turn_in_place")
+    return found
 
 
 def _lowpass(x: np.ndarray, alpha: float) -> np.ndarray:
@@ -495,6 +599,44 @@ def _synthesize(db: MotionDatabase, target: np.ndarray, n: int, rng: np.random.G
     return dof[:count], yaw, seg_used[:count]
 
 
+def lock_contacts(dof: np.ndarray, root: np.ndarray, yaw: np.ndarray, stance: np.ndarray, legs: LegKinematics,
+                  ramp: int = 6) -> np.ndarray:  # fmt: skip
+    """Joints with every foot that touches the floor held where it is planted (leg IK).
+
+    The root keeps the lower foot fixed; the other foot, while it lands or lifts off beside it,
+    drifts by 1-5 cm after a blend or a sharp turn. Each contact phase is anchored where the foot
+    is the stance foot (at its start if it never is); the correction eases out over ``ramp`` frames
+    after lift-off and in before touch-down, while the foot is in the air, so no joint jumps."""
+    dof = dof.copy()
+    feet_rel = legs.feet(dof)
+    world = rotate_xy(yaw[:, None], feet_rel[..., :2]) + root[:, None, :2]
+    height = feet_rel[..., 2] + root[:, None, 2]
+    n = len(dof)
+    for side in (0, 1):
+        contact = height[:, side] < CONTACT_HEIGHT
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], contact.astype(np.int8), [0]])))
+        shift = np.zeros((n, 2))
+        weight = np.zeros(n)
+        for a, b in zip(edges[::2], edges[1::2]):
+            planted = np.flatnonzero(stance[a:b] == side)
+            anchor = world[a + (int(planted[0]) if len(planted) else 0), side]
+            shift[a:b], weight[a:b] = anchor - world[a:b, side], 1.0
+            for k in range(1, ramp + 1):
+                w = 1.0 - k / (ramp + 1)
+                for t, edge in ((b - 1 + k, b - 1), (a - k, a)):
+                    if 0 <= t < n and not contact[t] and w > weight[t]:
+                        shift[t], weight[t] = w * (anchor - world[edge, side]), w
+        frames = np.flatnonzero(np.linalg.norm(shift, axis=1) > 1e-5)
+        if not len(frames):
+            continue
+        q = dof[frames][:, legs.joints[side]]
+        ankle, _ = legs.chain(side, q, 5)
+        target = ankle + np.concatenate([rotate_xy(-yaw[frames, None], shift[frames, None])[:, 0], np.zeros((len(frames), 1))], axis=1)
+        foot_yaw = legs.feet_yaw(dof[frames])[:, side]
+        dof[np.ix_(frames, legs.joints[side])] = legs.ik_yaw(side, target, foot_yaw, rounds=1, start=q)
+    return dof
+
+
 def clip_quality(dof: np.ndarray, root: np.ndarray, yaw: np.ndarray, feet_rel: np.ndarray) -> dict[str, float]:
     """Foot slide per contact phase (max, m), lowest sole (m), peak joint acceleration (rad/s^2)."""
     world = np.concatenate([rotate_xy(yaw[:, None], feet_rel[..., :2]), feet_rel[..., 2:]], axis=-1) + root[:, None]
@@ -515,12 +657,17 @@ def motion_matching_expand(db: MotionDatabase, rng: np.random.Generator, clip_se
     spec = g1()
     lengths = [round(s * FPS) for s in clip_seconds]
     n = sum(lengths)
-    target, v_cmd, _mixed = _target_path(rng, n + int(2 * FPS) + 60)
+    target = _target_path(rng, n + int(2 * FPS) + 60)
     dof, yaw, segs = _synthesize(db, target, n, rng)
     dof = np.clip(dof, spec.lower, spec.upper)
     feet_rel = legs.feet(dof)
     stance = lower_foot(feet_rel)
+    # Blends mix poses whose feet point differently: the pelvis yaw is re-derived, like the root
+    # position, so that the planted foot does not twist (and foot odometry reads the clip's own root).
+    yaw = yaw_from_stance(legs.feet_yaw(dof), stance, float(yaw[0]))
     root = root_from_stance(feet_rel, yaw, stance, soles=legs.soles(dof))
+    dof = np.clip(lock_contacts(dof, root, yaw, stance, legs), spec.lower, spec.upper)
+    feet_rel = legs.feet(dof)
     group = f"trajectory-walk-{index:05d}"
     samples = []
     a = 0
@@ -537,8 +684,8 @@ def motion_matching_expand(db: MotionDatabase, rng: np.random.Generator, clip_se
         r[:, :2] -= r[0, :2]
         speed = np.linalg.norm(np.diff(r[:, :2], axis=0), axis=1) * FPS
         rate = np.diff(np.unwrap(y)) * FPS
-        cmd = v_cmd[sl]
-        is_mixed = bool((cmd < 0.1).any())
+        manoeuvres = path_manoeuvres(r[:, :2], y)
+        is_mixed = any(m in MIXED for m in manoeuvres)
         used = sorted({int(s) for s in segs[sl]})
         motion = MotionClip(d, FPS, root_pos=r, root_quat=yaw_quat(y), meta={"source": "motion-matching"})
         samples.append(Sample(
@@ -551,6 +698,7 @@ def motion_matching_expand(db: MotionDatabase, rng: np.random.Generator, clip_se
                 "turn_rate_mean": float(rate.mean()),
                 "turn_rate_abs_mean": float(np.abs(rate).mean()),
                 "kind": "mixed" if is_mixed else "walk",
+                "manoeuvres": manoeuvres,
                 "segments": used,
                 "foot_slide_max": q["slide"],
                 "min_foot_height": q["min_height"],
