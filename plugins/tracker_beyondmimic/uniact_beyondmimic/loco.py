@@ -95,8 +95,11 @@ class FootOdometer:
         prev = self.stance
         if (prev == 0 and zr < zl - self.hysteresis) or (prev == 1 and zl < zr - self.hysteresis):
             new = 1 - prev
+            # At the switch frame the pelvis still turns about the old foot; the new foot is anchored
+            # at that same frame (kinematic_root's rule).
+            self.yaw = self.foot_yaw - float(rel_yaw[prev])
             self.foot_yaw = self.yaw + float(rel_yaw[new])  # the new stance foot's world yaw
-            root_a = self.anchor - rotate_xy(self.yaw, feet[prev, :2])  # yaw unchanged at the switch
+            root_a = self.anchor - rotate_xy(self.yaw, feet[prev, :2])
             self.anchor = root_a + rotate_xy(self.yaw, feet[new, :2])
             self.stance = new
         self.yaw = self.foot_yaw - float(rel_yaw[self.stance])
