@@ -31,6 +31,8 @@ def train_tokenizer_command(
     share: list[float] | None = typer.Option(None, "--share", min=0.0,
         help="Share of training windows per --data, in the same order [default: by duration]."),
     eval_every: int = typer.Option(250, "--eval-every", min=1, help="Steps between validation passes."),
+    shared_scale: bool | None = typer.Option(None, "--shared-scale/--per-feature-scale",
+        help="Normalise features by one common std or each by its own [default: the modality's]."),
 ) -> None:
     """Train an FSQ tokenizer on a dataset; resumable (run the same command again)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -51,13 +53,15 @@ def train_tokenizer_command(
     augmentation = tokenizer.training_augmentation() if augment else None
     if augment and augmentation is None:
         raise UniactInputError(f"modality {modality!r} has no training augmentation")
+    shared = tokenizer.shared_feature_scale if shared_scale is None else shared_scale
     level_list = tuple(int(x) for x in levels.split(",")) if levels else tuple(tokenizer.default_levels)
     config = training_config(
         levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
         seed=seed, batch_size=batch_size, window=window, causal_encoder=causal_encoder, denoise=denoise,
-        eval_every=eval_every,
-        extra={"data": [str(d) for d in data], "datasets": [{"name": d.info.get("name"), "scale": d.info.get("scale"),
-               "seed": d.info.get("seed")} for d in datasets], "augment": augment, "share": share},
+        eval_every=eval_every, shared_scale=shared,
+        extra={"data": [str(d) for d in data], "datasets": [{k: d.info[k] for k in ("name", "scale", "seed", "max_pieces", "missing") if k in d.info}
+                                                         for d in datasets], "augment": augment, "share": share,
+               "shared_scale": shared},
     )  # fmt: skip
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                   TimeRemainingColumn(), console=console) as bar:  # fmt: skip

@@ -33,6 +33,10 @@ class FSQTokenizer(ModalityTokenizer):
     feature_fps: ClassVar[float] = 30.0
     feature_dim: ClassVar[int]
     default_downsample: ClassVar[int] = 2
+    #: Normalise every feature by one common scale instead of its own std: right when the
+    #: features share a unit and the error that matters is in that unit (joint angles in rad),
+    #: where per-feature scaling would spend the codes on joints that barely move.
+    shared_feature_scale: ClassVar[bool] = False
 
     def __init__(self, checkpoint: str | os.PathLike | None = None):
         self.checkpoint = Path(checkpoint) if checkpoint else tokenizer_checkpoint(self.name)
