@@ -1,9 +1,10 @@
 """Demo generator: speed against plain ``model.generate`` and instruction-following checks.
 
-    .venv/bin/python bench/bench_generator.py [--model models/generator] [--runs 10] [--json-out F]
+    .venv/bin/python bench/bench_generator.py [--model models/generator] [--runs 10] [--json-out F] [--speed-only]
 
 Speed (one process, torch threads as given): time to first motion token, tokens/s and real-time
-factor (real time = 15 motion tokens/s) of our constrained streaming loop, side by side with
+factor (real time = 15 motion tokens/s) of our constrained streaming loop (static KV cache, ``uniact_core.generator.kv_decode``; and the
+same loop through transformers' forward, ``backend="hf"``), side by side with
 transformers' ``model.generate`` (greedy-free sampling, same prompt, same number of new tokens,
 KV cache on) as the peer.
 
@@ -31,12 +32,14 @@ from uniact_core.robot import g1
 def speed(generator: MotionGenerator, runs: int) -> dict:
     vocab = generator.vocab
     text = vocab.tokenizer("text").encode("wave the right hand twice")
-    ours, peer = [], []
+    ours, ours_hf, peer = [], [], []
     lm = generator.base_lm().eval()
     for seed in range(runs):
-        timing = Timing()
-        tokens = list(generate_tokens(generator, {"text": text}, max_tokens=90, min_tokens=90, sampling=Sampling(seed=seed), timing=timing))
-        ours.append((timing.first_token_s, len(tokens) / timing.seconds))
+        for backend, rows in (("static", ours), ("hf", ours_hf)):
+            timing = Timing()
+            tokens = list(generate_tokens(generator, {"text": text}, max_tokens=90, min_tokens=90, sampling=Sampling(seed=seed),
+                                          timing=timing, backend=backend))  # fmt: skip
+            rows.append((timing.first_token_s, len(tokens) / timing.seconds))
         ids = torch.from_numpy(generator.id_map.to_rows(prompt_ids(generator, {"text": text}, None)))[None]
         torch.manual_seed(seed)
         started = time.perf_counter()
@@ -48,9 +51,12 @@ def speed(generator: MotionGenerator, runs: int) -> dict:
             out = lm.generate(ids, max_new_tokens=90, min_new_tokens=90, do_sample=True, top_k=50, top_p=0.95, temperature=0.8)
         peer.append((first, (out.shape[1] - ids.shape[1]) / (time.perf_counter() - started)))
     med = lambda rows, i: float(np.median([r[i] for r in rows]))
+    row = lambda rows: {"first_token_ms": 1000 * med(rows, 0), "tokens_per_s": med(rows, 1), "rtf": med(rows, 1) / 15}
     return {
-        "ours": {"first_token_ms": 1000 * med(ours, 0), "tokens_per_s": med(ours, 1), "rtf": med(ours, 1) / 15},
-        "model.generate": {"first_token_ms": 1000 * med(peer, 0), "tokens_per_s": med(peer, 1), "rtf": med(peer, 1) / 15},
+        "ours": row(ours),  # static KV cache (uniact_core.generator.kv_decode)
+        "ours, transformers forward": row(ours_hf),  # same loop, backend="hf"
+        "model.generate": row(peer),
+        "ratio_vs_generate": med(ours, 1) / med(peer, 1),
         "threads": torch.get_num_threads(),
     }
 
@@ -133,12 +139,15 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--json-out", type=Path)
+    parser.add_argument("--speed-only", action="store_true", help="only the speed comparison, no instruction checks")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     generator = MotionGenerator.load(args.model)
     seeds = list(range(args.seeds))
-    report = {"speed": speed(generator, args.runs), **wave_check(generator, seeds), **turn_check(generator, seeds),
-              **tempo_check(generator, seeds), "trained": generator.spec.trained}  # fmt: skip
+    report = {"speed": speed(generator, args.runs)}
+    if not args.speed_only:
+        report.update({**wave_check(generator, seeds), **turn_check(generator, seeds), **tempo_check(generator, seeds)})
+    report["trained"] = generator.spec.trained
     print(json.dumps(report, indent=2))
     if args.json_out:
         args.json_out.write_text(json.dumps(report, indent=2))

@@ -61,19 +61,23 @@ def _cache_argument(lm) -> str:
 
 
 def _sample(logits: torch.Tensor, cfg: Sampling, rng: torch.Generator) -> int:
+    """Top-k, then top-p (nucleus) sampling at ``cfg.temperature``, as ``transformers`` does.
+
+    The nucleus is taken among the top-k values only (``topk`` returns them sorted): the rows
+    outside them have probability 0 anyway, and sorting all 15k motion rows per token cost
+    0.8 ms, a quarter of a decode step on the 2-core machine (issue 16)."""
     if cfg.temperature <= 0:
         return int(torch.argmax(logits))
     logits = logits / cfg.temperature
     if cfg.top_k and cfg.top_k < logits.numel():
-        kth = torch.topk(logits, cfg.top_k).values[-1]
-        logits = torch.where(logits < kth, torch.full_like(logits, -torch.inf), logits)
-    probs = torch.softmax(logits, dim=-1)
+        values, index = torch.topk(logits, cfg.top_k)
+    else:
+        values, index = torch.sort(logits, descending=True)
+    probs = torch.softmax(values, dim=-1)
     if cfg.top_p < 1.0:
-        sorted_p, order = torch.sort(probs, descending=True)
-        cut = torch.cumsum(sorted_p, 0) - sorted_p > cfg.top_p
-        sorted_p[cut] = 0.0
-        probs = torch.zeros_like(probs).scatter(0, order, sorted_p)
-    return int(torch.multinomial(probs / probs.sum(), 1, generator=rng))
+        cut = torch.cumsum(probs, 0) - probs > cfg.top_p
+        probs[cut] = 0.0
+    return int(index[torch.multinomial(probs / probs.sum(), 1, generator=rng)])
 
 
 def _constrained_head(generator: MotionGenerator, lm) -> tuple[torch.Tensor, torch.Tensor, int]:
@@ -97,6 +101,20 @@ def _constrained_head(generator: MotionGenerator, lm) -> tuple[torch.Tensor, tor
     return value
 
 
+def _hf_step(lm):
+    """One forward step through ``transformers`` (its dynamic cache): the last position's hidden state."""
+    cache_arg = _cache_argument(lm)
+    past = None
+
+    def step(ids: torch.Tensor) -> torch.Tensor:
+        nonlocal past
+        out = lm.model(input_ids=ids[None], use_cache=True, **{cache_arg: past})
+        past = out.cache if hasattr(out, "cache") else out.past_key_values
+        return out.last_hidden_state[0, -1]
+
+    return step
+
+
 @torch.inference_mode()
 def generate_tokens(
     generator: MotionGenerator,
@@ -106,20 +124,31 @@ def generate_tokens(
     min_tokens: int = 0,
     sampling: Sampling | None = None,
     timing: Timing | None = None,
+    backend: str = "static",
 ) -> Iterator[int]:
-    """Yield local target codes until ``<EOM>`` (not before ``min_tokens``) or ``max_tokens``."""
+    """Yield local target codes until ``<EOM>`` (not before ``min_tokens``) or ``max_tokens``.
+
+    ``backend``: ``"static"`` runs the forward pass with :mod:`~uniact_core.generator.kv_decode`
+    (a preallocated KV cache sized for the prompt and ``max_tokens``) where it reproduces the
+    model exactly, else through ``transformers``; ``"hf"`` always through ``transformers``."""
+    from uniact_core.generator.kv_decode import static_model
+
+    if backend not in ("static", "hf"):
+        raise ValueError(f"backend must be 'static' or 'hf', got {backend!r}")
     sampling = sampling or Sampling()
     lm = generator.base_lm().eval()
     rng = torch.Generator().manual_seed(sampling.seed)
     allowed, head, eom_index = _constrained_head(generator, lm)  # head: [n_allowed, hidden]
-    ids = torch.from_numpy(generator.id_map.to_rows(prompt_ids(generator, conditions, history)))[None]
+    ids = torch.from_numpy(generator.id_map.to_rows(prompt_ids(generator, conditions, history)))
     started = time.perf_counter()
-    past = None
-    cache_arg = _cache_argument(lm)
+    fast = static_model(generator, lm) if backend == "static" else None
+    if fast is not None:
+        cache = fast.new_cache(len(ids) + max_tokens)
+        forward = lambda step_ids: fast.forward(step_ids, cache)
+    else:
+        forward = _hf_step(lm)
     for step in range(max_tokens):
-        out = lm.model(input_ids=ids, use_cache=True, **{cache_arg: past})
-        past = out.cache if hasattr(out, "cache") else out.past_key_values
-        logits = out.last_hidden_state[0, -1] @ head.T
+        logits = torch.mv(head, forward(ids))
         if step < min_tokens:
             logits[eom_index] = -torch.inf
         choice = _sample(logits, sampling, rng)
@@ -131,7 +160,7 @@ def generate_tokens(
         if choice == eom_index:
             return
         yield choice
-        ids = allowed[choice].view(1, 1)
+        ids = allowed[choice : choice + 1]
 
 
 def generate_conditioned(

@@ -617,8 +617,16 @@ class Session:
                         return
                     pending, first = [], False
             stop = self._take_stop() if reason == "stopped" else None
-            if stop is not None and self._stop_cuts(stop):
-                pending = []  # past the cut: the rewind restores a decoder state consistent with the history
+            successor = self._pending
+            cutting = (stop is not None and self._stop_cuts(stop)) or (
+                isinstance(successor, Instruction) and successor.fields.get("cut") is True)  # fmt: skip
+            if pending and cutting:
+                # Sampled, not decoded, and about to be cut (or, cut or not, superseded): forget them
+                # instead of spending a decoder push and its frames on them before the next
+                # instruction starts (the "boundary" stage); decoder state == history still holds.
+                for _ in pending:
+                    self.history.pop()
+                pending = []
             if pending and not self.closed.is_set():  # keep decoder state == history
                 self._decode_emit(pending, first, timing)
             if stop is not None:
