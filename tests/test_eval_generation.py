@@ -75,3 +75,76 @@ def test_kinematic_root_follows_the_dataset_walks(tmp_path):
         case = Case(record, clip, target_path=clip.root_pos[:, :2], start_yaw=float(yaw_of(clip.root_quat[0])))
         errors.append(root_error(clip, case))
     assert np.median(errors) < 1.0, errors
+
+
+def test_held_out_paraphrases_are_generated_and_checked(trained, tiny_evaluator, monkeypatch, tmp_path):
+    """`--held-out paraphrases --modalities none`: only the shipped paraphrase set, every control row,
+    with the kinematic checks separating moving arms from the still stance."""
+    from uniact_core.errors import UniactInputError
+    from uniact_core.evaluation.generation import evaluate_generation, markdown
+
+    monkeypatch.setenv("UNIACT_CACHE", str(tmp_path / "cache"))
+    root, registry, _ = trained
+    said: list[str] = []
+    result = evaluate_generation(root / "data", {"ours": root / "gen"}, tiny_evaluator, seconds=3.0, replications=2,
+                                 modalities=("none",), held_out=("paraphrases",), progress=said.append, registry=registry)  # fmt: skip
+    assert result["tables"] == {}  # no test-split rows: the held-out set only
+    held = result["held_out"]["paraphrases"]
+    waves = [e for e in registry.modality("text").held_out_sets()["paraphrases"] if e["labels"]["verb"] == "wave"]
+    assert held["instructions"] == len(waves) >= 5  # the tiny world has one class: the others are skipped, and said so
+    assert any("no dataset clips of" in s for s in said)
+    rows = held["rows"]
+    assert list(rows) == ["ours", "ours, template wording", "ground truth", "retrieval", "still stance"]
+    assert rows["ground truth"]["part_pct"][0] == 100.0  # every tiny-world clip swings an arm
+    assert rows["still stance"]["part_pct"][0] == 0.0 and rows["still stance"]["pass_pct"][0] == 0.0
+    for row in rows.values():
+        assert 0.0 <= row["pass_pct"][0] <= row["part_pct"][0] <= 100.0
+        assert 0.0 <= row["r1"][0] <= row["r3"][0] <= 1.0
+    assert "Held-out set `paraphrases` (text)" in markdown(result)
+    assert len(held["entries"]) == len(waves) and all("checks" in e for e in held["entries"])
+    with pytest.raises(UniactInputError, match="no held-out set 'nope'; the plugins ship: paraphrases"):
+        evaluate_generation(root / "data", {"ours": root / "gen"}, tiny_evaluator, modalities=("none",),
+                            held_out=("nope",), progress=said.append, registry=registry)  # fmt: skip
+
+
+def test_unknown_held_out_set_is_one_line_and_exit_2(trained):
+    from conftest import run_cli
+
+    root, _, _ = trained
+    done = run_cli("eval", "generation", "--data", str(root / "data"), "--held-out", "nope", "--modalities", "none")
+    assert done.returncode == 2, done.stderr
+    lines = (done.stderr + done.stdout).strip().splitlines()
+    assert len(lines) == 1 and "no held-out set 'nope'" in lines[0], lines
+
+
+def test_a_modality_hook_adds_its_task_scores_to_every_row(tiny_evaluator):
+    """score() asks the condition's tokenizer for per-clip scores: the music plugin's Beat Align Score
+    on click tracks (real librosa), high for dances on the beat and low for the same dances half a
+    beat late, with a bootstrap interval, in a task-score table of its own."""
+    from test_task_metrics import beat_dance
+    from uniact_music.beats import music_beats
+    from uniact_music.features import SAMPLE_RATE
+    from uniact_music.tokenizer import MusicTokenizer
+
+    from uniact_core.evaluation.evaluator import Evaluator
+    from uniact_core.evaluation.generation import Case, markdown, score
+
+    rng = np.random.default_rng(0)
+    evaluator = Evaluator.load(tiny_evaluator)
+    cases, on, late = [], [], []
+    for bpm in (100, 110, 120, 130):
+        audio = 0.01 * rng.standard_normal(8 * SAMPLE_RATE).astype(np.float32)
+        for c in np.arange(0.3, 7.8, 60.0 / bpm):
+            i = int(c * SAMPLE_RATE)
+            audio[i : i + 400] += (0.8 * np.exp(-np.arange(400) / 60.0) * rng.standard_normal(400)).astype(np.float32)
+        beats = music_beats(audio, SAMPLE_RATE)
+        on.append(beat_dance(beats, 8.0))
+        late.append(beat_dance(beats, 8.0, lag=30.0 / bpm))
+        cases.append(Case(None, on[-1], raw=(audio, SAMPLE_RATE)))
+    gt = evaluator.motion_features(on)
+    rows = {name: score(MusicTokenizer(), cases, motions, gt, evaluator, 2, 0, None) for name, motions in (("on", on), ("late", late))}
+    assert rows["on"]["bas"][0] > 0.8 and rows["late"]["bas"][0] < 0.2
+    assert rows["late"]["bas_half_beat"][0] > 0.8  # the control undoes the half-beat lag
+    assert rows["on"]["bas"][1] >= 0.0
+    text = markdown({"tables": {"music": rows}})
+    assert "Task scores, music" in text and "| on |" in text and "bas_half_beat" in text

@@ -56,6 +56,7 @@ def eval_generation_command(
     mm_instructions: int = typer.Option(10, "--mm-instructions", help="Text instructions generated repeatedly for Multimodality."),
     mm_repeats: int = typer.Option(5, "--mm-repeats", help="Generations per such instruction (< 2: no Multimodality)."),
     held_out: list[str] = typer.Option([], "--held-out", help="Also evaluate a held-out instruction set a plugin ships, e.g. paraphrases (repeatable; with --modalities none, only it)."),
+    held_out_template: bool = typer.Option(True, "--held-out-template/--no-held-out-template", help="Also generate each held-out class from a dataset (template) text: the phrasing's cost (doubles the generations)."),
 ) -> None:
     """The Table 1 analog: ground truth, a retrieval baseline and each generator, per modality."""
     from uniact_core.evaluation.generation import evaluate_generation, markdown, write_outputs
@@ -64,7 +65,8 @@ def eval_generation_command(
     models = {name: Path(path) for name, path in name_values(model or [f"ours={default_generator_dir()}"], "--model").items()}
     result = evaluate_generation(data, models, evaluator, clips, seconds, replications, seed, tracker,
                                  tuple(m for m in modalities.split(",") if m), progress=typer.echo, resume=resume,
-                                 mm_instructions=mm_instructions, mm_repeats=mm_repeats, held_out=tuple(held_out))  # fmt: skip
+                                 mm_instructions=mm_instructions, mm_repeats=mm_repeats, held_out=tuple(held_out),
+                                 held_out_template=held_out_template)  # fmt: skip
     write_outputs(result, json_out, md_out)
     typer.echo(markdown(result))
 

@@ -256,6 +256,7 @@ def evaluate_generation(
     mm_instructions: int = 10,
     mm_repeats: int = 5,
     held_out: tuple[str, ...] = (),
+    held_out_template: bool = True,
 ) -> dict[str, Any]:
     from uniact_core.evaluation.commands import default_evaluator_dir
     from uniact_core.evaluation.evaluator import Evaluator
@@ -281,8 +282,12 @@ def evaluate_generation(
                               "made": provenance(), "cases": {}, "tables": {}}  # fmt: skip
     identity = {**result["config"], "dataset": file_digest(Path(data) / "index.json"),
                 "weights": {k: file_digest(Path(v) / "generator.json") for k, v in models.items()},
-                "tracker_weights": robot.weights() if robot else None}  # fmt: skip
+                "tracker_weights": robot.weights() if robot else None,
+                "held_out_sets": {n: entries for n, (_, entries) in sets.items()}}  # an edited set is generated afresh  # fmt: skip
     run = ResumableRun("eval-generation", identity, keep=resume)
+    # outside the identity: the template-wording row only adds pieces under keys of its own, so runs
+    # with and without it share every finished generation
+    result["config"]["held_out_template"] = held_out_template
     for modality in modalities:
         tokenizer = vocab.tokenizer(modality)
         cases = test_cases(dataset, modality, clips, seconds, seed, tokenizer)
@@ -328,7 +333,7 @@ def evaluate_generation(
         from uniact_core.evaluation.held_out import evaluate_held_out
 
         result.setdefault("held_out", {})[set_name] = evaluate_held_out(set_name, entries, modality, dataset, generators, evaluator,
-                                                                        run, seed, replications, seconds, progress)  # fmt: skip
+                                                                        run, seed, replications, seconds, progress, held_out_template)  # fmt: skip
     if run.resumed:
         progress(f"resumed {run.resumed} finished pieces of an interrupted run")
     run.finish()

@@ -136,7 +136,7 @@ def _unit(x: np.ndarray) -> np.ndarray:
 
 
 def evaluate_held_out(name: str, entries: list[dict[str, Any]], modality: str, dataset, generators: dict, evaluator,
-                      run, seed: int, replications: int, seconds: float, progress) -> dict[str, Any]:  # fmt: skip
+                      run, seed: int, replications: int, seconds: float, progress, template: bool = True) -> dict[str, Any]:  # fmt: skip
     """Every row of one held-out set: class R@1/R@3 and the kinematic checks (see the module doc)."""
     from uniact_core.evaluation.generation import Case, generate_for
     from uniact_core.robot import g1
@@ -175,13 +175,12 @@ def evaluate_held_out(name: str, entries: list[dict[str, Any]], modality: str, d
             case = Case(None, None, text=text, raw=text)
             return run.motion(key, lambda: generate_for(generator, modality, case, dataset, seed + i, seconds))
 
-        made = [make(f"{name}/{model}/{i}", e["input"], i) for i, e in enumerate(entries)]
-        # the same class in the dataset's own (template) wording: the paraphrase's cost, same seeds
-        templated = [make(f"{name}/{model}/{i}/template", (r.texts or [e["input"]])[0], i)
-                     for i, (e, r) in enumerate(zip(entries, references))]  # fmt: skip
-        rows[model] = made
-        rows[f"{model}, template wording"] = templated
-        progress(f"{name}: generated {len(made)} + {len(templated)} clips with {model}")
+        rows[model] = [make(f"{name}/{model}/{i}", e["input"], i) for i, e in enumerate(entries)]
+        progress(f"{name}: generated {len(entries)} clips with {model}")
+        if template:  # the same class in the dataset's own (template) wording: the paraphrase's cost, same seeds
+            rows[f"{model}, template wording"] = [make(f"{name}/{model}/{i}/template", (r.texts or [e["input"]])[0], i)
+                                                  for i, (e, r) in enumerate(zip(entries, references))]  # fmt: skip
+            progress(f"{name}: generated {len(entries)} template-worded clips with {model}")
     rows["ground truth"] = [dataset.motion(r) for r in references]
     train = [r for r in dataset.select(modality, "train") if r.texts]
     nearest = metrics.euclidean_distance_matrix(evaluator.text_features(texts), evaluator.text_features([r.texts[0] for r in train])).argmin(axis=1)
