@@ -8,10 +8,23 @@ motion tokens and ``<EOM>`` only; ``history`` (the 10 motion tokens before a win
 §3.5) is context, not target. Music and trajectory conditions are cut in sliding windows aligned
 with the matching motion window; ``<EOM>`` is a target only where the window reaches the end
 of the clip, so long conditions continue seamlessly.
+
+That ``prefix`` layout is the paper's and the shipped generator's. :func:`aligned_example` is an
+``aligned`` layout for timed conditions (a token rate), not used unless asked for::
+
+    [<text> … </text>] <SOM> [history] c c m m m c m m m c …
+
+Each timed condition code is placed just before the first target token of its time, ``lookahead``
+seconds early, so the code a motion token needs sits at the same short distance behind it in
+every window, whatever the window's length or history; codes of ``cumulative`` modalities
+(increments modulo the codebook, such as heading changes) are summed from the window's start, so
+the code read next to a motion token says how far the path has turned since the window began
+(docs/MODELS.md, "Trajectory conditioning").
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -102,4 +115,107 @@ def window_examples(
             continue
         history = clip.target[max(0, start - HISTORY_TOKENS) : start] if start > 0 else None
         examples.append(build_example(vocab, target_modality, clip.target[start:stop], conditions, history, end=stop == n_target))
+    return examples
+
+
+# -- the aligned layout (not the shipped generator's) ---------------------------------------------
+
+
+def cumulative_codes(codes: np.ndarray, size: int) -> np.ndarray:
+    """Increments modulo ``size`` (code ``c`` > size/2 means ``c - size``) summed from the first,
+    modulo ``size``: heading changes become the heading relative to the start."""
+    codes = np.asarray(codes, dtype=np.int64)
+    signed = np.where(codes > size // 2, codes - size, codes)
+    return np.cumsum(signed) % size
+
+
+def aligned_placements(n_target: int, target_rate: float, timed: dict[str, tuple[np.ndarray, float]],
+                       lookahead: float) -> list[list[tuple[str, int]]]:  # fmt: skip
+    """``feeds[j]``: the (modality, code) pairs placed right before target token ``j``.
+
+    Code ``i`` of a condition at ``rate`` covers ``[i / rate, (i + 1) / rate)``; it goes before the
+    first target token at or after ``i / rate - lookahead``. Codes that would come after the last
+    target token are not placed (they describe time beyond the window)."""
+    feeds: list[list[tuple[str, int]]] = [[] for _ in range(n_target)]
+    for modality in sorted(timed):
+        codes, rate = timed[modality]
+        for i, code in enumerate(np.asarray(codes).tolist()):
+            j = max(0, math.ceil((i / rate - lookahead) * target_rate - 1e-9))
+            if j < n_target:
+                feeds[j].append((modality, int(code)))
+    return feeds
+
+
+def aligned_example(
+    vocab: UnifiedVocabulary,
+    target_modality: str,
+    target: np.ndarray,
+    target_rate: float,
+    conditions: dict[str, np.ndarray],
+    rates: dict[str, float | None],
+    history: np.ndarray | None = None,
+    end: bool = True,
+    lookahead: float = 1.0,
+    cumulative: dict[str, int] | None = None,
+) -> Example:
+    """One example in the aligned layout (module docstring): untimed conditions (no rate) in the
+    prefix, timed ones interleaved with the target; ``cumulative`` maps a timed modality to its
+    codebook size when its codes are increments."""
+    cumulative = cumulative or {}
+    untimed = {m: c for m, c in conditions.items() if rates.get(m) is None}
+    timed = {m: (cumulative_codes(c, cumulative[m]) if m in cumulative else np.asarray(c), float(rates[m]))
+             for m, c in conditions.items() if rates.get(m) is not None}  # fmt: skip
+    prefix = build_example(vocab, target_modality, np.zeros(0, dtype=np.int64), untimed, history, end=False)
+    parts, labels = [prefix.input_ids], [prefix.labels]
+    feeds = aligned_placements(len(target), target_rate, timed, lookahead)
+    goal = vocab.to_global(target_modality, np.asarray(target))
+    for j, token in enumerate(goal.tolist()):
+        if feeds[j]:
+            ids = np.array([int(vocab.to_global(m, np.array([c]))[0]) for m, c in feeds[j]])
+            parts.append(ids)
+            labels.append(np.full(len(ids), IGNORE))
+        parts.append(np.array([token]))
+        labels.append(np.array([token]))
+    if end:
+        eom = np.array([vocab.special(EOM)])
+        parts.append(eom)
+        labels.append(eom)
+    return Example(np.concatenate(parts).astype(np.int64), np.concatenate(labels).astype(np.int64))
+
+
+def aligned_window_examples(
+    vocab: UnifiedVocabulary,
+    target_modality: str,
+    clip: ClipTokens,
+    window_seconds: float,
+    rng: np.random.Generator,
+    text_dropout: float = 0.0,
+    lookahead: float = 1.0,
+    cumulative: dict[str, int] | None = None,
+) -> list[Example]:
+    """:func:`window_examples` in the aligned layout: the same windows and history; each timed
+    condition is cut from the window's start up to ``lookahead`` seconds past its end."""
+    n_target = len(clip.target)
+    window = max(1, round(window_seconds * clip.target_rate))
+    starts = [0] if n_target <= window else sorted(rng.integers(0, n_target - window + 1, size=max(1, 2 * n_target // window)).tolist())
+    examples = []
+    for start in starts:
+        stop = min(n_target, start + window)
+        t0, t1 = start / clip.target_rate, stop / clip.target_rate
+        conditions = {}
+        for modality, codes in clip.conditions.items():
+            rate = clip.rates[modality]
+            if rate is None:
+                conditions[modality] = codes
+            else:
+                a, b = round(t0 * rate), min(len(codes), round((t1 + lookahead) * rate))
+                if b > a:
+                    conditions[modality] = codes[a:b]
+        if clip.texts and rng.random() >= text_dropout:
+            conditions["text"] = clip.texts[int(rng.integers(len(clip.texts)))]
+        if not conditions:
+            continue
+        history = clip.target[max(0, start - HISTORY_TOKENS) : start] if start > 0 else None
+        examples.append(aligned_example(vocab, target_modality, clip.target[start:stop], clip.target_rate, conditions,
+                                        clip.rates, history, stop == n_target, lookahead, cumulative))  # fmt: skip
     return examples
