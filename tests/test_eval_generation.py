@@ -148,3 +148,21 @@ def test_a_modality_hook_adds_its_task_scores_to_every_row(tiny_evaluator):
     assert rows["on"]["bas"][1] >= 0.0
     text = markdown({"tables": {"music": rows}})
     assert "Task scores, music" in text and "| on |" in text and "bas_half_beat" in text
+
+
+def test_a_clip_without_side_labels_gets_the_side_its_texts_name():
+    """Ground truth of a sided paraphrase: a dataset that labels no sides (an import, the tiny world)
+    falls back to the side the clip's own texts name, and to none when they name both or neither."""
+    from uniact_core.dataset.format import ClipRecord
+    from uniact_core.evaluation.held_out import _clip_side
+
+    def record(texts, labels=None):
+        return ClipRecord("c", "text", "g", "test", "c.npz", 60, 2.0, texts=texts, verbs=["wave"], labels=labels or {})
+
+    assert _clip_side(record(["wave the right hand", "raise the right arm and wave"])) == "right"
+    assert _clip_side(record(["Wave the LEFT hand."])) == "left"
+    assert _clip_side(record(["wave both hands"])) == "both"
+    assert _clip_side(record(["wave the left hand, then the right"])) is None
+    assert _clip_side(record(["wave hello"])) is None
+    # a label wins over the words (UA-Net-mini records the side it made the clip with)
+    assert _clip_side(record(["wave the left hand"], {"verb_params": {"side": "right"}})) == "right"

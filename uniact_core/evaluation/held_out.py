@@ -97,10 +97,21 @@ def body_check(activity: dict[str, float], side: str, part: str) -> dict[str, bo
 
 
 def _clip_side(record) -> str | None:
-    """The side a dataset clip was made with (UA-Net-mini keeps it in ``labels.verb_params``)."""
+    """The side a dataset clip was made with: its label (UA-Net-mini keeps it in
+    ``labels.verb_params``), else the one side its own texts name. Without the text fallback a
+    dataset that labels no sides (an import, the test suite's tiny world) would give every
+    right-hand instruction the first clip of the class, often a left-hand one, as its ground truth."""
     params = record.labels.get("verb_params")
     side = record.labels.get("side") or (params.get("side") if isinstance(params, dict) else None)
-    return side if isinstance(side, str) else None
+    if isinstance(side, str):
+        return side
+    words = {w.strip(".,;:!?\"'()") for t in record.texts for w in t.lower().split()}
+    named = {"left", "right"} & words
+    if len(named) == 1 and "both" not in words:
+        return named.pop()
+    if not named and "both" in words:
+        return "both"
+    return None  # no side, or texts that name several: no side to match on
 
 
 def class_clips(dataset, verbs: set[str]) -> dict[str, list]:
