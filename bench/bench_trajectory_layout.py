@@ -28,21 +28,26 @@ import torch
 
 from uniact_core.dataset import Dataset
 from uniact_core.generator.model import GeneratorSpec, MotionGenerator
+from uniact_core.generator.sampling import Sampling, generate_conditioned
 from uniact_core.generator.sequences import (
     HISTORY_TOKENS,
     IGNORE,
-    aligned_placements,
     aligned_window_examples,
-    build_example,
-    cumulative_codes,
+    cumulative_sizes,
     window_examples,
 )
 from uniact_core.generator.training import collate, tokenize_dataset
 from uniact_core.odometry import kinematic_root
 from uniact_core.rotations import yaw_of
-from uniact_core.vocabulary import SOM, build_vocabulary
+from uniact_core.vocabulary import build_vocabulary
 
 WINDOW = 10.0
+LOOKAHEAD = 1.0  # aligned_window_examples' default
+
+
+def rates(vocab) -> tuple[float, float]:
+    """(motion tokens/s, trajectory codes/s) of the installed tokenizers."""
+    return float(vocab.tokenizer("motion").token_rate), float(vocab.tokenizer("trajectory").token_rate)
 
 
 def walks_dataset(out: Path, seconds: float, base: float, seed: int) -> Path:
@@ -63,14 +68,15 @@ def examples_for(layout, vocab, clips, rng, epochs, cumulative):
             if layout == "prefix":
                 out += window_examples(vocab, "motion", clip, WINDOW, rng)
             else:
-                out += aligned_window_examples(vocab, "motion", clip, WINDOW, rng, cumulative=cumulative)
+                out += aligned_window_examples(vocab, "motion", clip, WINDOW, rng, lookahead=LOOKAHEAD, cumulative=cumulative)
     return out
 
 
 def train(generator, examples, steps, batch, lr, seed, log):
     model = generator.model
     model.train()
-    allowed = torch.from_numpy(generator.target_rows())
+    # motion rows and <EOM> (a target where a window reaches its clip's end), as training.py
+    allowed = torch.cat([torch.from_numpy(generator.target_rows()), torch.tensor([generator.eom_row()])])
     row_to_class = torch.full((len(generator.id_map),), -1, dtype=torch.long)
     row_to_class[allowed] = torch.arange(len(allowed))
     rows = [(generator.id_map.to_rows(e.input_ids), e.labels) for e in examples]
@@ -99,46 +105,28 @@ def train(generator, examples, steps, batch, lr, seed, log):
     return time.perf_counter() - started
 
 
-@torch.inference_mode()
-def generate(generator, layout, codes, n, seed, cumulative, temperature=0.8, top_k=50):
-    """``n`` motion codes for the trajectory ``codes`` of one window (first window, no history)."""
-    vocab = generator.vocab
-    lm = generator.model
-    allowed = torch.from_numpy(generator.target_rows())
-    head = lm.get_output_embeddings().weight[allowed]
-    rng = torch.Generator().manual_seed(seed)
-    if layout == "prefix":
-        prompt = build_example(vocab, "motion", np.zeros(0, dtype=np.int64), {"trajectory": codes}, end=False).input_ids
-        feeds = [[] for _ in range(n)]
-    else:
-        prompt = np.array([vocab.special(SOM)])
-        timed = {"trajectory": (cumulative_codes(codes, cumulative["trajectory"]), 5.0)}
-        feeds = [[int(vocab.to_global(m, np.array([c]))[0]) for m, c in f] for f in aligned_placements(n, 15.0, timed, 1.0)]
-    ids = torch.from_numpy(generator.id_map.to_rows(np.concatenate([prompt, np.asarray(feeds[0], dtype=np.int64)])))
-    past, out = None, []
-    for j in range(n):
-        o = lm.model(input_ids=ids[None], use_cache=True, past_key_values=past)
-        past = o.past_key_values
-        logits = head @ o.last_hidden_state[0, -1] / temperature
-        kth = torch.topk(logits, top_k).values[-1]
-        logits[logits < kth] = -torch.inf
-        choice = int(torch.multinomial(torch.softmax(logits, -1), 1, generator=rng))
-        out.append(choice)
-        nxt = [int(allowed[choice])] + (list(generator.id_map.to_rows(np.asarray(feeds[j + 1], dtype=np.int64))) if j + 1 < n else [])
-        ids = torch.tensor(nxt)
-    return np.array(out)
+def generate(generator, codes, n, seed):
+    """``n`` motion codes for the trajectory ``codes`` of one window (first window, no history),
+    through the production path (``generate_conditioned``, which lays the codes out as the
+    generator's ``spec.condition_layout`` says), as ``uniact eval generation`` does."""
+    target_rate, rate = rates(generator.vocab)
+    conditions = {"trajectory": np.asarray(codes)}
+    all_rates = {"trajectory": rate, "motion": target_rate}
+    tokens = generate_conditioned(generator, conditions, all_rates, target_rate, None, n / target_rate, Sampling(seed=seed))
+    return np.array(list(tokens))
 
 
-def score(generator, layout, dataset, records, clips, cumulative, seed):
+def score(generator, dataset, records, clips, seed):
     target = generator.vocab.tokenizer("motion")
+    target_rate, _ = rates(generator.vocab)
     turns, wants, errors = [], [], []
     for k, (record, clip) in enumerate(zip(records, clips)):
-        n = min(len(clip.target), round(WINDOW * 15))
-        codes = clip.conditions["trajectory"][: round(n / 3)]
+        n = min(len(clip.target), round(WINDOW * target_rate))
+        codes = clip.conditions["trajectory"]  # generate_conditioned cuts the window's codes (and lookahead)
         motion = dataset.motion(record)
-        frames = round(n / 15 * 30)
+        frames = round(n / target_rate * motion.fps)
         start, yaw0 = motion.root_pos[0, :2], float(yaw_of(motion.root_quat[0]))
-        dof = target.decode(generate(generator, layout, codes, n, seed + k, cumulative)).dof_pos[:frames]
+        dof = target.decode(generate(generator, codes, n, seed + k)).dof_pos[:frames]
         root, yaw = kinematic_root(dof, start_xy=start, start_yaw=yaw0)
         truth = np.unwrap(yaw_of(motion.root_quat[:frames]))
         turns.append(float(yaw[-1] - yaw[0]))
@@ -179,20 +167,21 @@ def main() -> None:
     train_clips = tokenize_dataset(vocab, dataset, "train", "motion", log=None)
     test_records = dataset.select(split="test")
     test_clips = tokenize_dataset(vocab, dataset, "test", "motion", log=None)
-    cumulative = {"trajectory": vocab.tokenizer("trajectory").codebook_size}
+    cumulative = cumulative_sizes(vocab, ["trajectory"])
     log(f"{len(train_clips)} train / {len(test_clips)} test walks; history {HISTORY_TOKENS} tokens")
     for layout in args.layouts.split(","):
         rng = np.random.default_rng(args.seed)
         examples = examples_for(layout, vocab, train_clips, rng, args.epochs, cumulative)
         spec = GeneratorSpec(hidden_size=args.hidden, layers=args.layers, heads=max(1, args.hidden // 64),
-                             kv_heads=1, intermediate_size=3 * args.hidden, window_seconds=WINDOW)  # fmt: skip
+                             kv_heads=1, intermediate_size=3 * args.hidden, window_seconds=WINDOW,
+                             condition_layout=layout, lookahead_seconds=LOOKAHEAD)  # fmt: skip
         generator = MotionGenerator.new_compact(vocab, set(), spec, seed=args.seed)
         log(f"{layout}: {len(examples)} examples, {np.mean([len(e.input_ids) for e in examples]):.0f} tokens each")
         seconds = train(generator, examples, args.steps, args.batch, args.lr, args.seed, log)
         train_records = dataset.select(split="train")[: len(test_records)]
         row = {"layout": layout, "steps": args.steps, "train_s": round(seconds), "hidden": args.hidden, "layers": args.layers,
-               "test": score(generator, layout, dataset, test_records, test_clips, cumulative, args.seed),
-               "train": score(generator, layout, dataset, train_records, train_clips[: len(test_records)], cumulative, args.seed)}  # fmt: skip
+               "seed": args.seed, "test": score(generator, dataset, test_records, test_clips, args.seed),
+               "train": score(generator, dataset, train_records, train_clips[: len(test_records)], args.seed)}  # fmt: skip
         print(json.dumps(row), flush=True)
 
 

@@ -33,6 +33,7 @@ from uniact_core.atomic import atomic_dir
 from uniact_core.errors import MissingCheckpointError, UniactInputError, VocabularyError
 from uniact_core.vocabulary import EOM, SOM, UnifiedVocabulary
 
+CONDITION_LAYOUTS = ("prefix", "aligned")
 LORA_TARGETS = ["q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj"]
 
 
@@ -114,7 +115,19 @@ class GeneratorSpec:
     intermediate_size: int = 768
     base_model: str | None = None
     lora: bool = False
+    # How timed conditions (music, trajectory) sit in a sequence (generator/sequences.py): "prefix"
+    # (the paper's, the shipped model's) or "aligned" (each code just before the motion tokens of its
+    # time, ``lookahead_seconds`` early; codes of the ``cumulative`` modalities summed from the
+    # window's start). Recorded in generator.json so generation lays conditions out as training did;
+    # checkpoints written before these fields load as "prefix".
+    condition_layout: str = "prefix"
+    lookahead_seconds: float = 1.0
+    cumulative: list[str] = field(default_factory=lambda: ["trajectory"])
     trained: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.condition_layout not in CONDITION_LAYOUTS:
+            raise UniactInputError(f"condition layout must be one of {', '.join(CONDITION_LAYOUTS)}, got {self.condition_layout!r}")
 
 
 class IdMap:

@@ -17,7 +17,7 @@ import numpy as np
 import torch
 
 from uniact_core.generator.model import MotionGenerator
-from uniact_core.generator.sequences import HISTORY_TOKENS
+from uniact_core.generator.sequences import HISTORY_TOKENS, aligned_feeds, cumulative_sizes
 from uniact_core.vocabulary import SOM
 
 
@@ -125,12 +125,15 @@ def generate_tokens(
     sampling: Sampling | None = None,
     timing: Timing | None = None,
     backend: str = "static",
+    feeds: list[np.ndarray] | None = None,
 ) -> Iterator[int]:
     """Yield local target codes until ``<EOM>`` (not before ``min_tokens``) or ``max_tokens``.
 
     ``backend``: ``"static"`` runs the forward pass with :mod:`~uniact_core.generator.kv_decode`
     (a preallocated KV cache sized for the prompt and ``max_tokens``) where it reproduces the
-    model exactly, else through ``transformers``; ``"hf"`` always through ``transformers``."""
+    model exactly, else through ``transformers``; ``"hf"`` always through ``transformers``.
+    ``feeds`` (the aligned layout, :func:`~uniact_core.generator.sequences.aligned_feeds`): global
+    condition ids fed right before target token ``j``; ``feeds[0]`` ends the prompt."""
     from uniact_core.generator.kv_decode import static_model
 
     if backend not in ("static", "hf"):
@@ -139,11 +142,13 @@ def generate_tokens(
     lm = generator.base_lm().eval()
     rng = torch.Generator().manual_seed(sampling.seed)
     allowed, head, eom_index = _constrained_head(generator, lm)  # head: [n_allowed, hidden]
-    ids = torch.from_numpy(generator.id_map.to_rows(prompt_ids(generator, conditions, history)))
+    feeds = [generator.id_map.to_rows(np.asarray(f, dtype=np.int64)) for f in feeds or []]
+    prompt = prompt_ids(generator, conditions, history)
+    ids = torch.from_numpy(np.concatenate([generator.id_map.to_rows(prompt), *feeds[:1]]).astype(np.int64))
     started = time.perf_counter()
     fast = static_model(generator, lm) if backend == "static" else None
     if fast is not None:
-        cache = fast.new_cache(len(ids) + max_tokens)
+        cache = fast.new_cache(len(ids) + max_tokens + sum(len(f) for f in feeds[1 : max_tokens + 1]))
         forward = lambda step_ids: fast.forward(step_ids, cache)
     else:
         forward = _hf_step(lm)
@@ -161,6 +166,8 @@ def generate_tokens(
             return
         yield choice
         ids = allowed[choice : choice + 1]
+        if step + 1 < len(feeds) and len(feeds[step + 1]):  # the codes of the next token's time go after it
+            ids = torch.cat([ids, torch.from_numpy(feeds[step + 1].astype(np.int64))])
 
 
 def generate_conditioned(
@@ -188,17 +195,26 @@ def generate_conditioned(
     duration = min(len(conditions[m]) / r for m, r in timed.items())
     if max_seconds:
         duration = min(duration, max_seconds)
+    spec = generator.spec
+    aligned = spec.condition_layout == "aligned"
+    # aligned: a window's timed codes run lookahead past its end, as in training (sequences.py)
+    ahead = spec.lookahead_seconds if aligned else 0.0
     produced: list[int] = list(history) if history is not None else []
     start = 0.0
     while start < duration - 1e-6:
         stop = min(duration, start + window)
         window_conditions = {
-            m: (codes[round(start * timed[m]) : round(stop * timed[m])] if m in timed else codes)
+            m: (codes[round(start * timed[m]) : round((stop + ahead) * timed[m])] if m in timed else codes)
             for m, codes in conditions.items()
         }
         n = round((stop - start) * target_rate)
         hist = np.asarray(produced[-HISTORY_TOKENS:]) if produced else None
-        for token in generate_tokens(generator, window_conditions, hist, n, n, sampling, timing):
+        feeds = None
+        if aligned:
+            feeds = aligned_feeds(generator.vocab, n, target_rate, window_conditions, rates, spec.lookahead_seconds,
+                                  cumulative_sizes(generator.vocab, spec.cumulative))  # fmt: skip
+            window_conditions = {m: c for m, c in window_conditions.items() if m not in timed}  # only in the feeds
+        for token in generate_tokens(generator, window_conditions, hist, n, n, sampling, timing, feeds=feeds):
             produced.append(token)
             yield token
         start = stop

@@ -146,6 +146,24 @@ def aligned_placements(n_target: int, target_rate: float, timed: dict[str, tuple
     return feeds
 
 
+def cumulative_sizes(vocab: UnifiedVocabulary, modalities: list[str]) -> dict[str, int]:
+    """``cumulative`` for :func:`aligned_feeds`: each listed modality the vocabulary has → its codebook size."""
+    return {m: int(vocab.tokenizer(m).codebook_size) for m in modalities if m in vocab.modalities}
+
+
+def aligned_feeds(vocab: UnifiedVocabulary, n_target: int, target_rate: float, conditions: dict[str, np.ndarray],
+                  rates: dict[str, float | None], lookahead: float, cumulative: dict[str, int] | None = None) -> list[np.ndarray]:  # fmt: skip
+    """``feeds[j]``: global ids of the timed condition codes that go right before target token ``j``
+    (codes of ``cumulative`` modalities summed from the first). Training (:func:`aligned_example`)
+    and generation (:func:`~uniact_core.generator.sampling.generate_conditioned`) both place codes
+    through this one function, so a model meets them at generation exactly where it learned them."""
+    cumulative = cumulative or {}
+    timed = {m: (cumulative_codes(c, cumulative[m]) if m in cumulative else np.asarray(c), float(rates[m]))
+             for m, c in conditions.items() if rates.get(m) is not None}  # fmt: skip
+    placed = aligned_placements(n_target, target_rate, timed, lookahead)
+    return [np.array([int(vocab.to_global(m, np.array([c]))[0]) for m, c in f], dtype=np.int64) for f in placed]
+
+
 def aligned_example(
     vocab: UnifiedVocabulary,
     target_modality: str,
@@ -161,19 +179,14 @@ def aligned_example(
     """One example in the aligned layout (module docstring): untimed conditions (no rate) in the
     prefix, timed ones interleaved with the target; ``cumulative`` maps a timed modality to its
     codebook size when its codes are increments."""
-    cumulative = cumulative or {}
     untimed = {m: c for m, c in conditions.items() if rates.get(m) is None}
-    timed = {m: (cumulative_codes(c, cumulative[m]) if m in cumulative else np.asarray(c), float(rates[m]))
-             for m, c in conditions.items() if rates.get(m) is not None}  # fmt: skip
     prefix = build_example(vocab, target_modality, np.zeros(0, dtype=np.int64), untimed, history, end=False)
     parts, labels = [prefix.input_ids], [prefix.labels]
-    feeds = aligned_placements(len(target), target_rate, timed, lookahead)
+    feeds = aligned_feeds(vocab, len(target), target_rate, conditions, rates, lookahead, cumulative)
     goal = vocab.to_global(target_modality, np.asarray(target))
     for j, token in enumerate(goal.tolist()):
-        if feeds[j]:
-            ids = np.array([int(vocab.to_global(m, np.array([c]))[0]) for m, c in feeds[j]])
-            parts.append(ids)
-            labels.append(np.full(len(ids), IGNORE))
+        parts.append(feeds[j])
+        labels.append(np.full(len(feeds[j]), IGNORE))
         parts.append(np.array([token]))
         labels.append(np.array([token]))
     if end:

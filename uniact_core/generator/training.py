@@ -79,14 +79,19 @@ def reference_examples(vocab, dataset, split, target, share, rng) -> list[tuple[
 
 
 def build_examples(vocab, clips, pairs, spec: GeneratorSpec, config: GeneratorTraining, rng) -> list[Example]:
-    from uniact_core.generator.sequences import build_example
+    from uniact_core.generator.sequences import aligned_window_examples, build_example, cumulative_sizes
 
+    cumulative = cumulative_sizes(vocab, spec.cumulative)
     examples = []
     for clip in clips:
         boost = max([config.condition_boost.get(m, 1) for m in clip.conditions] or [1])
         dropout = config.text_dropout if clip.conditions else 0.0
         for _ in range(config.epochs_of_windows * boost):
-            examples += window_examples(vocab, spec.target_modality, clip, spec.window_seconds, rng, dropout)
+            if spec.condition_layout == "aligned":  # same windows; timed codes interleaved (sequences.py)
+                examples += aligned_window_examples(vocab, spec.target_modality, clip, spec.window_seconds, rng, dropout,
+                                                    spec.lookahead_seconds, cumulative)  # fmt: skip
+            else:
+                examples += window_examples(vocab, spec.target_modality, clip, spec.window_seconds, rng, dropout)
     window = int(spec.window_seconds * 15)
     for noisy, clean in pairs:
         examples.append(build_example(vocab, spec.target_modality, clean[:window], {spec.target_modality: noisy[:window]}, end=len(clean) <= window))
