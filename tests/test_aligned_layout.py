@@ -163,3 +163,5 @@ def test_an_unknown_condition_layout_is_refused():
     assert GeneratorSpec().condition_layout == "prefix"  # the shipped layout stays the default
     with pytest.raises(UniactInputError, match="condition layout must be one of prefix, aligned"):
         GeneratorSpec(condition_layout="interleaved")
+    with pytest.raises(UniactInputError, match="lookahead must be in"):
+        GeneratorSpec(condition_layout="aligned", lookahead_seconds=float("nan"))

@@ -43,6 +43,8 @@ def train_generator_command(
     layers: int = typer.Option(4, "--layers", help="Demo model depth."),
     window_seconds: float = typer.Option(10.0, "--window-seconds", help="Sliding window over music/trajectory."),
     boost: list[str] = typer.Option([], "--boost", help="MODALITY=N: N times the windows for clips with that condition."),
+    condition_layout: str = typer.Option("prefix", "--condition-layout", help="Timed conditions (music, trajectory): 'prefix' (the paper's) or 'aligned' (each code before the motion tokens of its time; docs/MODELS.md)."),
+    lookahead: float = typer.Option(1.0, "--lookahead", help="Aligned layout: seconds a code comes before the motion of its time."),
 ) -> None:
     """Train the motion generator (demo model from scratch, or LoRA on a real Qwen2.5)."""
     from uniact_core.generator.model import GeneratorSpec
@@ -51,7 +53,8 @@ def train_generator_command(
 
     vocab = build_vocabulary("substitute", checkpoints={m: Path(d) for m, d in name_values(tokenizer, "--tokenizer").items()})
     spec = GeneratorSpec(hidden_size=hidden, layers=layers, window_seconds=window_seconds,
-                         intermediate_size=3 * hidden, heads=max(1, hidden // 64), kv_heads=max(1, hidden // 128))  # fmt: skip
+                         intermediate_size=3 * hidden, heads=max(1, hidden // 64), kv_heads=max(1, hidden // 128),
+                         condition_layout=condition_layout, lookahead_seconds=lookahead)  # fmt: skip
     config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost))
     train_generator(vocab, data, out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
 

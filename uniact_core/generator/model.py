@@ -128,6 +128,9 @@ class GeneratorSpec:
     def __post_init__(self) -> None:
         if self.condition_layout not in CONDITION_LAYOUTS:
             raise UniactInputError(f"condition layout must be one of {', '.join(CONDITION_LAYOUTS)}, got {self.condition_layout!r}")
+        # a code further ahead than a window is never placed in it; NaN would place none at all
+        if not 0.0 <= self.lookahead_seconds <= self.window_seconds:
+            raise UniactInputError(f"lookahead must be in [0, {self.window_seconds:g}] s (the window), got {self.lookahead_seconds}")
 
 
 class IdMap:
