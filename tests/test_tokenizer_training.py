@@ -98,3 +98,19 @@ def test_cli_trains_on_several_datasets_with_augmentation_and_never_on_eval_clip
     stats = np.load(out / "stats.npz")
     expected = np.concatenate([c for i, c in enumerate(clips(5, seed=1)) if i] + [c for i, c in enumerate(clips(4, seed=2)) if i])
     assert np.allclose(stats["mean"], expected.mean(axis=0), atol=1e-5)  # the eval clip is not in the statistics
+    # motion normalises every joint by one scale (the RMS of the joints' stds), recorded in the checkpoint
+    per_joint = expected.std(axis=0)
+    assert trained["shared_scale"] is True
+    assert np.allclose(stats["std"], np.sqrt((per_joint**2).mean()), rtol=1e-4)
+    assert trained["lr"] == pytest.approx(3e-4)
+
+
+def test_per_feature_scale_gives_each_feature_its_own_std():
+    from uniact_fsq.training import _stats
+
+    rng = np.random.default_rng(0)
+    x = rng.standard_normal((500, 3)) * np.array([0.01, 0.1, 1.0])
+    _, own = _stats([x[:200], x[200:]])
+    _, shared = _stats([x[:200], x[200:]], shared_scale=True)
+    assert np.allclose(own, x.std(axis=0), rtol=1e-4)
+    assert np.allclose(shared, np.sqrt((x.std(axis=0) ** 2).mean()), rtol=1e-4) and np.ptp(shared) == 0

@@ -25,6 +25,7 @@ def train_tokenizer_command(
     hidden: int = typer.Option(256, "--hidden"),
     batch_size: int = typer.Option(32, "--batch-size"),
     window: int = typer.Option(64, "--window", help="Training window in frames."),
+    lr: float = typer.Option(3e-4, "--lr", min=0.0, help="Peak AdamW learning rate (cosine decay after 100 warm-up steps)."),
     causal_encoder: bool = typer.Option(False, "--causal-encoder", help="Left-padded encoder, for live reference motion."),
     denoise: float = typer.Option(0.0, "--denoise", help="Share of windows corrupted by the paper's noise model (motion)."),
     augment: bool = typer.Option(False, "--augment", help="The modality's augmentation (motion: mirroring, speed, amplitude)."),
@@ -57,7 +58,7 @@ def train_tokenizer_command(
     level_list = tuple(int(x) for x in levels.split(",")) if levels else tuple(tokenizer.default_levels)
     config = training_config(
         levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
-        seed=seed, batch_size=batch_size, window=window, causal_encoder=causal_encoder, denoise=denoise,
+        seed=seed, batch_size=batch_size, window=window, lr=lr, causal_encoder=causal_encoder, denoise=denoise,
         eval_every=eval_every, shared_scale=shared,
         extra={"data": [str(d) for d in data], "datasets": [{k: d.info[k] for k in ("name", "scale", "seed", "max_pieces", "missing") if k in d.info}
                                                          for d in datasets], "augment": augment, "share": share,

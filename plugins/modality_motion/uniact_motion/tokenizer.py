@@ -24,6 +24,9 @@ class MotionTokenizer(FSQTokenizer):
     default_levels = (8, 8, 8, 6, 5)
     feature_fps = MOTION_FPS
     feature_dim = 29
+    # Joint angles share a unit and the error that matters is in rad (docs/BENCHMARKS.md: on
+    # UA-Net-mini test 0.080 vs 0.104 rad with per-joint scaling, same data and steps).
+    shared_feature_scale = True
 
     def features(self, raw: Any) -> np.ndarray:
         clip = self.load(raw) if isinstance(raw, (str, os.PathLike)) else raw
