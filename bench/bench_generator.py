@@ -4,7 +4,8 @@
 
 Speed (one process, torch threads as given): time to first motion token, tokens/s and real-time
 factor (real time = 15 motion tokens/s) of our constrained streaming loop (static KV cache, ``uniact_core.generator.kv_decode``; and the
-same loop through transformers' forward, ``backend="hf"``), side by side with
+same loop through transformers' forward with its dynamic cache, ``backend="hf"``, and with its
+``StaticCache``, ``backend="hf-static"``), side by side with
 transformers' ``model.generate`` (greedy-free sampling, same prompt, same number of new tokens,
 KV cache on) as the peer.
 
@@ -32,10 +33,10 @@ from uniact_core.robot import g1
 def speed(generator: MotionGenerator, runs: int) -> dict:
     vocab = generator.vocab
     text = vocab.tokenizer("text").encode("wave the right hand twice")
-    ours, ours_hf, peer = [], [], []
+    ours, ours_hf, ours_hf_static, peer = [], [], [], []
     lm = generator.base_lm().eval()
     for seed in range(runs):
-        for backend, rows in (("static", ours), ("hf", ours_hf)):
+        for backend, rows in (("static", ours), ("hf", ours_hf), ("hf-static", ours_hf_static)):
             timing = Timing()
             tokens = list(generate_tokens(generator, {"text": text}, max_tokens=90, min_tokens=90, sampling=Sampling(seed=seed),
                                           timing=timing, backend=backend))  # fmt: skip
@@ -54,7 +55,8 @@ def speed(generator: MotionGenerator, runs: int) -> dict:
     row = lambda rows: {"first_token_ms": 1000 * med(rows, 0), "tokens_per_s": med(rows, 1), "rtf": med(rows, 1) / 15}
     return {
         "ours": row(ours),  # static KV cache (uniact_core.generator.kv_decode)
-        "ours, transformers forward": row(ours_hf),  # same loop, backend="hf"
+        "ours, transformers forward": row(ours_hf),  # same loop, backend="hf" (DynamicCache)
+        "ours, transformers StaticCache": row(ours_hf_static),  # same loop, backend="hf-static"
         "model.generate": row(peer),
         "ratio_vs_generate": med(ours, 1) / med(peer, 1),
         "threads": torch.get_num_threads(),

@@ -127,3 +127,19 @@ def test_shipped_generator_same_logits_on_both_backends():
         torch.testing.assert_close(torch.mv(head, g), torch.mv(head, w), atol=1e-4, rtol=1e-4)
     hf = list(generate_tokens(generator, {"text": text}, np.arange(10), 30, 30, Sampling(seed=3), backend="hf"))
     assert len(hf) == 30 and all(0 <= t < len(allowed) - 1 for t in hf)
+
+
+def test_transformers_static_cache_backend_samples_what_the_dynamic_cache_does():
+    """``backend="hf-static"`` (transformers' own StaticCache, the library's answer to the same
+    problem, kept as the reference StaticQwen2 is measured against): sized for prompt + tokens,
+    it generates the dynamic cache's tokens; an unknown backend is refused."""
+    from uniact_core.generator.model import MotionGenerator
+    from uniact_core.generator.sampling import Sampling, generate_tokens
+
+    generator = MotionGenerator.load(SHIPPED)
+    text = generator.vocab.tokenizer("text").encode("raise the left arm and wave")
+    run = lambda backend: list(generate_tokens(generator, {"text": text}, np.arange(10), 40, 40, Sampling(seed=5), backend=backend))
+    static_cache = run("hf-static")
+    assert len(static_cache) == 40 and static_cache == run("hf")
+    with pytest.raises(ValueError, match="backend must be one of"):
+        run("compiled")

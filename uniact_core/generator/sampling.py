@@ -101,10 +101,15 @@ def _constrained_head(generator: MotionGenerator, lm) -> tuple[torch.Tensor, tor
     return value
 
 
-def _hf_step(lm):
-    """One forward step through ``transformers`` (its dynamic cache): the last position's hidden state."""
+def _hf_step(lm, capacity: int | None = None):
+    """One forward step through ``transformers``: the last position's hidden state. Its dynamic
+    cache by default; with ``capacity``, its ``StaticCache`` preallocated for that many positions."""
     cache_arg = _cache_argument(lm)
     past = None
+    if capacity is not None:
+        from transformers import StaticCache
+
+        past = StaticCache(config=lm.config, max_cache_len=capacity)
 
     def step(ids: torch.Tensor) -> torch.Tensor:
         nonlocal past
@@ -113,6 +118,9 @@ def _hf_step(lm):
         return out.last_hidden_state[0, -1]
 
     return step
+
+
+BACKENDS = ("static", "hf", "hf-static")
 
 
 @torch.inference_mode()
@@ -131,13 +139,16 @@ def generate_tokens(
 
     ``backend``: ``"static"`` runs the forward pass with :mod:`~uniact_core.generator.kv_decode`
     (a preallocated KV cache sized for the prompt and ``max_tokens``) where it reproduces the
-    model exactly, else through ``transformers``; ``"hf"`` always through ``transformers``.
+    model exactly, else through ``transformers``; ``"hf"`` always through ``transformers`` (its
+    dynamic cache), ``"hf-static"`` through ``transformers`` with its ``StaticCache``. The server
+    uses ``"static"``: on the demo model its prefill and decode step take about half the time of
+    either ``transformers`` cache (docs/STREAMING.md, deliverable 4).
     ``feeds`` (the aligned layout, :func:`~uniact_core.generator.sequences.aligned_feeds`): global
     condition ids fed right before target token ``j``; ``feeds[0]`` ends the prompt."""
     from uniact_core.generator.kv_decode import static_model
 
-    if backend not in ("static", "hf"):
-        raise ValueError(f"backend must be 'static' or 'hf', got {backend!r}")
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {', '.join(BACKENDS)}, got {backend!r}")
     sampling = sampling or Sampling()
     lm = generator.base_lm().eval()
     rng = torch.Generator().manual_seed(sampling.seed)
@@ -150,6 +161,8 @@ def generate_tokens(
     if fast is not None:
         cache = fast.new_cache(len(ids) + max_tokens + sum(len(f) for f in feeds[1 : max_tokens + 1]))
         forward = lambda step_ids: fast.forward(step_ids, cache)
+    elif backend == "hf-static":  # transformers' StaticCache, sized as the static backend's cache
+        forward = _hf_step(lm, len(ids) + max_tokens + sum(len(f) for f in feeds[1 : max_tokens + 1]))
     else:
         forward = _hf_step(lm)
     for step in range(max_tokens):
