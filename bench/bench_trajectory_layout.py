@@ -9,7 +9,8 @@ trained the same way on the same walks, one per layout of the trajectory conditi
 Scored on the test walks' first window by the root their stance feet imply (foot odometry, as
 ``uniact eval generation``): the correlation of the net turn with the target's and the root RMSE.
 
-    nice -n 10 .venv/bin/python bench/bench_trajectory_layout.py --data data/traj-walks --steps 600
+    OMP_NUM_THREADS=1 nice -n 10 .venv/bin/python bench/bench_trajectory_layout.py --data data/traj-walks \
+        --steps 250 --batch 8 --hidden 64 --lr 3e-3 --seed 0      # docs/MODELS.md, ~20 min on 2 loaded cores
 
 ``--data`` is a UniAct dataset with trajectory clips (built here from UA-Net-mini's walk synthesis
 when the directory does not exist; never data/ua-net-mini-demo's). Prints one JSON line per layout.

@@ -10,7 +10,8 @@ with the matching motion window; ``<EOM>`` is a target only where the window rea
 of the clip, so long conditions continue seamlessly.
 
 That ``prefix`` layout is the paper's and the shipped generator's. :func:`aligned_example` is an
-``aligned`` layout for timed conditions (a token rate), not used unless asked for::
+``aligned`` layout for timed conditions (a token rate), used by a generator whose spec says
+``condition_layout="aligned"`` (``uniact train generator --condition-layout aligned``)::
 
     [<text> … </text>] <SOM> [history] c c m m m c m m m c …
 
