@@ -22,6 +22,7 @@ median / p95 per stage in ms.
 from __future__ import annotations
 
 import json
+import os
 import random
 import threading
 import time
@@ -203,11 +204,16 @@ def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple
     model = Path(model) if model else default_generator_dir()
     if generator is None:
         generator = MotionGenerator.load(model, registry=registry)
+    # On a shared machine the figures depend on what else runs: the 1-minute load average before
+    # and after goes with them (issue 16: first-token medians of 53-66 ms at load 4.5-7 where a
+    # quieter hour had given 11 ms).
+    load_start = os.getloadavg()[0]
     summaries = [summarize(measure_chunk(generator, c, instructions, registry, lead=lead, cut=cut, adaptive=adaptive)) for c in chunks]
+    load = (round(load_start, 2), round(os.getloadavg()[0], 2))
     report = {"model": str(model), "machine": f"{platform.processor() or platform.machine()}, torch {torch.__version__}, "
-              f"{torch.get_num_threads()} thread(s)", "results": summaries}  # fmt: skip
+              f"{torch.get_num_threads()} thread(s)", "loadavg": load, "results": summaries}  # fmt: skip
     report["made"] = provenance()
-    report["markdown"] = markdown_table(summaries, f"Latency, {model.name} on {report['machine']}")
+    report["markdown"] = markdown_table(summaries, f"Latency, {model.name} on {report['machine']}, load average {load[0]:g} → {load[1]:g}")
     if json_out:
         write_text_atomic(json_out, json.dumps(report, indent=2))
     return report

@@ -18,6 +18,7 @@ Every protocol violation is answered by an ``error`` event and a log line; the s
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import contextlib
 import hmac
 import itertools
@@ -248,9 +249,6 @@ class Session:
         self.server, self.ws, self.loop = server, websocket, loop
         self.config = server.config
         self.queue: asyncio.Queue = asyncio.Queue(self.config.queue_size)
-        # Free places in the queue, counted on the worker's side: a put waits only when there is none
-        # (backpressure), never for the event loop to run it (see _put).
-        self._slots = threading.Semaphore(self.config.queue_size)
         self.max_queue = 0
         self.paused = 0  # times the worker waited on a full queue
         self.closed = threading.Event()
@@ -303,13 +301,7 @@ class Session:
     async def sender(self) -> None:
         while True:
             item = await self.queue.get()
-            self._slots.release()  # the place it held in the queue is free
             await self.ws.send(item)
-
-    def _enqueue(self, item: str | bytes) -> None:
-        """Event loop side of :meth:`_put`: never full (the worker held a slot for it)."""
-        self.queue.put_nowait(item)
-        self.max_queue = max(self.max_queue, self.queue.qsize())
 
     # -- worker side -------------------------------------------------------------------------------
     def _preempted(self) -> bool:
@@ -319,27 +311,34 @@ class Session:
         return pending is not None or self.closed.is_set()
 
     def _put(self, item: str | bytes) -> bool:
-        """Thread-safe put, in order: generation pauses while the client's queue is full.
+        """Blocking, thread-safe put: generation pauses while the client's queue is full.
 
-        It waits for a free slot only, not for the event loop to take the item: waiting for that
-        (``run_coroutine_threadsafe(...).result()``) made every frame and event a round trip
-        between two threads, a wake-up of the loop thread and one of the worker, which on a loaded
-        2-core machine put milliseconds of hand-offs into the first motion token (issue 16's
-        ``started_event`` and ``boundary`` stages). ``call_soon_threadsafe`` runs the puts in the
-        order they were made, and the slot taken guarantees the queue has room for each."""
+        It waits for the event loop to take the item (a thread round trip per frame and event).
+        A put that waited only for a free queue slot was measured for issue 16: the ``boundary``
+        and ``started_event`` stages shrank, but the loop thread then ran during the next prefill
+        and the time reappeared there and in transmission; end to end no better on 2 cores
+        (docs/STREAMING.md), so the simpler hand-off stays."""
         if self.closed.is_set():
             return False
-        if not self._slots.acquire(blocking=False):
-            self.paused += 1
-            while not self._slots.acquire(timeout=0.1):
-                if self.closed.is_set():
-                    return False
         try:
-            self.loop.call_soon_threadsafe(self._enqueue, item)
+            future = asyncio.run_coroutine_threadsafe(self.queue.put(item), self.loop)
         except RuntimeError:  # loop gone
             self.closed.set()
             return False
-        return True
+        waited = False
+        while True:
+            try:
+                future.result(timeout=0.1)
+                self.max_queue = max(self.max_queue, self.queue.qsize())
+                return True
+            except concurrent.futures.TimeoutError:
+                if not waited:
+                    self.paused, waited = self.paused + 1, True
+                if self.closed.is_set():
+                    future.cancel()
+                    return False
+            except concurrent.futures.CancelledError:
+                return False
 
     def event(self, kind: str, **fields: Any) -> bool:
         return self._put(json.dumps({"type": kind, **fields}))
