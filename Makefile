@@ -48,11 +48,17 @@ clean:
 
 # Reproduce every shipped model from scratch (≈ 1 h on 2 CPU cores); see docs/MODELS.md.
 DATA ?= data/ua-net-mini-demo
+TOK_MOTION_ARGS := --data data/real-g1-k9 --data $(DATA) --share 0.5 --share 0.5 --augment --hidden 128 --steps 1500 --lr 1e-3 --eval-every 500 --seed 0
 GEN_ARGS := --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 --layers 4 --window-seconds 8 --boost trajectory=4 --seed 0
 models: install
 	$(VENV)/bin/uniact data synth --out $(DATA) --scale demo --seed 0
-	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out models/tokenizers/motion --hidden 128 --steps 2000 --seed 0
-	$(VENV)/bin/uniact train tokenizer music --data $(DATA) --out models/tokenizers/music --hidden 128 --steps 1500 --seed 0
+	@# Tokenizers v2: real motion (the first 9 pieces of the real corpus's build order, ~1 h of
+	@# retargeting on 2 cores) and real music beside UA-Net-mini (docs/MODELS.md).
+	$(VENV)/bin/uniact data real --out data/real-g1-k9 --max-pieces 9 --workers 2
+	$(VENV)/bin/uniact data music --out data/real-music
+	$(VENV)/bin/uniact train tokenizer motion $(TOK_MOTION_ARGS) --denoise 0.5 --out models/tokenizers/motion
+	$(VENV)/bin/uniact train tokenizer music --data data/real-music --data $(DATA) --share 0.5 --share 0.5 \
+		--hidden 128 --steps 1500 --seed 0 --out models/tokenizers/music
 	$(VENV)/bin/uniact train generator --data $(DATA) --out models/generator $(GEN_ARGS)
 	$(VENV)/bin/uniact train tracker --out runs/tracker_distill_s0 --iterations 6 --seed 0
 
@@ -65,9 +71,9 @@ real: install
 # The paper's ablations (Tables 1 and 2): motion tokenizers with 0.25x codes and downsample 4, and a
 # generator on each, trained with the shipped models' commands; plus a denoising tokenizer variant.
 ablations: install
-	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_c3840 --levels 8,6,5,4,4 --hidden 128 --steps 2000 --seed 0
-	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_ds4 --downsample 4 --hidden 128 --steps 2000 --seed 0
-	$(VENV)/bin/uniact train tokenizer motion --data $(DATA) --out runs/tok_motion_denoise --denoise 0.5 --hidden 128 --steps 2000 --seed 0
+	$(VENV)/bin/uniact train tokenizer motion $(TOK_MOTION_ARGS) --denoise 0.5 --levels 8,6,5,4,4 --out runs/tok_motion_c3840
+	$(VENV)/bin/uniact train tokenizer motion $(TOK_MOTION_ARGS) --denoise 0.5 --downsample 4 --out runs/tok_motion_ds4
+	$(VENV)/bin/uniact train tokenizer motion $(TOK_MOTION_ARGS) --out runs/tok_motion_clean
 	$(VENV)/bin/uniact train generator --data $(DATA) --tokenizer motion=runs/tok_motion_c3840 --out runs/gen_c3840 $(GEN_ARGS)
 	$(VENV)/bin/uniact train generator --data $(DATA) --tokenizer motion=runs/tok_motion_ds4 --out runs/gen_ds4 $(GEN_ARGS)
 
@@ -79,7 +85,7 @@ results: install
 	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --tracker beyondmimic \
 		--model ours=models/generator --model "0.25x codes=runs/gen_c3840" --model "downsample 4=runs/gen_ds4" \
 		--json-out runs/results/generation.json --md-out runs/results/generation.md
-	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,beyondmimic --noise-scale 0,1,8 --clips 10 \
+	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,holosoma-loco,beyondmimic --noise-scale 0,1,8 --clips 10 \
 		--fsq --variant "0.25x codes=runs/tok_motion_c3840" --variant "downsample 4=runs/tok_motion_ds4" \
 		--unseen $(REAL) --no-dance \
 		--json-out runs/results/tracking.json --md-out runs/results/tracking.md
