@@ -78,8 +78,9 @@ def test_table_has_every_method_and_setting(table):
             assert _finite(cell["mpjpe_cm"]) and 0.0 < cell["mpjpe_cm"] < 100.0
             assert _finite(cell["joint_vel_err_rad_s"]) and 0.0 <= cell["joint_vel_err_rad_s"] < 50.0
             assert _finite(cell["body_vel_err_cm_s"]) and cell["body_vel_err_cm_s"] >= 0.0
-    # (a) only counts the noisy references: 2 text + 1 music + 1 trajectory test clip, one scale
-    assert table["table"][0]["low_quality"]["n"] == 4
+    # (a) only counts the noisy references: clips=2 test clips of each category (the tiny world has
+    # 11 text, 2 music, 2 trajectory test clips), one scale
+    assert table["table"][0]["low_quality"]["n"] == 6
     assert table["table"][0]["unseen"]["n"] == (2 if DANCE else 1)
     # sweep: every tracker x route x category x scale
     keys = {(s["tracker"], s["route"], s["category"], s["noise_scale"]) for s in table["sweep"]}
