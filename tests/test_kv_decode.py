@@ -8,6 +8,7 @@ step) must be seen; a model it cannot reproduce must generate through transforme
 
 from __future__ import annotations
 
+import types
 from pathlib import Path
 
 import numpy as np
@@ -77,10 +78,7 @@ def test_static_forward_equals_transformers(heads, kv_heads):
 def test_a_weight_changed_in_place_is_seen():
     lm = qwen2(4, 2, seed=1)
 
-    class Owner:
-        pass
-
-    owner = Owner()
+    owner = types.SimpleNamespace()
     ids = torch.arange(5, 17)
     first = static_model(owner, lm)
     assert static_model(owner, lm) is first  # kept between prompts
@@ -97,10 +95,7 @@ def test_an_unsupported_model_generates_through_transformers():
     lm = qwen2(4, 2, use_sliding_window=True, sliding_window=4, max_window_layers=0)
     assert "sliding" in supported(lm)
 
-    class Owner:
-        pass
-
-    assert static_model(Owner(), lm) is None
+    assert static_model(types.SimpleNamespace(), lm) is None
 
 
 def test_shipped_generator_same_logits_on_both_backends():

@@ -77,11 +77,25 @@ def build_example(
     t = vocab.to_global(target_modality, target)
     parts.append(t)
     labels.append(t)
+    return _example(vocab, parts, labels, end)
+
+
+
+def _example(vocab: UnifiedVocabulary, parts: list, labels: list, end: bool) -> Example:
+    """Concatenate the pieces, with ``<EOM>`` as the last target where the clip ends."""
     if end:
         eom = np.array([vocab.special(EOM)])
         parts.append(eom)
         labels.append(eom)
     return Example(np.concatenate(parts).astype(np.int64), np.concatenate(labels).astype(np.int64))
+
+
+def _window_starts(n_target: int, window_tokens: float, rng: np.random.Generator) -> tuple[int, list[int]]:
+    """The window length in tokens and the sorted random starts (the whole clip when it fits)."""
+    window = max(1, round(window_tokens))
+    if n_target <= window:
+        return window, [0]
+    return window, sorted(rng.integers(0, n_target - window + 1, size=max(1, 2 * n_target // window)).tolist())
 
 
 def window_examples(
@@ -94,10 +108,9 @@ def window_examples(
 ) -> list[Example]:
     """Examples from one clip: whole clip if it fits the window, else random aligned windows."""
     n_target = len(clip.target)
-    window = max(1, round(window_seconds * clip.target_rate))
+    window, starts = _window_starts(n_target, window_seconds * clip.target_rate, rng)
     texts = clip.texts
     examples = []
-    starts = [0] if n_target <= window else sorted(rng.integers(0, n_target - window + 1, size=max(1, 2 * n_target // window)).tolist())
     for start in starts:
         stop = min(n_target, start + window)
         t0, t1 = start / clip.target_rate, stop / clip.target_rate
@@ -190,11 +203,7 @@ def aligned_example(
         labels.append(np.full(len(feeds[j]), IGNORE))
         parts.append(np.array([token]))
         labels.append(np.array([token]))
-    if end:
-        eom = np.array([vocab.special(EOM)])
-        parts.append(eom)
-        labels.append(eom)
-    return Example(np.concatenate(parts).astype(np.int64), np.concatenate(labels).astype(np.int64))
+    return _example(vocab, parts, labels, end)
 
 
 def aligned_window_examples(
@@ -210,8 +219,7 @@ def aligned_window_examples(
     """:func:`window_examples` in the aligned layout: the same windows and history; each timed
     condition is cut from the window's start up to ``lookahead`` seconds past its end."""
     n_target = len(clip.target)
-    window = max(1, round(window_seconds * clip.target_rate))
-    starts = [0] if n_target <= window else sorted(rng.integers(0, n_target - window + 1, size=max(1, 2 * n_target // window)).tolist())
+    window, starts = _window_starts(n_target, window_seconds * clip.target_rate, rng)
     examples = []
     for start in starts:
         stop = min(n_target, start + window)

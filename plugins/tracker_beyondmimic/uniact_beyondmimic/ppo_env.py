@@ -16,6 +16,7 @@ the same terms :class:`~uniact_beyondmimic.trackers.PolicyTracker` builds at dep
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
 from dataclasses import dataclass, field
 
@@ -222,10 +223,8 @@ class _Remote:
         return self.conn.recv()
 
     def close(self) -> None:
-        try:
+        with contextlib.suppress(BrokenPipeError, OSError):  # the shard process has already exited
             self.conn.send(("close", ()))
-        except (BrokenPipeError, OSError):
-            pass
         self.proc.join(timeout=5)
 
 
@@ -241,7 +240,7 @@ class _Local:
         return self._out
 
     def close(self) -> None:
-        pass
+        """Nothing to release: the shard lives in this process."""
 
 
 def _vec_env_base():
