@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 from conftest import run_cli
 from uniact_trajectory import TrajectoryTokenizer
+from uniact_trajectory.real_pairs import trajectory_samples, write_trajectory_pairs
 from uniact_ua_net_mini.trajectory_walks import generate_base_gait
 
 from uniact_core.dataset.format import Dataset, Sample, write_dataset
-from uniact_core.dataset.real.trajectory_pairs import trajectory_samples, write_trajectory_pairs
 from uniact_core.errors import UniactInputError
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1

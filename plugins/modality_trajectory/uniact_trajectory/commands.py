@@ -16,7 +16,7 @@ def data_trajectory_pairs_command(
 ) -> None:
     """Turn the real corpus's walking clips (with root motion) into trajectory clips for generator
     training (--data) and `uniact eval generation`; splits are the corpus's (by source)."""
-    from uniact_core.dataset.real.trajectory_pairs import write_trajectory_pairs
+    from uniact_trajectory.real_pairs import write_trajectory_pairs
 
     names = [n.strip() for n in sources.split(",") if n.strip()] if sources else None
     written = write_trajectory_pairs(corpus, out, names, min_path, path, say=typer.echo)
