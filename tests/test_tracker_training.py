@@ -316,3 +316,21 @@ def test_dagger_with_a_library_runs_and_resumes(tmp_path):
     config.iterations = 2
     again = train(tmp_path / "dagger", config, log=lambda *_: None)
     assert [r["iteration"] for r in again["history"]] == [0, 1]
+
+
+@needs_holosoma
+def test_evaluation_judges_walks_by_where_the_pelvis_went():
+    """Issue 13's walk success: standing still beside a standing reference is walked; standing
+    still while the reference walks 3 m away is not, even though nothing fell."""
+    from uniact_beyondmimic.evaluate import WALK_SUCCESS_M, _run
+
+    n = 150
+    q = np.tile(g1().default_pos, (n, 1))
+    quat = np.tile([1.0, 0, 0, 0], (n, 1))
+    still = np.tile([0.0, 0.0, 0.79], (n, 1))
+    walking = still + np.linspace(0, 3.0, n)[:, None] * [1.0, 0, 0]
+    runs = {name: _run(("holosoma-wbt", None, "walk", name, MotionClip(q, 50.0, root_pos=root, root_quat=quat), 0))
+            for name, root in (("still", still), ("walking", walking))}  # fmt: skip
+    assert not runs["still"]["fell"] and not runs["walking"]["fell"]
+    assert runs["still"]["root_path_rmse_m"] < 0.2 and runs["still"]["walked"]
+    assert runs["walking"]["root_path_rmse_m"] > WALK_SUCCESS_M and not runs["walking"]["walked"]

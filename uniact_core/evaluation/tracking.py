@@ -82,17 +82,21 @@ def _seq(seed: int, *parts: Any) -> np.random.SeedSequence:
     return np.random.SeedSequence([seed, *(zlib.crc32(str(p).encode()) for p in parts)])
 
 
-def _crop(clip: MotionClip, seconds: float, start_s: float = 0.0) -> MotionClip:
+def crop(clip: MotionClip, seconds: float, start_s: float = 0.0, keep_root: bool = False) -> MotionClip:
+    """``seconds`` of ``clip`` from ``start_s`` at the reference rate. The tables feed joints only
+    (as a streamed generator does); ``keep_root`` keeps the root for judging a lean or a path."""
     clip = clip.resample(REF_FPS)
     a = round(start_s * REF_FPS)
     b = a + max(2, round(seconds * REF_FPS))
-    return MotionClip(clip.dof_pos[a:b], REF_FPS, meta=dict(clip.meta))
+    root = keep_root and clip.root_pos is not None and clip.root_quat is not None
+    return MotionClip(clip.dof_pos[a:b], REF_FPS, root_pos=clip.root_pos[a:b] if root else None,
+                      root_quat=clip.root_quat[a:b] if root else None, meta=dict(clip.meta))  # fmt: skip
 
 
-def _pieces(clip: MotionClip, seconds: float) -> list[MotionClip]:
+def pieces(clip: MotionClip, seconds: float, keep_root: bool = False) -> list[MotionClip]:
     """``seconds``-long pieces (a clip shorter than that is one piece; a remainder is dropped)."""
     count = max(1, int(clip.duration // seconds))
-    return [_crop(clip, seconds, i * seconds) for i in range(count)]
+    return [crop(clip, seconds, i * seconds, keep_root) for i in range(count)]
 
 
 def select_clips(dataset, modality: str, split: str, n: int, seed: int = 0) -> list:
@@ -117,7 +121,7 @@ def dataset_references(
     refs = []
     for category in categories:
         for record in select_clips(dataset, category, split, clips, seed):
-            refs.append(Reference(setting, category, record.id, _crop(dataset.motion(record), seconds)))
+            refs.append(Reference(setting, category, record.id, crop(dataset.motion(record), seconds)))
     return refs
 
 
@@ -129,8 +133,8 @@ def unseen_references(
     if dance:
         from uniact_core.sim.references import holosoma_dance_clip
 
-        pieces = _pieces(holosoma_dance_clip(), seconds)[:limit]
-        refs += [Reference("unseen", "holosoma-dance", f"dance-{i:02d}", p) for i, p in enumerate(pieces)]
+        dance_pieces = pieces(holosoma_dance_clip(), seconds)[:limit]
+        refs += [Reference("unseen", "holosoma-dance", f"dance-{i:02d}", p) for i, p in enumerate(dance_pieces)]
     if unseen_dir is not None and (Path(unseen_dir) / "index.json").is_file():
         # A UniAct dataset (e.g. the real corpus): its held-out clips, i.e. whole sources no model trained on.
         from uniact_core.dataset.format import Dataset
@@ -138,7 +142,7 @@ def unseen_references(
         dataset = Dataset(unseen_dir)
         held_out = []
         for record in dataset.select(split="test") + dataset.select(split="eval"):
-            for i, piece in enumerate(_pieces(dataset.motion(record), seconds)):
+            for i, piece in enumerate(pieces(dataset.motion(record), seconds)):
                 held_out.append(Reference("unseen", record.labels.get("source", "held-out"), f"{record.id}-{i:02d}", piece))
         if not held_out:
             from uniact_core.errors import UniactInputError
@@ -153,7 +157,7 @@ def unseen_references(
             raise UniactInputError(f"{unseen_dir}: no MotionClip .npz files")
         imported = []
         for file in files:
-            for i, piece in enumerate(_pieces(MotionClip.load(file), seconds)):
+            for i, piece in enumerate(pieces(MotionClip.load(file), seconds)):
                 imported.append(Reference("unseen", "imported", f"{file.stem}-{i:02d}", piece))
         refs += imported[:limit]
     return refs
