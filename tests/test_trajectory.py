@@ -32,6 +32,20 @@ def test_turns_are_binned_in_6_degrees(tok):
     assert tok.encode((path, 5.0)).tolist() == [0, 0, 2, 0, 55, 0]
 
 
+def test_gentle_turns_are_not_lost_in_rounding(tok):
+    # A 5 m circle at 1 m/s turns 2.3° per 5 FPS sample, less than half a bin: each change rounded
+    # on its own would encode a straight line. The codes' heading must follow the circle.
+    t = np.arange(0, 20, 1 / 30)
+    path = 5.0 * np.stack([np.sin(t / 5.0), 1 - np.cos(t / 5.0)], axis=1)
+    codes = tok.encode((path, 30.0))
+    signed = np.where(codes > 30, codes - 60, codes)
+    true = np.degrees((np.arange(1, len(codes) + 1) - 0.5) / 5.0 / 5.0)  # chord i spans samples i-1, i
+    implied = true[0] + np.cumsum(signed) * 6.0  # no start heading given: the first chord sets it
+    assert np.abs(implied - true).max() <= 3.0 + 1e-6
+    decoded = tok.decode(codes, step_length=0.2).positions
+    assert np.linalg.norm(decoded[-1] - path[-1]) < 0.5  # the walk ends where the circle does
+
+
 def test_reversal_and_standing_still(tok):
     path = np.concatenate([line(11, fps=5), line(11, fps=5)[::-1][1:], np.zeros((10, 2))])
     codes = tok.encode((path, 5.0)).tolist()

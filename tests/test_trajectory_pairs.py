@@ -62,8 +62,9 @@ def test_walking_pieces_become_trajectory_clips(corpus, tmp_path):
 
 
 def test_the_tokenizer_reads_their_turns(corpus, tmp_path):
-    """Trajectory tokens of a pair come from its real root at 5 FPS: each is the turn of the direction
-    of travel since the last moving step, to the nearest 6 degree bin."""
+    """Trajectory tokens of a pair come from its real root at 5 FPS: the heading they imply (start
+    heading plus every turn so far, in 6 degree bins) stays within half a bin of the direction of
+    travel at every moving step."""
     path, _ = corpus
     pairs = Dataset(write_trajectory_pairs(path, tmp_path / "pairs", say=lambda _: None))
     tok = TrajectoryTokenizer()
@@ -72,15 +73,11 @@ def test_the_tokenizer_reads_their_turns(corpus, tmp_path):
         codes = tok.encode(trajectory)
         assert len(codes) == math.floor(trajectory.duration * 5 + 1e-9)  # 300 frames: 9.97 s, 49 tokens
         step = np.diff(trajectory.positions[::6], axis=0)  # 30 fps -> 5 FPS samples
-        heading, turns = trajectory.heading, []
-        for dx, dy in step:
-            if math.hypot(dx, dy) < tok.still_threshold:
-                turns.append(0.0)
-                continue
-            turns.append(math.remainder(math.atan2(dy, dx) - heading, 2 * math.pi))
-            heading = math.atan2(dy, dx)
-        signed = np.where(codes > 30, codes - 60, codes) * 6.0
-        assert np.abs(signed - np.degrees(turns)).max() <= 3.0 + 1e-6
+        implied = trajectory.heading + np.radians(np.cumsum(np.where(codes > 30, codes - 60, codes) * 6.0))
+        moving = np.hypot(step[:, 0], step[:, 1]) >= tok.still_threshold
+        assert moving.any()
+        error = np.remainder(np.arctan2(step[:, 1], step[:, 0]) - implied + np.pi, 2 * np.pi) - np.pi
+        assert np.degrees(np.abs(error[moving])).max() <= 3.0 + 1e-6
 
 
 def test_odometry_paths_and_bad_requests(corpus, tmp_path):

@@ -162,12 +162,15 @@ class TrajectoryStreamEncoder:
                     direction = math.atan2(step[1], step[0])
                     if self._heading is None:
                         self._heading = direction
-                    # r_i = R_{i-1}^T (p_i - p_{i-1}); its angle is the heading change.
-                    change = float(_wrap(direction - self._heading))
-                    self._heading = direction
+                    # r_i = R_{i-1}^T (p_i - p_{i-1}); its angle is the heading change. R_{i-1} is the
+                    # heading the codes so far imply, not the true one: rounding each change on its
+                    # own would drop every turn gentler than half a bin (a 5 m circle at 1 m/s turns
+                    # 2.3° per sample and would encode as a straight line) and let errors add up.
+                    code = round(math.degrees(float(_wrap(direction - self._heading))) / BIN_DEGREES)
+                    self._heading = float(_wrap(self._heading + math.radians(code * BIN_DEGREES)))
                 else:
-                    change = 0.0
-                codes.append(round(math.degrees(change) / BIN_DEGREES) % NUM_BINS)
+                    code = 0
+                codes.append(code % NUM_BINS)
             self._prev_sample = point
         return np.asarray(codes, dtype=np.int64)
 
