@@ -60,7 +60,11 @@ models: install
 	$(VENV)/bin/uniact train tokenizer music --data data/real-music --data $(DATA) --share 0.5 --share 0.5 \
 		--hidden 128 --steps 1500 --seed 0 --out models/tokenizers/music
 	$(VENV)/bin/uniact train generator --data $(DATA) --out models/generator $(GEN_ARGS)
-	$(VENV)/bin/uniact train tracker --out runs/tracker_distill_s0 --iterations 6 --seed 0
+	@# Tracker v2: DAgger from the privileged teacher on the same real pieces (climbing left out) and UA-Net-mini.
+	$(VENV)/bin/uniact train tracker --out runs/tracker_v2_dagger_composed_s0 --iterations 8 --references 60 --seconds 8 \
+		--real data/real-g1-k9 --skip-source climb- --data $(DATA) --composed 40 --workers 1 --seed 0
+	cp runs/tracker_v2_dagger_composed_s0/policy.onnx runs/tracker_v2_dagger_composed_s0/summary.json \
+		runs/tracker_v2_dagger_composed_s0/evaluation.json models/trackers/beyondmimic/
 
 # The real G1 corpus: motion capture from PyPI packages retargeted with holosoma-retargeting
 # (hours of CPU from scratch, resumable piece by piece; docs/DATASET.md).

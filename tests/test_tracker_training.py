@@ -164,6 +164,8 @@ def test_real_corpus_pieces_join_into_whole_clips(tmp_path):
     write_dataset(tmp_path / "real", samples, {"name": "t"}, seed=0, splits=splits)
     clips = real_corpus_clips(tmp_path / "real")
     assert len(clips) == 1 and clips[0].num_frames == 120 and clips[0].root_quat is not None
+    assert real_corpus_clips(tmp_path / "real", skip=("wal",)) == []  # --skip-source: by name prefix
+    assert len(real_corpus_clips(tmp_path / "real", skip=("climb-",))) == 1
 
 
 @needs_holosoma

@@ -15,6 +15,7 @@ def train_tracker_command(
     data: Path | None = typer.Option(None, "--data", help="UniAct dataset (train split used), e.g. UA-Net-mini."),
     real: Path | None = typer.Option(None, "--real", help="Real corpus (`uniact data real`): its train sources, whole clips."),
     composed: int = typer.Option(0, "--composed", help="Composed upper/lower-body references added to the library."),
+    skip_source: list[str] = typer.Option([], "--skip-source", help="Leave out real sources whose name starts so (repeatable), e.g. climb-."),
     dataset_fraction: float = typer.Option(0.5, "--library-fraction", help="Share of episodes from --data/--real."),
     references: int = typer.Option(40, "--references", help="Episodes per iteration."),
     seconds: float = typer.Option(8.0, "--seconds", help="Episode length (s)."),
@@ -38,8 +39,8 @@ def train_tracker_command(
         raise UniactInputError("need 0 ≤ --library-fraction ≤ 1, --workers ≥ 0, --references ≥ 1, --seconds > 0")
     config = DistillConfig(
         iterations=iterations, seed=seed, data=str(data) if data else None, real=str(real) if real else None,
-        composed=composed, dataset_fraction=dataset_fraction, references_per_iter=references, seconds=seconds,
-        hidden=widths, randomize=not no_randomization, workers=workers,
+        composed=composed, skip_sources=tuple(skip_source), dataset_fraction=dataset_fraction,
+        references_per_iter=references, seconds=seconds, hidden=widths, randomize=not no_randomization, workers=workers,
     )
     train(out, config, log=typer.echo)
     if evaluate_n:
@@ -70,6 +71,7 @@ def train_tracker_ppo_command(
     real: Path | None = typer.Option(None, "--real", help="Real corpus: its train sources, whole clips."),
     data: Path | None = typer.Option(None, "--data", help="UniAct dataset (train split), e.g. UA-Net-mini."),
     composed: int = typer.Option(0, "--composed", help="Composed upper/lower-body references."),
+    skip_source: list[str] = typer.Option([], "--skip-source", help="Leave out real sources whose name starts so (repeatable), e.g. climb-."),
     procedural: int = typer.Option(0, "--procedural", help="Procedural references (10 s each)."),
     max_clips: int | None = typer.Option(None, "--max-clips", help="Cap on --data clips (seeded pick)."),
     iterations: int = typer.Option(1000, "--iterations"),
@@ -106,7 +108,8 @@ def train_tracker_ppo_command(
         if not torch.cuda.is_available():
             raise UniactInputError(f"--device {device}: no CUDA device here")
     library = LibraryConfig(real=str(real) if real else None, data=str(data) if data else None, composed=composed,
-                            procedural=procedural, max_dataset_clips=max_clips, seed=seed)  # fmt: skip
+                            procedural=procedural, max_dataset_clips=max_clips,
+                            skip_sources=tuple(skip_source), seed=seed)  # fmt: skip
     config = PPOConfig(iterations=iterations, num_envs=envs, workers=min(workers, envs), device=device, steps_per_env=steps,
                        save_every=save_every, seed=seed, init=str(init) if init else None, actor_hidden=_widths(hidden),
                        init_std=init_std, learning_rate=learning_rate, library=library,

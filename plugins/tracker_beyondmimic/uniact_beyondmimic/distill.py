@@ -59,6 +59,7 @@ class DistillConfig:
     data: str | None = None  # UniAct dataset (train split), e.g. UA-Net-mini
     real: str | None = None  # real corpus (its train sources, whole clips)
     composed: int = 0  # composed upper/lower-body references added to the library
+    skip_sources: tuple[str, ...] = ()  # real sources left out by name prefix (LibraryConfig)
     max_dataset_clips: int | None = None
     dataset_fraction: float = 0.5  # share of episodes from the library (--data/--real) when given
     workers: int = 2  # rollout processes (0: in this process)
@@ -213,7 +214,8 @@ def _library(config: DistillConfig):
     if not (config.real or config.data):
         return []
     return reference_library(LibraryConfig(real=config.real, data=config.data, composed=config.composed,
-                                           max_dataset_clips=config.max_dataset_clips, seed=config.seed))  # fmt: skip
+                                           max_dataset_clips=config.max_dataset_clips,
+                                           skip_sources=tuple(config.skip_sources), seed=config.seed))  # fmt: skip
 
 
 def _progress(total: int, desc: str):

@@ -86,14 +86,17 @@ def from_clip(clip: MotionClip, name: str, source: str = "") -> Reference:
     return Reference(name, q, vel, np.asarray(root_pos, np.float64), np.asarray(root_quat, np.float64), has_root, source)
 
 
-def real_corpus_clips(folder: str | Path, split: str = "train") -> list[MotionClip]:
-    """The real corpus's clips of ``split`` with the pieces of one source joined into whole clips."""
+def real_corpus_clips(folder: str | Path, split: str = "train", skip: tuple[str, ...] = ()) -> list[MotionClip]:
+    """The real corpus's clips of ``split`` with the pieces of one source joined into whole clips;
+    sources whose name starts with one of ``skip`` are left out."""
     from uniact_core.dataset import Dataset
 
     dataset = Dataset(folder)
     by_source: dict[str, list] = {}
     for record in dataset.select(modality="motion", split=split):
-        by_source.setdefault(str(record.labels.get("source", record.group)), []).append(record)
+        source = str(record.labels.get("source", record.group))
+        if not source.startswith(tuple(skip)):
+            by_source.setdefault(source, []).append(record)
     clips: list[MotionClip] = []
     for source, records in sorted(by_source.items()):
         records.sort(key=lambda r: int(r.labels.get("start_frame", 0)))
@@ -144,6 +147,9 @@ class LibraryConfig:
     procedural: int = 0  # procedural references to add
     procedural_seconds: float = 10.0
     max_dataset_clips: int | None = None  # cap on --data clips (seeded pick), e.g. for tiny tests
+    # real sources left out by name prefix, e.g. "climb-": climbing onto boxes retargeted on flat
+    # ground rises 0.25 m into the air within 0.2 s, which no tracker can follow
+    skip_sources: tuple[str, ...] = ()
     seed: int = 0
 
 
@@ -155,7 +161,7 @@ def reference_library(config: LibraryConfig) -> list[Reference]:
     rng = np.random.default_rng([config.seed, 7])
     refs: list[Reference] = []
     if config.real:
-        for i, clip in enumerate(real_corpus_clips(config.real)):
+        for i, clip in enumerate(real_corpus_clips(config.real, skip=tuple(config.skip_sources))):
             refs.append(from_clip(clip, f"real:{clip.meta['source']}:{i}", "real"))
     if config.data:
         data = dataset_references(config.data)
