@@ -93,6 +93,9 @@ results: install
 		--fsq --variant "0.25x codes=runs/tok_motion_c3840" --variant "downsample 4=runs/tok_motion_ds4" \
 		--unseen $(REAL) --no-dance \
 		--json-out runs/results/tracking.json --md-out runs/results/tracking.md
+	@# Issue 13's tracker targets: held-out real windows, UA-Net-mini walks (root path), the whole dance.
+	$(PY) -m uniact_beyondmimic.evaluate --real $(REAL) --data $(DATA) --clips 10 --dance \
+		--json-out runs/results/tracker_targets.json
 	$(VENV)/bin/uniact eval latency --instructions 50 --json-out runs/results/latency.json
 	$(VENV)/bin/uniact eval report --results runs/results --out docs/RESULTS.md
 
