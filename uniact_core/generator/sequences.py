@@ -80,7 +80,6 @@ def build_example(
     return _example(vocab, parts, labels, end)
 
 
-
 def _example(vocab: UnifiedVocabulary, parts: list, labels: list, end: bool) -> Example:
     """Concatenate the pieces, with ``<EOM>`` as the last target where the clip ends."""
     if end:

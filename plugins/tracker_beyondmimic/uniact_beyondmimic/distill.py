@@ -215,7 +215,7 @@ def _library(config: DistillConfig):
         return []
     return reference_library(LibraryConfig(real=config.real, data=config.data, composed=config.composed,
                                            max_dataset_clips=config.max_dataset_clips,
-                                           skip_sources=tuple(config.skip_sources), seed=config.seed))  # fmt: skip
+                                           skip_sources=config.skip_sources, seed=config.seed))  # fmt: skip
 
 
 def _progress(total: int, desc: str):

@@ -10,8 +10,9 @@ the no-regression check on UA-Net-mini's text/music test clips.
 References are cut as ``uniact bench trackers`` cuts them (10 s pieces, the first 10 s of a
 dataset clip) but keep their root: the judge's fall rule then compares with the reference's own
 lean (a box lift pitches the pelvis ~40°) and the pelvis path is measured. The student sees no
-root either way; ``holosoma-wbt`` (the privileged teacher) uses the root's orientation. ``--policy`` is any ONNX the ``beyondmimic`` tracker loads; ``--tracker`` names
-another registered tracker instead (e.g. the shipped student or ``holosoma-wbt``).
+root either way; ``holosoma-wbt`` (the privileged teacher) uses the root's orientation.
+``--policy`` is any ONNX the ``beyondmimic`` tracker loads; ``--tracker`` names another
+registered tracker instead (e.g. the shipped student or ``holosoma-wbt``).
 """
 
 from __future__ import annotations

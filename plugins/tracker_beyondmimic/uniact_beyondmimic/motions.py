@@ -161,7 +161,7 @@ def reference_library(config: LibraryConfig) -> list[Reference]:
     rng = np.random.default_rng([config.seed, 7])
     refs: list[Reference] = []
     if config.real:
-        for i, clip in enumerate(real_corpus_clips(config.real, skip=tuple(config.skip_sources))):
+        for i, clip in enumerate(real_corpus_clips(config.real, skip=config.skip_sources)):
             refs.append(from_clip(clip, f"real:{clip.meta['source']}:{i}", "real"))
     if config.data:
         data = dataset_references(config.data)
