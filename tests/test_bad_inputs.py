@@ -506,3 +506,11 @@ def test_limits_refuse_booleans_and_non_finite_numbers():
     assert limits.number(float("inf"), "lead", 0, None, allow_inf=True) == float("inf")
     with pytest.raises(UniactInputError, match="frames"):
         limits.resampled_frames(1e9, 50.0)
+
+
+def test_condition_vectors_of_a_modality_that_gives_none_are_refused_before_training(cli, tmp_path):
+    out = tmp_path / "g"
+    args = ("train", "generator", "--data", tmp_path, "--out", out, "--steps", "1", "--condition-vector")
+    one_line_error(cli(*args, "nonexistent"), "--condition-vector nonexistent", "no installed condition modality")
+    one_line_error(cli(*args, "motion"), "--condition-vector motion", "gives no condition vector")
+    assert not out.exists()

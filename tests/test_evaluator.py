@@ -8,13 +8,13 @@ from uniact_core.dataset import Dataset
 from uniact_core.evaluation.evaluator import (
     Evaluator,
     EvaluatorConfig,
-    SentenceEmbedder,
     info_nce,
     load_pairs,
     negative_mask,
     retrieval,
     train_evaluator,
 )
+from uniact_core.sentence_encoder import SentenceEmbedder
 
 SMALL = {"d_model": 64, "layers": 2, "heads": 4, "ff_dim": 128, "latent_dim": 64, "text_hidden": 128, "fps": 10.0,
              "max_frames": 100, "batch_size": 32, "lr": 1e-3, "modalities": ("text",)}  # fmt: skip

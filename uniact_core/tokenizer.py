@@ -67,6 +67,8 @@ class ModalityTokenizer(abc.ABC):
     order: ClassVar[int] = 100
     #: Whether this is the text vocabulary the others are merged into (exactly one may be).
     is_text: ClassVar[bool] = False
+    #: Width of :meth:`condition_vectors`' output; 0 when this modality gives none.
+    condition_vector_size: ClassVar[int] = 0
 
     @property
     @abc.abstractmethod
@@ -174,6 +176,14 @@ class ModalityTokenizer(abc.ABC):
         """What this modality contributes for one dataset clip, as raw inputs for :meth:`encode`
         (several for paraphrased text; none if the clip has nothing of this modality)."""
         return []
+
+    def condition_vectors(self, codes: list[np.ndarray]) -> np.ndarray:
+        """One fixed-size vector ``[len(codes), condition_vector_size]`` per encoded input, for a
+        generator trained with ``--condition-vector NAME``: it adds a learned projection of the
+        vector to the input embedding of the condition's closing delimiter, beside its codes
+        (text: a pretrained sentence encoder's embedding). Computed from the codes, so training
+        and generation see the same vector. Default: none."""
+        raise UniactInputError(f"modality {self.name!r} gives no condition vector")
 
     def describe(self) -> dict[str, Any]:
         """Extra facts for ``uniact plugins`` (checkpoint path, levels, ...)."""

@@ -45,8 +45,10 @@ def train_generator_command(
     boost: list[str] = typer.Option([], "--boost", help="MODALITY=N: N times the windows for clips with that condition."),
     condition_layout: str = typer.Option("prefix", "--condition-layout", help="Timed conditions (music, trajectory): 'prefix' (the paper's) or 'aligned' (each code before the motion tokens of its time; docs/MODELS.md)."),
     lookahead: float = typer.Option(1.0, "--lookahead", help="Aligned layout: seconds a code comes before the motion of its time."),
+    condition_vector: list[str] = typer.Option([], "--condition-vector", help="MODALITY: also condition on its plugin's fixed-size vector (text: a frozen sentence encoder's embedding), projected onto its closing delimiter (repeatable; docs/MODELS.md)."),
 ) -> None:
     """Train the motion generator (demo model from scratch, or LoRA on a real Qwen2.5)."""
+    from uniact_core.generator.condition_vectors import vector_sizes
     from uniact_core.generator.model import GeneratorSpec
     from uniact_core.generator.training import GeneratorTraining, train_generator
     from uniact_core.vocabulary import build_vocabulary
@@ -54,7 +56,9 @@ def train_generator_command(
     vocab = build_vocabulary("substitute", checkpoints={m: Path(d) for m, d in name_values(tokenizer, "--tokenizer").items()})
     spec = GeneratorSpec(hidden_size=hidden, layers=layers, window_seconds=window_seconds,
                          intermediate_size=3 * hidden, heads=max(1, hidden // 64), kv_heads=max(1, hidden // 128),
-                         condition_layout=condition_layout, lookahead_seconds=lookahead)  # fmt: skip
+                         condition_layout=condition_layout, lookahead_seconds=lookahead,
+                         condition_vectors=list(dict.fromkeys(condition_vector)))  # fmt: skip
+    vector_sizes(vocab, spec.condition_vectors)  # refused before the dataset is read
     config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost))
     train_generator(vocab, data, out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
 

@@ -108,14 +108,17 @@ class StaticQwen2:
         rotated = torch.cat((-x[..., half:], x[..., :half]), dim=-1)
         return x * cos + rotated * sin
 
-    def forward(self, ids: torch.Tensor, cache: KVCache) -> torch.Tensor:
-        """Feed ``ids`` ([T] rows, at positions ``cache.length`` on); the last one's hidden state [hidden]."""
+    def forward(self, ids: torch.Tensor, cache: KVCache, add: torch.Tensor | None = None) -> torch.Tensor:
+        """Feed ``ids`` ([T] rows, at positions ``cache.length`` on); the last one's hidden state
+        [hidden]. ``add`` ([T, hidden]) is added to their input embeddings (condition vectors)."""
         n, start = ids.shape[0], cache.length
         end = start + n
         if end > cache.capacity:
             raise ValueError(f"KV cache holds {cache.capacity} positions, {end} needed")
         cos, sin = cache.cos[start:end], cache.sin[start:end]
         x = F.embedding(ids, self.embed)  # [T, hidden]
+        if add is not None:
+            x = x + add.to(x.dtype)
         if n > 1 and start > 0:  # a chunk after a prefix: causal within the chunk, all of the prefix
             mask = torch.ones(n, end, dtype=torch.bool).tril(start)
         else:

@@ -31,6 +31,7 @@ import torch
 
 from uniact_core.atomic import atomic_dir
 from uniact_core.errors import MissingCheckpointError, UniactInputError, VocabularyError
+from uniact_core.generator.condition_vectors import ConditionProjectors
 from uniact_core.vocabulary import EOM, SOM, UnifiedVocabulary
 
 CONDITION_LAYOUTS = ("prefix", "aligned")
@@ -123,6 +124,9 @@ class GeneratorSpec:
     condition_layout: str = "prefix"
     lookahead_seconds: float = 1.0
     cumulative: list[str] = field(default_factory=lambda: ["trajectory"])
+    # Modalities whose condition vector (e.g. text's sentence embedding) is added, projected, to
+    # their closing delimiter's embedding (generator/condition_vectors.py); empty: the paper's model.
+    condition_vectors: list[str] = field(default_factory=list)
     trained: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -173,7 +177,8 @@ def compact_ids(vocab: UnifiedVocabulary, text_ids: set[int]) -> np.ndarray:
 class MotionGenerator:
     """A causal LM over the unified vocabulary, with the id map and the spec it was built with."""
 
-    def __init__(self, vocab: UnifiedVocabulary, model, id_map: IdMap, spec: GeneratorSpec, trained: list[str] | None = None):
+    def __init__(self, vocab: UnifiedVocabulary, model, id_map: IdMap, spec: GeneratorSpec, trained: list[str] | None = None,
+                 projectors: ConditionProjectors | None = None):  # fmt: skip
         if spec.mode == "compact":
             # The text ids this model has rows for; BPE over them (plus bytes) never leaves the map.
             text = vocab.range_of("text")
@@ -185,6 +190,7 @@ class MotionGenerator:
         self.spec = spec
         # Modalities of the layout it was trained on; ones installed later have ids but no training.
         self.trained = list(trained) if trained is not None else list(vocab.modalities)
+        self.projectors = projectors  # condition vectors' projections, when the spec has any
 
     # -- construction --------------------------------------------------------------------------
     @classmethod
@@ -200,7 +206,9 @@ class MotionGenerator:
             bos_token_id=None, eos_token_id=int(id_map.to_rows([vocab.special(EOM)])[0]), pad_token_id=0,
         )  # fmt: skip
         torch.manual_seed(seed)
-        return cls(vocab, Qwen2ForCausalLM(config), id_map, spec)
+        model = Qwen2ForCausalLM(config)
+        projectors = ConditionProjectors.for_vocabulary(vocab, spec.condition_vectors, spec.hidden_size) if spec.condition_vectors else None
+        return cls(vocab, model, id_map, spec, projectors=projectors)
 
     @classmethod
     def from_base_model(cls, path: str | os.PathLike, vocab: UnifiedVocabulary, spec: GeneratorSpec, lora: bool = True,
@@ -213,6 +221,8 @@ class MotionGenerator:
             raise UniactInputError(f"{path}: not a Hugging Face model directory (no config.json)")
         if vocab.mode != "substitute":
             raise VocabularyError("a pretrained text model needs the substitute layout (paper Table A1)")
+        if spec.condition_vectors:
+            raise UniactInputError("condition vectors are for the demo model; a base model reads text through its own embeddings")
         model = AutoModelForCausalLM.from_pretrained(path, dtype=torch.float32)
         rows = model.get_input_embeddings().weight.shape[0]
         if rows < vocab.size:
@@ -246,6 +256,8 @@ class MotionGenerator:
         with atomic_dir(out) as tmp:
             meta = {"spec": asdict(self.spec), "layout": self.vocab.layout(), "tokenizers": recorded_tokenizers(self.vocab, out)}
             np.save(tmp / "id_map.npy", self.id_map.global_ids)
+            if self.projectors is not None:
+                self.projectors.save(tmp)
             if self.spec.lora:
                 self.model.save_pretrained(tmp / "adapter")
             else:
@@ -285,7 +297,8 @@ class MotionGenerator:
         else:
             model = AutoModelForCausalLM.from_pretrained(path / "model", dtype=torch.float32)
         trained = [r["name"] for r in meta["layout"]["ranges"] if r["kind"] in ("text", "codebook")]
-        return cls(vocab, model.eval(), id_map, spec, trained)
+        projectors = ConditionProjectors.load(path, spec.hidden_size) if spec.condition_vectors else None
+        return cls(vocab, model.eval(), id_map, spec, trained, projectors)
 
     # -- helpers -------------------------------------------------------------------------------
     def condition_tokenizer(self, modality: str):

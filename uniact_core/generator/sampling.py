@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from uniact_core.generator.condition_vectors import prompt_additions
 from uniact_core.generator.model import MotionGenerator
 from uniact_core.generator.sequences import HISTORY_TOKENS, aligned_feeds, cumulative_sizes
 from uniact_core.vocabulary import SOM
@@ -111,9 +112,12 @@ def _hf_step(lm, capacity: int | None = None):
 
         past = StaticCache(config=lm.config, max_cache_len=capacity)
 
-    def step(ids: torch.Tensor) -> torch.Tensor:
+    def step(ids: torch.Tensor, add: torch.Tensor | None = None) -> torch.Tensor:
         nonlocal past
-        out = lm.model(input_ids=ids[None], use_cache=True, **{cache_arg: past})
+        if add is None:
+            out = lm.model(input_ids=ids[None], use_cache=True, **{cache_arg: past})
+        else:  # condition vectors on the prompt's embeddings
+            out = lm.model(inputs_embeds=(lm.model.embed_tokens(ids) + add)[None], use_cache=True, **{cache_arg: past})
         past = out.cache if hasattr(out, "cache") else out.past_key_values
         return out.last_hidden_state[0, -1]
 
@@ -157,16 +161,17 @@ def generate_tokens(
     prompt = prompt_ids(generator, conditions, history)
     ids = torch.from_numpy(np.concatenate([generator.id_map.to_rows(prompt), *feeds[:1]]).astype(np.int64))
     started = time.perf_counter()
+    add = prompt_additions(generator, prompt, len(ids))
     fast = static_model(generator, lm) if backend == "static" else None
     if fast is not None:
         cache = fast.new_cache(len(ids) + max_tokens + sum(len(f) for f in feeds[1 : max_tokens + 1]))
-        forward = lambda step_ids: fast.forward(step_ids, cache)
+        forward = lambda step_ids, add=None: fast.forward(step_ids, cache, add)
     elif backend == "hf-static":  # transformers' StaticCache, sized as the static backend's cache
         forward = _hf_step(lm, len(ids) + max_tokens + sum(len(f) for f in feeds[1 : max_tokens + 1]))
     else:
         forward = _hf_step(lm)
     for step in range(max_tokens):
-        logits = torch.mv(head, forward(ids))
+        logits = torch.mv(head, forward(ids, add) if step == 0 else forward(ids))
         if step < min_tokens:
             logits[eom_index] = -torch.inf
         choice = _sample(logits, sampling, rng)

@@ -17,6 +17,7 @@ import torch
 
 from uniact_core.dataset import Dataset
 from uniact_core.dataset.noise import NoiseModel
+from uniact_core.generator.condition_vectors import ATTRIBUTE, VectorTable, add_to_embeddings, collate_vectors
 from uniact_core.generator.model import GeneratorSpec, MotionGenerator
 from uniact_core.generator.sequences import IGNORE, ClipTokens, Example, window_examples
 from uniact_core.vocabulary import UnifiedVocabulary
@@ -103,6 +104,8 @@ class _Examples(torch.utils.data.Dataset):
     def __init__(self, examples: list[Example], generator: MotionGenerator):
         self.rows = [(generator.id_map.to_rows(e.input_ids), e.labels) for e in examples]
         self.id_map = generator.id_map
+        projectors = generator.projectors
+        self.vectors = VectorTable(generator.vocab, list(projectors.sizes), [e.input_ids for e in examples]) if projectors else None
 
     def __len__(self) -> int:
         return len(self.rows)
@@ -110,10 +113,14 @@ class _Examples(torch.utils.data.Dataset):
     def __getitem__(self, i: int) -> dict[str, Any]:
         ids, labels = self.rows[i]
         label_rows = np.where(labels == IGNORE, IGNORE, self.id_map.lookup[np.maximum(labels, 0)])
-        return {"input_ids": ids, "labels": label_rows}
+        item = {"input_ids": ids, "labels": label_rows}
+        if self.vectors is not None:
+            item["vectors"] = self.vectors.item(i)
+        return item
 
 
-def collate(batch: list[dict[str, Any]]) -> dict[str, torch.Tensor]:
+def collate(batch: list[dict[str, Any]]) -> dict[str, Any]:
+    """Padded ids, labels and mask; with condition vectors, each modality's slots and vectors."""
     n = max(len(b["input_ids"]) for b in batch)
     ids = torch.zeros(len(batch), n, dtype=torch.long)
     labels = torch.full((len(batch), n), IGNORE, dtype=torch.long)
@@ -123,7 +130,10 @@ def collate(batch: list[dict[str, Any]]) -> dict[str, torch.Tensor]:
         ids[i, :k] = torch.from_numpy(b["input_ids"])
         labels[i, :k] = torch.from_numpy(b["labels"])
         mask[i, :k] = 1
-    return {"input_ids": ids, "labels": labels, "attention_mask": mask}
+    out: dict[str, Any] = {"input_ids": ids, "labels": labels, "attention_mask": mask}
+    if vectors := collate_vectors([b.get("vectors", []) for b in batch]):
+        out["vectors"] = vectors
+    return out
 
 
 def make_trainer_class():
@@ -143,7 +153,11 @@ def make_trainer_class():
         def compute_loss(self, model, inputs, return_outputs=False, num_items_in_batch=None):
             labels = inputs["labels"]
             lm = model.get_base_model() if hasattr(model, "get_base_model") else model
-            hidden = lm.model(input_ids=inputs["input_ids"], attention_mask=inputs["attention_mask"]).last_hidden_state
+            if "vectors" in inputs:  # condition vectors ride on their delimiters' embeddings
+                embeds = add_to_embeddings(lm.model.embed_tokens(inputs["input_ids"]), inputs["vectors"], getattr(lm, ATTRIBUTE))
+                hidden = lm.model(inputs_embeds=embeds, attention_mask=inputs["attention_mask"]).last_hidden_state
+            else:
+                hidden = lm.model(input_ids=inputs["input_ids"], attention_mask=inputs["attention_mask"]).last_hidden_state
             # position t predicts token t + 1
             hidden, targets = hidden[:, :-1], labels[:, 1:]
             keep = targets != IGNORE
@@ -199,6 +213,8 @@ def train_generator(
     row_to_class = torch.full((len(generator.id_map),), -1, dtype=torch.long)
     row_to_class[allowed] = torch.arange(len(allowed))
     trainer_class.row_to_class = row_to_class
+    if generator.projectors is not None:  # on the model, so the optimizer trains them (saved apart)
+        generator.model.add_module(ATTRIBUTE, generator.projectors)
     trainer = trainer_class(
         model=generator.model, args=args, train_dataset=_Examples(train_examples, generator),
         eval_dataset=_Examples(eval_examples, generator), data_collator=collate,
@@ -208,6 +224,8 @@ def train_generator(
     result = trainer.train(resume_from_checkpoint=True if resume else None)
     seconds = time.perf_counter() - started
     metrics = trainer.evaluate()
+    if generator.projectors is not None:  # saved beside the model, not inside its weights
+        delattr(generator.model, ATTRIBUTE)
     tokens_seen = config.steps * config.batch_size * (tokens / max(1, len(train_examples)))
     spec.trained = {
         "steps": config.steps, "seed": config.seed, "data": str(data), "dataset_scale": dataset.info.get("scale"),
