@@ -69,3 +69,13 @@ def test_data_show(tiny):
     assert summary["text"]["verbs"] >= 30
     assert len(summary["music"]["genres"]) == 5
     assert summary["trajectory"]["hours"] > 0
+
+
+def test_only_one_part_makes_the_same_clips_as_the_whole(tiny, tmp_path):
+    walks = Dataset(synthesize(tmp_path / "walks", "tiny", seed=7, log=lambda *_: None, only=["trajectory"]))
+    whole = Dataset(tiny)
+    assert {c.modality for c in walks} == {"trajectory"} and walks.info["only"] == ["trajectory"]
+    same = {c.id: (tiny / c.motion).read_bytes() for c in whole.select("trajectory")}
+    assert {c.id: (walks.root / c.motion).read_bytes() for c in walks} == same
+    with pytest.raises(UniactInputError, match="--only takes"):
+        synthesize(tmp_path / "x", "tiny", only=["dance"])

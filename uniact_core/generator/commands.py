@@ -30,7 +30,7 @@ def boosts(items: list[str]) -> dict[str, int]:
 
 
 def train_generator_command(
-    data: Path = typer.Option(..., "--data", help="Dataset directory (uniact data synth)."),
+    data: list[Path] = typer.Option(..., "--data", help="Dataset directory (uniact data synth, uniact data trajectory-pairs); repeat to train on several."),
     out: Path | None = typer.Option(None, "--out", help="Checkpoint directory [default: models/generator]."),
     tokenizer: list[str] = typer.Option([], "--tokenizer", help="MODALITY=DIR: train on this tokenizer checkpoint instead of the installed one (ablations)."),
     base_model: Path | None = typer.Option(None, "--base-model", help="Local Qwen2/2.5 checkpoint to fine-tune."),
@@ -60,7 +60,7 @@ def train_generator_command(
                          condition_vectors=list(dict.fromkeys(condition_vector)))  # fmt: skip
     vector_sizes(vocab, spec.condition_vectors)  # refused before the dataset is read
     config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost))
-    train_generator(vocab, data, out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
+    train_generator(vocab, list(data), out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
 
 
 def read_instructions(generator, instructions: dict[str, str]) -> dict[str, Any]:

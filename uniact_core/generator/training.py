@@ -1,4 +1,4 @@
-"""``uniact train generator``: tokenize a dataset, build examples, train with the HF Trainer.
+"""``uniact train generator``: tokenize one or more datasets, build examples, train with the HF Trainer.
 
 The same command scales to several GPUs unchanged (``accelerate launch`` / ``torchrun``), since
 the loop is the Hugging Face ``Trainer``; on this CPU it trains the compact demo model.
@@ -173,7 +173,7 @@ def make_trainer_class():
 
 def train_generator(
     vocab: UnifiedVocabulary,
-    data: str | Path,
+    data: str | Path | list[str | Path],
     out: str | Path,
     spec: GeneratorSpec,
     config: GeneratorTraining,
@@ -184,11 +184,15 @@ def train_generator(
     from transformers import TrainingArguments
 
     out = Path(out)
-    dataset = Dataset(data)
+    datasets = [Dataset(d) for d in (data if isinstance(data, list) else [data])]
     rng = np.random.default_rng(config.seed)
-    train_clips = tokenize_dataset(vocab, dataset, "train", spec.target_modality, log)
-    test_clips = tokenize_dataset(vocab, dataset, "test", spec.target_modality, log)
-    pairs = reference_examples(vocab, dataset, "train", spec.target_modality, config.reference_share, rng)
+    # several datasets (e.g. UA-Net-mini and the real corpus's walks) train one model: their train
+    # splits together, and their test splits for the eval loss
+    train_clips, test_clips, pairs = [], [], []
+    for dataset in datasets:
+        train_clips += tokenize_dataset(vocab, dataset, "train", spec.target_modality, log)
+        test_clips += tokenize_dataset(vocab, dataset, "test", spec.target_modality, log)
+        pairs += reference_examples(vocab, dataset, "train", spec.target_modality, config.reference_share, rng)
     if base_model:
         generator = MotionGenerator.from_base_model(base_model, vocab, spec, lora=lora, seed=config.seed)
     else:
@@ -228,7 +232,8 @@ def train_generator(
         delattr(generator.model, ATTRIBUTE)
     tokens_seen = config.steps * config.batch_size * (tokens / max(1, len(train_examples)))
     spec.trained = {
-        "steps": config.steps, "seed": config.seed, "data": str(data), "dataset_scale": dataset.info.get("scale"),
+        "steps": config.steps, "seed": config.seed, "data": [str(d.root) for d in datasets],
+        "datasets": [{k: d.info.get(k) for k in ("name", "scale", "seed")} for d in datasets],
         "train_examples": len(train_examples), "train_loss": round(float(result.training_loss), 4),
         "eval_loss": round(float(metrics["eval_loss"]), 4), "seconds": round(seconds, 1),
         "train_tokens_per_s": round(tokens_seen / seconds, 1) if not resume else None,

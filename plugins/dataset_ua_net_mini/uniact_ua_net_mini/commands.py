@@ -14,6 +14,7 @@ def data_synth_command(
     out: Path = typer.Option(..., "--out", help="Dataset directory to write (replaced atomically)."),
     scale: str = typer.Option("demo", "--scale", help="tiny, demo or full."),
     seed: int = typer.Option(0, "--seed"),
+    only: list[str] = typer.Option([], "--only", help="Only these parts: text, music, trajectory (repeatable), e.g. more walks from another --seed."),
 ) -> None:
     """Build UA-Net-mini, the embedded procedural benchmark (same seed → byte-identical files)."""
     import time
@@ -21,5 +22,5 @@ def data_synth_command(
     from uniact_ua_net_mini.synth import synthesize
 
     started = time.perf_counter()
-    path = synthesize(out, scale, seed, log=console.print)
+    path = synthesize(out, scale, seed, log=console.print, only=only or None)
     console.print(f"wrote {path} in {time.perf_counter() - started:.1f} s")

@@ -36,9 +36,16 @@ def modality_rng(seed: int, modality: str) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([seed, zlib.crc32(modality.encode())]))
 
 
-def synthesize(out: str | Path, scale: str = "demo", seed: int = 0, log=print) -> Path:
+PARTS = ("text", "music", "trajectory")
+
+
+def synthesize(out: str | Path, scale: str = "demo", seed: int = 0, log=print, only: list[str] | None = None) -> Path:
+    """UA-Net-mini at ``scale``: each part from its own random stream, so ``only`` leaves the
+    parts it keeps byte-identical to the whole dataset's."""
     if scale not in SCALES:
         raise UniactInputError(f"unknown scale {scale!r}; choose one of {', '.join(SCALES)}")
+    if unknown := sorted(set(only or ()) - set(PARTS)):
+        raise UniactInputError(f"--only takes {', '.join(PARTS)}, got {', '.join(unknown)}")
     from uniact_ua_net_mini.music_dance import generate_music_samples
     from uniact_ua_net_mini.text_motions import generate_text_samples
     from uniact_ua_net_mini.trajectory_walks import generate_trajectory_samples
@@ -50,10 +57,12 @@ def synthesize(out: str | Path, scale: str = "demo", seed: int = 0, log=print) -
         ("music", lambda rng: generate_music_samples(rng, spec.music_clips)),
         ("trajectory", lambda rng: generate_trajectory_samples(rng, spec.trajectory_seconds, spec.base_gait_seconds)),
     ):
+        if only and name not in only:
+            continue
         started = time.perf_counter()
         made = make(modality_rng(seed, name))
         log(f"{name}: {len(made)} clips, {sum(s.motion.duration for s in made) / 3600:.2f} h "
             f"in {time.perf_counter() - started:.1f} s")  # fmt: skip
         samples += made
-    info = {"name": "ua-net-mini", "scale": scale}
+    info = {"name": "ua-net-mini", "scale": scale, **({"only": sorted(only)} if only else {})}
     return write_dataset(out, samples, info, seed)
