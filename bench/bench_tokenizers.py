@@ -1,7 +1,7 @@
 """Motion tokenizer benchmark: reconstruction, robustness to noisy references, speed.
 
     .venv/bin/python bench/bench_tokenizers.py --data data/real-g1 --data data/ua-net-mini-demo \
-        --checkpoints models/tokenizers/motion runs/tok_motion_c3840 runs/tok_motion_ds4 [--json-out F]
+        --checkpoints models/tokenizers/motion runs/tok_motion_c3840 runs/tok_motion_ds4 [--evaluator models/evaluator] [--json-out F]
 
 Each ``--data`` is reported on its own, the first first: held-out clips only (split ``test``, and
 ``eval`` — the real corpus's evaluation clip). Beside every tokenizer: the mean-pose baseline (each
@@ -10,7 +10,10 @@ Reconstruction: joint RMSE (rad), MPJPE (cm, root-relative, FK of the core
 model), joint-velocity error (rad/s), codebook usage and perplexity. Robustness (the kinematic
 half of the paper's Table 2): the noise model at ×1, ×2, ×4, ×8; error of the noisy input vs the
 clean reference, and of FSQ(noisy) vs the clean reference. Speed: encode/decode real-time
-factor, and per-chunk latency of the causal decoder for 1- and 4-token chunks.
+factor, and per-chunk latency of the causal decoder for 1- and 4-token chunks. With
+``--evaluator DIR``: what the evaluator's features see of the reconstructions of clips with a text
+(FID against the originals, text R@1), since an error spread over joints that barely move can
+leave the joint RMSE small and the motion unreadable (docs/MODELS.md, "Tokenizer v2 and text").
 """
 
 from __future__ import annotations
@@ -58,14 +61,32 @@ def mean_pose_baseline(clips: list[MotionClip]) -> dict[str, float]:
     return mean_dicts(rows) | {"input_std_rad": float(np.mean([motion_std(c.dof_pos) for c in clips]))}
 
 
-def bench(checkpoint: Path, clips: list[MotionClip], noise_scales: list[float], seed: int) -> dict:
+def semantic(evaluator, clips: list[MotionClip], texts: list[str | None], decoded: list[MotionClip]) -> dict[str, float]:
+    """What the evaluator's features see of the reconstructions (clips with a text only): FID
+    against the originals, and text→motion R@1 of the reconstructions beside the originals'.
+    Joint RMSE averages over joints; this asks whether the motion still reads as what it was."""
+    from uniact_core.evaluation import metrics
+
+    keep = [i for i, t in enumerate(texts) if t]
+    if len(keep) < 32:  # one R-precision batch
+        return {}
+    text_f = evaluator.text_features([texts[i] for i in keep])
+    orig_f = evaluator.motion_features([clips[i] for i in keep])
+    recon_f = evaluator.motion_features([decoded[i] for i in keep])
+    return {"fid": metrics.fid(recon_f, orig_f), "r1": float(metrics.r_precision(text_f, recon_f)[0]),
+            "r1_original": float(metrics.r_precision(text_f, orig_f)[0]), "clips": len(keep)}  # fmt: skip
+
+
+def bench(checkpoint: Path, clips: list[MotionClip], noise_scales: list[float], seed: int,
+          texts: list[str | None] | None = None, evaluator=None) -> dict:  # fmt: skip
     tok = MotionTokenizer(checkpoint=checkpoint)
     kin = G1Kinematics()
-    recon, codes_all = [], []
+    recon, codes_all, decoded_clips = [], [], []
     for clip in clips:
         codes = tok.encode(clip)
         codes_all.append(codes)
-        decoded = tok.decode(codes).dof_pos
+        decoded_clips.append(tok.decode(codes))
+        decoded = decoded_clips[-1].dof_pos
         recon.append(errors(kin, clip.dof_pos, decoded) | {"output_std_rad": motion_std(decoded[: clip.num_frames])})
     counts = np.bincount(np.concatenate(codes_all), minlength=tok.codebook_size)
     p = counts[counts > 0] / counts.sum()
@@ -75,6 +96,8 @@ def bench(checkpoint: Path, clips: list[MotionClip], noise_scales: list[float], 
                                                "perplexity": float(np.exp(-(p * np.log(p)).sum()))},
         "robustness": {},
     }  # fmt: skip
+    if evaluator is not None and texts is not None:
+        result["semantic"] = semantic(evaluator, clips, texts, decoded_clips)
     for scale in noise_scales:
         rng = np.random.default_rng(seed)
         noisy_rows, fsq_rows = [], []
@@ -122,6 +145,12 @@ def markdown(results: list[dict], title: str = "held-out clips", baseline: dict 
         std = f"{m['output_std_rad']:.3f} / {baseline['input_std_rad']:.3f}" if baseline else f"{m['output_std_rad']:.3f}"
         lines.append(f"| {_label(r)} {r['levels']} | {r['codes']} | {r['downsample']} | {m['joint_rmse_rad']:.4f} | {m['mpjpe_cm']:.2f} | "
                      f"{m['vel_err_rad_s']:.3f} | {std} | {m['codes_used_pct']:.1f}% | {m['perplexity']:.0f} |")  # fmt: skip
+    if any(r.get("semantic") for r in results):
+        lines += ["", "### What the evaluator sees (clips with a text)", "",
+                  "| tokenizer | clips | FID vs originals ↓ | text R@1 of reconstructions ↑ | R@1 of the originals |", "|---|---:|---:|---:|---:|"]  # fmt: skip
+        for r in results:
+            if m := r.get("semantic"):
+                lines.append(f"| {_label(r)} | {m['clips']} | {m['fid']:.3f} | {m['r1']:.3f} | {m['r1_original']:.3f} |")
     lines += ["", "### Robustness: MPJPE (cm) vs the clean reference", "",
               "| tokenizer | noise | noisy input | FSQ(noisy) | joint RMSE noisy → FSQ (rad) |", "|---|---:|---:|---:|---:|"]  # fmt: skip
     for r in results:
@@ -138,11 +167,12 @@ def markdown(results: list[dict], title: str = "held-out clips", baseline: dict 
     return "\n".join(lines)
 
 
-def held_out_clips(data: Path, limit: int, seed: int) -> list[MotionClip]:
+def held_out_clips(data: Path, limit: int, seed: int) -> tuple[list[MotionClip], list[str | None]]:
+    """Held-out clips at 30 fps and each one's first text (None without one)."""
     dataset = Dataset(data)
     records = dataset.select(split="test") + dataset.select(split="eval")
-    picks = np.random.default_rng(seed).permutation(len(records))[:limit]
-    return [dataset.motion(records[i]).resample(30.0) for i in sorted(picks)]
+    picks = sorted(np.random.default_rng(seed).permutation(len(records))[:limit])
+    return [dataset.motion(records[i]).resample(30.0) for i in picks], [(records[i].texts or [None])[0] for i in picks]
 
 
 def main() -> None:
@@ -153,12 +183,18 @@ def main() -> None:
     parser.add_argument("--clips", type=int, default=120, help="held-out clips used per dataset")
     parser.add_argument("--noise", default="1,2,4,8")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--evaluator", type=Path, help="also score reconstructions with this evaluator (FID, text R@1)")
     parser.add_argument("--json-out", type=Path)
     args = parser.parse_args()
+    evaluator = None
+    if args.evaluator:
+        from uniact_core.evaluation.evaluator import Evaluator
+
+        evaluator = Evaluator.load(args.evaluator)
     report = []
     for data in args.data:
-        clips = held_out_clips(data, args.clips, args.seed)
-        results = [bench(c, clips, [float(s) for s in args.noise.split(",")], args.seed) for c in args.checkpoints]
+        clips, texts = held_out_clips(data, args.clips, args.seed)
+        results = [bench(c, clips, [float(s) for s in args.noise.split(",")], args.seed, texts, evaluator) for c in args.checkpoints]
         for i, r in enumerate(results):
             r["label"] = args.labels[i] if args.labels else None
         baseline = mean_pose_baseline(clips)

@@ -138,3 +138,17 @@ def test_same_seed_same_features_and_resume(tiny_dataset, embedder, tmp_path):
     assert any("resuming at step 4" in line for line in logs)
     np.testing.assert_allclose(ev.motion_features(clips), a[0], atol=1e-5)
     shutil.rmtree(tmp_path / "d")
+
+
+def test_a_joint_that_never_moves_is_not_a_yardstick():
+    """Its spread is floored: a few hundredths of a radian of noise on it is not a 20-sigma input."""
+    from uniact_core.evaluation.evaluator import STD_FLOOR, input_stats
+
+    rng = np.random.default_rng(0)
+    frames = rng.normal(0.0, 0.3, (2000, 58)).astype(np.float32)
+    frames[:, 0] = 0.2  # a joint held still
+    frames[:, 29] = 0.0  # and its velocity
+    mean, std = input_stats(frames)
+    assert mean[0] == pytest.approx(0.2, abs=1e-5)
+    assert std[0] == pytest.approx(STD_FLOOR[0]) and std[29] == pytest.approx(STD_FLOOR[1])
+    assert std[1:29] == pytest.approx(0.3, rel=0.1) and std[30:] == pytest.approx(0.3, rel=0.1)

@@ -124,6 +124,21 @@ def crop(x: np.ndarray, max_frames: int, rng: np.random.Generator | None = None)
     return x[start : start + max_frames]
 
 
+#: Smallest spread a feature is normalised by: joint positions (rad), joint velocities (rad/s).
+#: A joint the training motions never move (UA-Net-mini's wrist yaws: std 0.001) would otherwise
+#: turn 0.02 rad of decoder noise into a 20-sigma input, and the features would rank a motion
+#: by its wrists' jitter rather than by what it does (issue 15: tokenizer v2's reconstructions of
+#: the test clips scored text R@1 6 % for this reason alone, v1's 95 %).
+STD_FLOOR = (0.05, 0.1)
+
+
+def input_stats(frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per-feature mean and spread ``[58]`` of the training frames, the spread floored at :data:`STD_FLOOR`."""
+    n = frames.shape[1] // 2
+    floor = np.concatenate([np.full(n, STD_FLOOR[0]), np.full(frames.shape[1] - n, STD_FLOOR[1])])
+    return frames.mean(axis=0).astype(np.float32), np.maximum(frames.std(axis=0), floor).astype(np.float32)
+
+
 def pad_batch(xs: Sequence[np.ndarray], mean: np.ndarray, std: np.ndarray) -> tuple[torch.Tensor, torch.Tensor]:
     t = max(len(x) for x in xs)
     batch = np.zeros((len(xs), t, INPUT_DIM), np.float32)
@@ -325,9 +340,7 @@ def _train(data, out, cfg: EvaluatorConfig, log, embedder, eval_every) -> tuple[
     embedder = embedder or SentenceEmbedder.shared()
     sentences = sorted({t for texts in train.texts for t in texts})
     table = dict(zip(sentences, embedder(sentences)))
-    frames = np.concatenate(train.inputs)
-    mean = frames.mean(axis=0)
-    std = np.maximum(frames.std(axis=0), 1e-3).astype(np.float32)
+    mean, std = input_stats(np.concatenate(train.inputs))
     log(f"evaluator: {len(train.inputs)} training clips, {len(sentences)} sentences, {len(test.inputs)} test clips "
         f"({time.perf_counter() - started:.1f}s to load)")  # fmt: skip
 
