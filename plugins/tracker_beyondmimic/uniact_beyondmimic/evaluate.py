@@ -50,7 +50,7 @@ def _run(job: tuple) -> dict:
     path = None
     if ref.root_pos is not None and ref.root_quat is not None:
         path = root_path_error(result.root_pos, result.root_quat, ref.root_pos, ref.root_quat)[0]
-    return {"group": group, "clip": name, "frames": n, "seconds": ref.duration, "fell": bool(result.fell),
+    return {"group": group, "clip": name, "frames": n, "tracked_s": n / ref.fps, "seconds": ref.duration, "fell": bool(result.fell),
             "fall_time_s": (result.fall_step + 1) / ref.fps if result.fell else None,
             "mpjpe_cm": float(m["mpjpe_cm"]), "joint_rmse_rad": rmse, "root_path_rmse_m": path,
             "performed": performed(result.fell, float(m["mpjpe_cm"])),
@@ -98,7 +98,7 @@ def evaluate(tracker: str, policy: str | None, refs, workers: int = 2, seed: int
                      "performed_pct": 100 * float(np.mean([r["performed"] for r in rs])),
                      "mpjpe_cm": float(np.mean([r["mpjpe_cm"] for r in rs])),
                      "joint_rmse_rad": float(np.mean([r["joint_rmse_rad"] for r in rs])),
-                     "mean_time_tracked_s": float(np.mean([r["frames"] / 50.0 for r in rs]))}  # fmt: skip
+                     "mean_time_tracked_s": float(np.mean([r["tracked_s"] for r in rs]))}  # fmt: skip
         paths = [r["root_path_rmse_m"] for r in rs if r["root_path_rmse_m"] is not None]
         if paths:
             groups[g]["root_path_rmse_m"] = float(np.mean(paths))
