@@ -46,20 +46,26 @@ bench: install
 clean:
 	rm -rf $(VENV) .pytest_cache build *.egg-info plugins/*/*.egg-info
 
-# Reproduce every shipped model from scratch (≈ 1 h on 2 CPU cores); see docs/MODELS.md.
+# Reproduce every shipped model from scratch (≈ 6-7 h on 2 CPU cores, most of it retargeting); see docs/MODELS.md.
 DATA ?= data/ua-net-mini-demo
-TOK_MOTION_ARGS := --data data/real-g1-k9 --data $(DATA) --share 0.5 --share 0.5 --augment --hidden 128 --steps 1500 --lr 1e-3 --eval-every 500 --seed 0
+TOK_MOTION_ARGS := --data data/real-g1-k32 --data $(DATA) --share 0.5 --share 0.5 --augment --hidden 256 --steps 6000 --lr 1e-3 --eval-every 500 --seed 0
+GEN_DATA := --data $(DATA) --data data/ua-net-mini-walks-s1 --data data/real-traj-k35
 GEN_ARGS := --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 --layers 4 --window-seconds 8 --boost trajectory=4 --seed 0
 models: install
 	$(VENV)/bin/uniact data synth --out $(DATA) --scale demo --seed 0
-	@# Tokenizers v2: real motion (the first 9 pieces of the real corpus's build order, ~1 h of
-	@# retargeting on 2 cores) and real music beside UA-Net-mini (docs/MODELS.md).
-	$(VENV)/bin/uniact data real --out data/real-g1-k9 --max-pieces 9 --workers 2
+	@# The first 35 pieces of the real corpus's build order (~3-4 h of retargeting on 2 cores), and
+	@# the snapshots each model was trained on: 32 pieces (motion tokenizer v3), 9 (tracker v2), the
+	@# real walks of 35 (generator); real music beside UA-Net-mini (docs/MODELS.md).
+	$(VENV)/bin/uniact data real --out data/real-g1-k35 --max-pieces 35 --workers 2
+	$(VENV)/bin/uniact data real --out data/real-g1-k32 --max-pieces 32 --no-retarget
+	$(VENV)/bin/uniact data real --out data/real-g1-k9 --max-pieces 9 --no-retarget
+	$(VENV)/bin/uniact data trajectory-pairs data/real-g1-k35 --out data/real-traj-k35
+	$(VENV)/bin/uniact data synth --out data/ua-net-mini-walks-s1 --scale demo --seed 1 --only trajectory
 	$(VENV)/bin/uniact data music --out data/real-music
 	$(VENV)/bin/uniact train tokenizer motion $(TOK_MOTION_ARGS) --denoise 0.5 --out models/tokenizers/motion
 	$(VENV)/bin/uniact train tokenizer music --data data/real-music --data $(DATA) --share 0.5 --share 0.5 \
 		--hidden 128 --steps 1500 --seed 0 --out models/tokenizers/music
-	$(VENV)/bin/uniact train generator --data $(DATA) --out models/generator $(GEN_ARGS)
+	$(VENV)/bin/uniact train generator $(GEN_DATA) --out models/generator $(GEN_ARGS)
 	@# Tracker v2: DAgger from the privileged teacher on the same real pieces (climbing left out) and UA-Net-mini.
 	$(VENV)/bin/uniact train tracker --out runs/tracker_v2_dagger_composed_s0 --iterations 8 --references 60 --seconds 8 \
 		--real data/real-g1-k9 --skip-source climb- --data $(DATA) --composed 40 --workers 1 --seed 0
@@ -78,8 +84,8 @@ ablations: install
 	$(VENV)/bin/uniact train tokenizer motion $(TOK_MOTION_ARGS) --denoise 0.5 --levels 8,6,5,4,4 --out runs/tok_motion_c3840
 	$(VENV)/bin/uniact train tokenizer motion $(TOK_MOTION_ARGS) --denoise 0.5 --downsample 4 --out runs/tok_motion_ds4
 	$(VENV)/bin/uniact train tokenizer motion $(TOK_MOTION_ARGS) --out runs/tok_motion_clean
-	$(VENV)/bin/uniact train generator --data $(DATA) --tokenizer motion=runs/tok_motion_c3840 --out runs/gen_c3840 $(GEN_ARGS)
-	$(VENV)/bin/uniact train generator --data $(DATA) --tokenizer motion=runs/tok_motion_ds4 --out runs/gen_ds4 $(GEN_ARGS)
+	$(VENV)/bin/uniact train generator $(GEN_DATA) --tokenizer motion=runs/tok_motion_c3840 --out runs/gen_c3840 $(GEN_ARGS)
+	$(VENV)/bin/uniact train generator $(GEN_DATA) --tokenizer motion=runs/tok_motion_ds4 --out runs/gen_ds4 $(GEN_ARGS)
 
 # The paper's three tables on UA-Net-mini (demo) → docs/RESULTS.md, with machine and commit
 # (needs `make ablations` and `make real` first: the ablation rows, and Table 2 (b) "unseen" is the
@@ -88,7 +94,13 @@ results: install
 	mkdir -p runs/results
 	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --tracker beyondmimic \
 		--model ours=models/generator --model "0.25x codes=runs/gen_c3840" --model "downsample 4=runs/gen_ds4" \
-		--json-out runs/results/generation.json --md-out runs/results/generation.md
+		--held-out paraphrases --json-out runs/results/generation.json --md-out runs/results/generation.md
+	@# Issue 15 on held-out real data: the corpus's held-out walks (trajectory) and real songs (BAS).
+	$(VENV)/bin/uniact eval generation --data data/real-traj-k35 --modalities trajectory --clips 64 --replications 20 \
+		--tracker beyondmimic --model ours=models/generator \
+		--json-out runs/results/generation_real.json --md-out runs/results/generation_real.md
+	$(PY) bench/bench_real_song_bas.py --data data/real-music --model ours=models/generator --clips 40 \
+		--json-out runs/results/bas_real.json
 	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,holosoma-loco,beyondmimic --noise-scale 0,1,8 --clips 10 \
 		--fsq --variant "0.25x codes=runs/tok_motion_c3840" --variant "downsample 4=runs/tok_motion_ds4" \
 		--unseen $(REAL) --no-dance \

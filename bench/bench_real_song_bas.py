@@ -26,6 +26,7 @@ from uniact_core.evaluation import metrics
 from uniact_core.evaluation.generation import Case, generate_for
 from uniact_core.generator.model import MotionGenerator
 from uniact_core.options import name_values
+from uniact_core.provenance import provenance
 
 
 def _pm(values: list[float], seed: int) -> list[float]:
@@ -62,12 +63,19 @@ def main() -> None:
     picks = np.linspace(0, len(held_out) - 1, min(args.clips, len(held_out))).round().astype(int)
     records = [held_out[i] for i in sorted(set(picks.tolist()))]
     report = {"data": str(args.data), "seconds": args.seconds, "seed": args.seed, "models": {}}
-    print("| generator | clips | BAS ↑ | half-beat control | BAS − control |\n|---|---:|---:|---:|---:|")
+    lines = [(f"Beat Align Score on {len(records)} clips of the held-out real songs of `{args.data}` (first "
+             f"{args.seconds:g} s; mean ± 95 % bootstrap interval; the control is the same dance against the beats "
+             "shifted by half a beat):"), "",
+             "| generator | clips | BAS ↑ | half-beat control | BAS − control |", "|---|---:|---:|---:|---:|"]  # fmt: skip
+    print("\n".join(lines[2:]))
     for name, path in name_values(args.model, "--model").items():
         row = bench(MotionGenerator.load(path), dataset, records, args.seconds, args.seed)
         report["models"][name] = {"path": path, **row}
-        print(f"| {name} | {row['clips']} | {row['bas'][0]:.3f} ± {row['bas'][1]:.3f} | {row['bas_half_beat'][0]:.3f} ± "
-              f"{row['bas_half_beat'][1]:.3f} | {row['margin'][0]:+.3f} ± {row['margin'][1]:.3f} |")  # fmt: skip
+        lines.append(f"| {name} | {row['clips']} | {row['bas'][0]:.3f} ± {row['bas'][1]:.3f} | {row['bas_half_beat'][0]:.3f} ± "
+                     f"{row['bas_half_beat'][1]:.3f} | {row['margin'][0]:+.3f} ± {row['margin'][1]:.3f} |")  # fmt: skip
+        print(lines[-1])
+    report["markdown"] = "\n".join(lines)
+    report["made"] = provenance()
     if args.json_out:
         args.json_out.write_text(json.dumps(report, indent=2))
 

@@ -62,6 +62,7 @@ def test_report_has_every_section_machine_commit_and_says_what_is_missing(tmp_pa
     (results / "generation.json").write_text(json.dumps(_generation()))
     (results / "generation.md").write_text("| modality | method |\n|---|---|\n| text | ours |\n")
     (results / "latency.json").write_text(json.dumps({"markdown": "| chunk | Model latency |\n|---|---|\n| 2 | 33 |"}))
+    (results / "bas_real.json").write_text(json.dumps({"markdown": "| generator | clips | BAS ↑ |\n|---|---:|---:|\n| ours | 40 | 0.25 |"}))
     out = tmp_path / "RESULTS.md"
     write_report(results, out)
     text = out.read_text()
@@ -71,3 +72,5 @@ def test_report_has_every_section_machine_commit_and_says_what_is_missing(tmp_pa
     assert "### Against the paper's Table 1" in text and "| text | ours |" in text
     assert f"_not produced: `{results / 'tracking.md'}` is missing_" in text
     assert "| 2 | 33 |" in text
+    assert "## Table 1, held-out real songs (Beat Align Score)\n\n| generator | clips | BAS ↑ |" in text
+    assert f"_not produced: `{results / 'generation_real.md'}` is missing_" in text

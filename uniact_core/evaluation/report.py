@@ -171,6 +171,8 @@ def write_report(results: Path, out: Path) -> None:
     ]
     sections = (
         ("Table 1 analog: multimodal generation", "generation.md", "generation.json", table1_comparison),
+        ("Table 1, held-out real walks (trajectory)", "generation_real.md", "generation_real.json", None),
+        ("Table 1, held-out real songs (Beat Align Score)", None, "bas_real.json", None),
         ("Table 2 analog: tracking with and without FSQ", "tracking.md", "tracking.json", table2_comparison),
         ("Table 3 analog: latency", None, "latency.json", None),
     )

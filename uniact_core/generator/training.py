@@ -233,7 +233,7 @@ def train_generator(
     tokens_seen = config.steps * config.batch_size * (tokens / max(1, len(train_examples)))
     spec.trained = {
         "steps": config.steps, "seed": config.seed, "data": [str(d.root) for d in datasets],
-        "datasets": [{k: d.info.get(k) for k in ("name", "scale", "seed")} for d in datasets],
+        "datasets": [d.provenance() for d in datasets],
         "train_examples": len(train_examples), "train_loss": round(float(result.training_loss), 4),
         "eval_loss": round(float(metrics["eval_loss"]), 4), "seconds": round(seconds, 1),
         "train_tokens_per_s": round(tokens_seen / seconds, 1) if not resume else None,

@@ -60,8 +60,7 @@ def train_tokenizer_command(
         levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
         seed=seed, batch_size=batch_size, window=window, lr=lr, causal_encoder=causal_encoder, denoise=denoise,
         eval_every=eval_every, shared_scale=shared,
-        extra={"data": [str(d) for d in data], "datasets": [{k: d.info[k] for k in ("name", "scale", "seed", "max_pieces", "missing") if k in d.info}
-                                                         for d in datasets], "augment": augment, "share": share,
+        extra={"data": [str(d) for d in data], "datasets": [d.provenance() for d in datasets], "augment": augment, "share": share,
                "shared_scale": shared},
     )  # fmt: skip
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
