@@ -7,7 +7,7 @@ import pytest
 from conftest import run_cli, wheel_available
 
 from uniact_core.dataset import Dataset
-from uniact_core.dataset.real.build import build, build_order, piece_path, write_dance_pieces
+from uniact_core.dataset.real.build import build, build_order, next_pending, piece_path, write_dance_pieces
 from uniact_core.dataset.real.sources import SOURCES, segments, source
 from uniact_core.robot import g1
 
@@ -21,6 +21,24 @@ def test_build_order_is_round_robin_with_held_out_pieces_first():
     assert first_round[0].entry.split == "eval" and first_round[1].entry.split == "test"
     # A prefix is the same prefix whatever N: `--max-pieces N` names one corpus on every machine.
     assert [(j.entry.name, j.start) for j in build_order(SOURCES, 7)] == [(j.entry.name, j.start) for j in order[:7]]
+
+
+def test_a_build_skips_pieces_another_build_finished_or_took_after_it_queued_them(tmp_path, monkeypatch):
+    import os
+
+    monkeypatch.setenv("UNIACT_CACHE", str(tmp_path))  # an empty cache of its own
+    queue = build_order(SOURCES, 4)
+    finished, taken, free = queue[0], queue[1], queue[2]
+    done = piece_path(finished.entry, finished.start, finished.stop)
+    done.parent.mkdir(parents=True, exist_ok=True)
+    done.write_bytes(b"")
+    marker = piece_path(taken.entry, taken.start, taken.stop).with_suffix(".running")
+    marker.parent.mkdir(parents=True, exist_ok=True)
+    marker.write_text(str(os.getpid()))  # a live process: the other build's worker
+    assert next_pending(queue) == free and len(queue) == 1
+    marker.write_text("999999999")  # a dead worker's marker does not hold its piece
+    assert next_pending([taken]) == taken
+    assert next_pending([finished]) is None
 
 
 @pytest.mark.skipif(not wheel_available(), reason="needs the cached holosoma wheel (make install)")

@@ -134,6 +134,16 @@ def pending_jobs(entries: Sequence[RealSource], max_pieces: int | None = None) -
             if not piece_path(job.entry, job.start, job.stop).is_file() and not _running(job)]  # fmt: skip
 
 
+def next_pending(queue: list[Job]) -> Job | None:
+    """Pop the first job that no build has finished or taken since ``queue`` was made: two builds
+    may share one cache (``make real`` beside ``make models``), and each must skip the other's pieces."""
+    while queue:
+        job = queue.pop(0)
+        if not piece_path(job.entry, job.start, job.stop).is_file() and not _running(job):
+            return job
+    return None
+
+
 def _pid_file(job: Job) -> Path:
     return piece_path(job.entry, job.start, job.stop).with_suffix(".running")
 
@@ -200,8 +210,7 @@ def retarget(entries: Sequence[RealSource], workers: int, minutes: float | None,
         may_start = deadline is None or time.monotonic() < deadline
         if not may_start and not running:
             break
-        while queue and may_start and len(running) < workers:
-            job = queue.pop(0)
+        while may_start and len(running) < workers and (job := next_pending(queue)) is not None:
             out = piece_path(job.entry, job.start, job.stop)
             out.parent.mkdir(parents=True, exist_ok=True)
             log = open(logs / f"{job.entry.name}-{job.start:06d}.log", "w")  # noqa: SIM115 - the child keeps it; closed below
