@@ -73,9 +73,9 @@ class Dataset:
         self.clips = [ClipRecord(**c) for c in data["clips"]]
 
     def provenance(self) -> dict[str, Any]:
-        """What a trained model records about this dataset: enough to rebuild it (`uniact data ...`)."""
+        """What a trained model records about this dataset, beside its path: enough to rebuild it (`uniact data ...`)."""
         keys = ("name", "scale", "seed", "max_pieces", "missing")
-        return {"root": str(self.root)} | {k: self.info[k] for k in keys if k in self.info}
+        return {k: self.info[k] for k in keys if k in self.info}
 
     def select(self, modality: str | None = None, split: str | None = None) -> list[ClipRecord]:
         return [c for c in self.clips if (modality is None or c.modality == modality) and (split is None or c.split == split)]

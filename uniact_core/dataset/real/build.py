@@ -129,9 +129,13 @@ def build_order(entries: Sequence[RealSource], max_pieces: int | None = None) ->
     return [job for _, _, job in jobs][:max_pieces]
 
 
+def _pending(job: Job) -> bool:
+    """Neither finished nor being retargeted by any build."""
+    return not piece_path(job.entry, job.start, job.stop).is_file() and not _running(job)
+
+
 def pending_jobs(entries: Sequence[RealSource], max_pieces: int | None = None) -> list[Job]:
-    return [job for job in build_order(entries, max_pieces)
-            if not piece_path(job.entry, job.start, job.stop).is_file() and not _running(job)]  # fmt: skip
+    return [job for job in build_order(entries, max_pieces) if _pending(job)]
 
 
 def next_pending(queue: list[Job]) -> Job | None:
@@ -139,7 +143,7 @@ def next_pending(queue: list[Job]) -> Job | None:
     may share one cache (``make real`` beside ``make models``), and each must skip the other's pieces."""
     while queue:
         job = queue.pop(0)
-        if not piece_path(job.entry, job.start, job.stop).is_file() and not _running(job):
+        if _pending(job):
             return job
     return None
 
