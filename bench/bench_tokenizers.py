@@ -14,6 +14,9 @@ factor, and per-chunk latency of the causal decoder for 1- and 4-token chunks. W
 ``--evaluator DIR``: what the evaluator's features see of the reconstructions of clips with a text
 (FID against the originals, text R@1), since an error spread over joints that barely move can
 leave the joint RMSE small and the motion unreadable (docs/MODELS.md, "Tokenizer v2 and text").
+Parts kept: of the limbs (arm, leg, torso) that move visibly in a clip (the paraphrase check's
+threshold, ``held_out.VISIBLE_M``), the share that still does after encode → decode: a small
+deliberate move (a lean, a twist) that the tokenizer erases costs little RMSE but loses the action.
 """
 
 from __future__ import annotations
@@ -29,6 +32,7 @@ from uniact_motion import MotionTokenizer
 
 from uniact_core.dataset import Dataset
 from uniact_core.dataset.noise import NoiseModel
+from uniact_core.evaluation.held_out import VISIBLE_M, limb_activity
 from uniact_core.kinematics import G1Kinematics, mpjpe
 from uniact_core.motion import MotionClip
 
@@ -77,6 +81,21 @@ def semantic(evaluator, clips: list[MotionClip], texts: list[str | None], decode
             "r1_original": float(metrics.r_precision(text_f, orig_f)[0]), "clips": len(keep)}  # fmt: skip
 
 
+def parts_kept(clips: list[MotionClip], decoded: list[MotionClip]) -> dict[str, list[int]]:
+    """Per part: [limbs moving visibly in the original that still do in the reconstruction, limbs
+    moving visibly in the original]."""
+    kept = {part: [0, 0] for part in VISIBLE_M}
+    for clip, out in zip(clips, decoded):
+        before = limb_activity(clip)
+        after = limb_activity(MotionClip(out.dof_pos[: clip.num_frames], out.fps))
+        for part, threshold in VISIBLE_M.items():
+            for key in ([part] if part == "torso" else [f"{part}_left", f"{part}_right"]):
+                if before[key] >= threshold:
+                    kept[part][1] += 1
+                    kept[part][0] += int(after[key] >= threshold)
+    return kept
+
+
 def bench(checkpoint: Path, clips: list[MotionClip], noise_scales: list[float], seed: int,
           texts: list[str | None] | None = None, evaluator=None) -> dict:  # fmt: skip
     tok = MotionTokenizer(checkpoint=checkpoint)
@@ -94,6 +113,7 @@ def bench(checkpoint: Path, clips: list[MotionClip], noise_scales: list[float], 
         "checkpoint": str(checkpoint), "levels": list(tok.levels), "codes": tok.codebook_size, "downsample": tok.downsample,
         "reconstruction": mean_dicts(recon) | {"codes_used_pct": 100 * float((counts > 0).mean()),
                                                "perplexity": float(np.exp(-(p * np.log(p)).sum()))},
+        "parts_kept": parts_kept(clips, decoded_clips),
         "robustness": {},
     }  # fmt: skip
     if evaluator is not None and texts is not None:
@@ -151,6 +171,11 @@ def markdown(results: list[dict], title: str = "held-out clips", baseline: dict 
         for r in results:
             if m := r.get("semantic"):
                 lines.append(f"| {_label(r)} | {m['clips']} | {m['fid']:.3f} | {m['r1']:.3f} | {m['r1_original']:.3f} |")
+    lines += ["", "### Parts kept: limbs moving visibly in the original that still do after encode → decode", "",
+              "| tokenizer | " + " | ".join(VISIBLE_M) + " |", "|---|" + "---:|" * len(VISIBLE_M)]  # fmt: skip
+    for r in results:
+        cells = [f"{100 * k / n:.0f} % of {n}" if n else "–" for k, n in r["parts_kept"].values()]
+        lines.append(f"| {_label(r)} | " + " | ".join(cells) + " |")
     lines += ["", "### Robustness: MPJPE (cm) vs the clean reference", "",
               "| tokenizer | noise | noisy input | FSQ(noisy) | joint RMSE noisy → FSQ (rad) |", "|---|---:|---:|---:|---:|"]  # fmt: skip
     for r in results:

@@ -7,7 +7,7 @@ import pytest
 from conftest import run_cli, wheel_available
 
 from uniact_core.dataset import Dataset
-from uniact_core.dataset.real.build import build, build_order, next_pending, piece_path, write_dance_pieces
+from uniact_core.dataset.real.build import build, build_order, check, next_pending, piece_path, write_dance_pieces
 from uniact_core.dataset.real.sources import SOURCES, segments, source
 from uniact_core.robot import g1
 
@@ -41,6 +41,21 @@ def test_a_build_skips_pieces_another_build_finished_or_took_after_it_queued_the
     assert next_pending([finished]) is None
 
 
+def test_check_names_the_joint_a_retargeter_left_pinned_at_its_limit():
+    from uniact_core.kinematics import G1Kinematics
+    from uniact_core.motion import MotionClip
+
+    spec = g1()
+    q = np.tile(spec.default_pos, (60, 1))
+    pitch = spec.joint_names.index("waist_pitch_joint")
+    q[:45, pitch] = spec.upper[pitch]  # the IK asked for more forward bend than the waist allows
+    root = np.tile([0.0, 0.0, 0.8], (60, 1))
+    clip = MotionClip(q, 30.0, root_pos=root, root_quat=np.tile([1.0, 0.0, 0.0, 0.0], (60, 1)))
+    checks = check(clip, G1Kinematics())
+    assert checks["joint_most_at_limit"] == "waist_pitch_joint" and checks["frames_at_limit_pct"] == 75.0
+    assert checks["frames_beyond_limits"] == 0
+
+
 @pytest.mark.skipif(not wheel_available(), reason="needs the cached holosoma wheel (make install)")
 def test_max_pieces_assembles_only_the_prefix_split_by_source(tmp_path):
     dance = source("holosoma-dance")
@@ -64,6 +79,10 @@ def test_max_pieces_assembles_only_the_prefix_split_by_source(tmp_path):
     assert dataset.info["max_pieces"] == 2
     checks = groups["holosoma-dance"].labels["checks"]
     assert checks["velocity_spikes"] == 0 and checks["frames_beyond_limits"] == 0
+    from uniact_core.cli import dataset_summary
+
+    summed = dataset_summary(corpus)["sources"]["holosoma-dance"]["checks"]
+    assert summed["frames_beyond_limits"] == 0 and set(summed["seconds_at_limit"]) <= set(g1().joint_names)
 
 
 def test_unknown_source_is_one_line_and_exit_2(tmp_path):

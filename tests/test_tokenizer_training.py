@@ -89,12 +89,14 @@ def test_cli_trains_on_several_datasets_with_augmentation_and_never_on_eval_clip
     a, b = dataset("a", 5), dataset("bb", 4, eval_clip=True)
     out = tmp_path / "tok"
     result = run_cli("train", "tokenizer", "motion", "--data", str(a), "--data", str(b), "--augment", "--out", str(out),
-                     "--steps", "6", "--hidden", "16", "--levels", "4,4,3", "--batch-size", "4", "--window", "32")
+                     "--steps", "6", "--hidden", "16", "--levels", "4,4,3", "--batch-size", "4", "--window", "32",
+                     "--denoise", "0.5", "--denoise-scale", "1")
     assert result.returncode == 0, result.stderr
     saved = json.loads((out / "config.json").read_text())
     trained = saved["trained"]
     assert trained["train_clips"] == 4 + 3 and trained["val_clips"] == 2 and trained["augment"] is True
     assert trained["data"] == [str(a), str(b)]
+    assert trained["denoise"] == 0.5 and trained["denoise_max_scale"] == 1.0
     stats = np.load(out / "stats.npz")
     expected = np.concatenate([c for i, c in enumerate(clips(5, seed=1)) if i] + [c for i, c in enumerate(clips(4, seed=2)) if i])
     assert np.allclose(stats["mean"], expected.mean(axis=0), atol=1e-5)  # the eval clip is not in the statistics

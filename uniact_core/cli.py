@@ -210,10 +210,36 @@ def dataset_summary(data: Path) -> dict[str, Any]:
                 row["split"] = "+".join(sorted([*row["split"].split("+"), clip.split], key=("train", "test", "eval").index))
             row["clips"] += 1
             row["hours"] = round(row["hours"] + clip.duration / 3600, 4)
+            if checks := clip.labels.get("checks"):
+                _add_checks(row.setdefault("checks", {}), checks, clip.duration)
     if sources:
         summary["sources"] = sources
         summary["missing"] = dataset.info.get("missing", [])
     return summary
+
+
+def _add_checks(total: dict[str, Any], checks: dict[str, Any], seconds: float) -> None:
+    """A source's retargeting checks summed over its clips; "at limit": the joint pinned at a limit
+    for the largest share of the source's time."""
+    for key in ("frames_beyond_limits", "velocity_spikes", "frames_penetrating"):
+        total[key] = total.get(key, 0) + int(checks.get(key, 0))
+    if "joint_most_at_limit" in checks:
+        pinned = total.setdefault("seconds_at_limit", {})
+        joint = checks["joint_most_at_limit"]
+        pinned[joint] = round(pinned.get(joint, 0.0) + seconds * checks["frames_at_limit_pct"] / 100, 2)
+
+
+CHECK_COLUMNS = ("frames beyond limits", "spikes", "frames penetrating", "most pinned at a limit")
+
+
+def _checks_cells(row: dict[str, Any]) -> list[str]:
+    checks = row.get("checks")
+    if not checks:
+        return [""] * len(CHECK_COLUMNS)
+    cells = [str(checks[k]) for k in ("frames_beyond_limits", "velocity_spikes", "frames_penetrating")]
+    pinned = checks.get("seconds_at_limit") or {"–": 0.0}
+    joint, seconds = max(pinned.items(), key=lambda kv: kv[1])
+    return [*cells, f"{joint.removesuffix('_joint')} {100 * seconds / (3600 * row['hours']):.0f} %"]
 
 
 def data_show_command(
@@ -239,10 +265,10 @@ def data_show_command(
     console.print(table)
     if "sources" in summary:
         by_source = Table(title="sources")
-        for column in ("source", "split", "clips", "hours"):
+        for column in ("source", "split", "clips", "hours", *CHECK_COLUMNS):
             by_source.add_column(column)
         for name, row in summary["sources"].items():
-            by_source.add_row(name, row["split"], str(row["clips"]), f"{row['hours']:.3f}")
+            by_source.add_row(name, row["split"], str(row["clips"]), f"{row['hours']:.3f}", *_checks_cells(row))
         console.print(by_source)
         for line in summary["missing"]:
             console.print(f"not yet retargeted: {line}")

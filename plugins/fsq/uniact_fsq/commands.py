@@ -28,6 +28,8 @@ def train_tokenizer_command(
     lr: float = typer.Option(3e-4, "--lr", min=0.0, help="Peak AdamW learning rate (cosine decay after 100 warm-up steps)."),
     causal_encoder: bool = typer.Option(False, "--causal-encoder", help="Left-padded encoder, for live reference motion."),
     denoise: float = typer.Option(0.0, "--denoise", help="Share of windows corrupted by the paper's noise model (motion)."),
+    denoise_scale: float = typer.Option(4.0, "--denoise-scale", min=0.0,
+        help="Largest noise scale of a denoising window (uniform in [0, this]; 1 = the paper's model)."),
     augment: bool = typer.Option(False, "--augment", help="The modality's augmentation (motion: mirroring, speed, amplitude)."),
     share: list[float] | None = typer.Option(None, "--share", min=0.0,
         help="Share of training windows per --data, in the same order [default: by duration]."),
@@ -59,6 +61,7 @@ def train_tokenizer_command(
     config = training_config(
         levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
         seed=seed, batch_size=batch_size, window=window, lr=lr, causal_encoder=causal_encoder, denoise=denoise,
+        denoise_max_scale=denoise_scale,
         eval_every=eval_every, shared_scale=shared,
         extra={"data": [str(d) for d in data], "datasets": [d.provenance() for d in datasets], "augment": augment, "share": share,
                "shared_scale": shared},

@@ -210,7 +210,8 @@ def train_tokenizer(
     final = evaluate(model, val_n)
     trained = {
         "steps": config.steps, "seed": config.seed, "lr": config.lr, "batch_size": config.batch_size,
-        "window": config.window, "denoise": config.denoise, "train_clips": len(train), "val_clips": len(val_n),
+        "window": config.window, "denoise": config.denoise, "denoise_max_scale": config.denoise_max_scale,
+        "train_clips": len(train), "val_clips": len(val_n),
         "seconds": round(time.perf_counter() - started, 1), "val": final, **config.extra,
     }  # fmt: skip
     write_checkpoint(out, modality, model, mean, std, feature_fps, trained, config.half_precision_weights)

@@ -37,6 +37,9 @@ VENV_REQUIREMENTS = ("torch==2.13.0", "mujoco==3.3.7")
 #: Physical sanity bounds a retargeted frame is checked against (reported, not silently fixed).
 SPIKE_RAD_PER_S = 25.0
 PENETRATION_M = 0.03
+#: a joint within this of a limit counts as at the limit: a joint pinned there most of a clip is a
+#: retargeting artefact (the IK wanted more than the joint allows), not motion
+AT_LIMIT_RAD = 0.01
 
 
 def real_root() -> Path:
@@ -260,13 +263,15 @@ def _load_piece(entry: RealSource, start: int, stop: int) -> MotionClip:
 
 
 def check(clip: MotionClip, kinematics) -> dict[str, float | int]:
-    """Joint limits, foot penetration and joint-velocity spikes of one retargeted clip
+    """Joint limits (beyond them, and the joint that spends most frames pinned at one), foot
+    penetration and joint-velocity spikes of one retargeted clip
     (``kinematics``: a :class:`uniact_core.kinematics.G1Kinematics`, built once per corpus)."""
     spec = g1()
     over = np.maximum(clip.dof_pos - spec.upper, spec.lower - clip.dof_pos).max(axis=1)
     speed = np.abs(np.diff(clip.dof_pos, axis=0)).max(axis=1) * clip.fps if clip.num_frames > 1 else np.zeros(1)
     feet = kinematics.feet_heights(clip.dof_pos, clip.root_pos, clip.root_quat)
     lowest = feet.min(axis=1)
+    at_limit = (np.minimum(spec.upper - clip.dof_pos, clip.dof_pos - spec.lower) < AT_LIMIT_RAD).mean(axis=0)
     return {
         "frames_beyond_limits": int((over > 1e-3).sum()),
         "max_beyond_limit_rad": round(float(max(over.max(), 0.0)), 4),
@@ -275,6 +280,8 @@ def check(clip: MotionClip, kinematics) -> dict[str, float | int]:
         "lowest_foot_m": round(float(lowest.min()), 4),
         "frames_penetrating": int((lowest < -PENETRATION_M).sum()),
         "joint_std_rad": round(float(clip.dof_pos.std(axis=0).mean()), 4),
+        "joint_most_at_limit": spec.joint_names[int(at_limit.argmax())],
+        "frames_at_limit_pct": round(100 * float(at_limit.max()), 1),
     }
 
 
