@@ -29,6 +29,9 @@ def test_marks_follow_the_paper_sign_and_the_intervals():
 
 def test_table1_agreement_of_ours_against_an_ablation():
     text = table1_comparison(_generation())
+    # the one ablation not evaluated is named, so its missing row is not read as agreement
+    assert "No row of ours for the ablation generators 'downsample 4'" in text
+    assert "'0.25x codes'" not in text.split("No row of ours")[1]
     assert "| text | paper: Ours (0.25× codes) | 1.84 |" in text
     assert "| text | ours: ours | 0.2 | 1 | 0.8 | 40.0 |" in text  # R@k in % as in the paper
     row = next(line for line in text.splitlines() if "ours vs 0.25x codes" in line)
@@ -54,6 +57,7 @@ def test_table2_agreement_fsq_against_raw():
     assert cells[:3] == ["✗", "✓", "✓"]
     # (c): the paper's FSQ is worse in MPJPE on reconstruction, as ours is ✓; both succeed 100 % there, ours not
     assert cells[6] == "✓"
+    assert "No row of ours for the ablation tokenizers '0.25x codes', 'downsample 4'" in table2_comparison(tracking)
 
 
 def test_report_has_every_section_machine_commit_and_says_what_is_missing(tmp_path):

@@ -119,7 +119,17 @@ def table1_comparison(generation: dict) -> str:
             agreement.append(f"| {modality} | ours vs {ours_name} | {cells} |")
     if agreement:
         lines += ["", "| modality | comparison | " + " | ".join(head[2:]) + " |", "|" + "---|" * len(head)] + agreement
+    models = generation.get("config", {}).get("models", {})
+    lines += _missing_ablations([name for name in ABLATIONS if name not in models], "generators")
     return "\n".join(lines)
+
+
+def _missing_ablations(missing: list[str], what: str) -> list[str]:
+    """A line saying which of our ablation rows the table lacks, so an absent row is not read as a tie."""
+    if not missing:
+        return []
+    return ["", f"_No row of ours for the ablation {what} {', '.join(repr(m) for m in missing)}: not trained "
+                "(`make ablations`, then `make results`)._"]  # fmt: skip
 
 
 def _ours_t1(row: dict, metric: str, part: int = 0) -> float | None:
@@ -158,6 +168,7 @@ def table2_comparison(tracking: dict) -> str:
                  for a, b, label in pairs if a in ours_values and b in ours_values]  # fmt: skip
     if agreement:
         lines += ["", "| comparison | " + " | ".join(head[1:]) + " |", "|" + "---|" * len(head)] + agreement
+    lines += _missing_ablations([name for name in ABLATIONS if f"fsq:{name}" not in ours], "tokenizers")
     return "\n".join(lines)
 
 
