@@ -15,8 +15,9 @@ factor, and per-chunk latency of the causal decoder for 1- and 4-token chunks. W
 (FID against the originals, text R@1), since an error spread over joints that barely move can
 leave the joint RMSE small and the motion unreadable (docs/MODELS.md, "Tokenizer v2 and text").
 Parts kept: of the limbs (arm, leg, torso) that move visibly in a clip (the paraphrase check's
-threshold, ``held_out.VISIBLE_M``), the share that still does after encode → decode: a small
-deliberate move (a lean, a twist) that the tokenizer erases costs little RMSE but loses the action.
+threshold, ``held_out.VISIBLE_M``), the share that still does after encode → decode, and the median
+ratio of their movement after to before: a small deliberate move (a lean, a twist) that the
+tokenizer erases costs little RMSE but loses the action.
 """
 
 from __future__ import annotations
@@ -81,10 +82,11 @@ def semantic(evaluator, clips: list[MotionClip], texts: list[str | None], decode
             "r1_original": float(metrics.r_precision(text_f, orig_f)[0]), "clips": len(keep)}  # fmt: skip
 
 
-def parts_kept(clips: list[MotionClip], decoded: list[MotionClip]) -> dict[str, list[int]]:
-    """Per part: [limbs moving visibly in the original that still do in the reconstruction, limbs
-    moving visibly in the original]."""
-    kept = {part: [0, 0] for part in VISIBLE_M}
+def parts_kept(clips: list[MotionClip], decoded: list[MotionClip]) -> dict[str, list[float]]:
+    """Per part, over the limbs moving visibly in the original: [how many still do in the
+    reconstruction, how many there are, the median ratio of their movement after to before] (the
+    ratio is the steadier figure on few clips: a limb near the threshold flips the count)."""
+    kept: dict[str, list] = {part: [0, 0, []] for part in VISIBLE_M}
     for clip, out in zip(clips, decoded):
         before = limb_activity(clip)
         after = limb_activity(MotionClip(out.dof_pos[: clip.num_frames], out.fps))
@@ -93,7 +95,8 @@ def parts_kept(clips: list[MotionClip], decoded: list[MotionClip]) -> dict[str, 
                 if before[key] >= threshold:
                     kept[part][1] += 1
                     kept[part][0] += int(after[key] >= threshold)
-    return kept
+                    kept[part][2].append(after[key] / before[key])
+    return {part: [k, n, float(np.median(r)) if r else float("nan")] for part, (k, n, r) in kept.items()}
 
 
 def bench(checkpoint: Path, clips: list[MotionClip], noise_scales: list[float], seed: int,
@@ -171,10 +174,10 @@ def markdown(results: list[dict], title: str = "held-out clips", baseline: dict 
         for r in results:
             if m := r.get("semantic"):
                 lines.append(f"| {_label(r)} | {m['clips']} | {m['fid']:.3f} | {m['r1']:.3f} | {m['r1_original']:.3f} |")
-    lines += ["", "### Parts kept: limbs moving visibly in the original that still do after encode → decode", "",
+    lines += ["", "### Parts kept: limbs moving visibly in the original that still do after encode → decode (median movement ratio)", "",
               "| tokenizer | " + " | ".join(VISIBLE_M) + " |", "|---|" + "---:|" * len(VISIBLE_M)]  # fmt: skip
     for r in results:
-        cells = [f"{100 * k / n:.0f} % of {n}" if n else "–" for k, n in r["parts_kept"].values()]
+        cells = [f"{100 * k / n:.0f} % of {n} (×{ratio:.2f})" if n else "–" for k, n, ratio in r["parts_kept"].values()]
         lines.append(f"| {_label(r)} | " + " | ".join(cells) + " |")
     lines += ["", "### Robustness: MPJPE (cm) vs the clean reference", "",
               "| tokenizer | noise | noisy input | FSQ(noisy) | joint RMSE noisy → FSQ (rad) |", "|---|---:|---:|---:|---:|"]  # fmt: skip
