@@ -128,8 +128,8 @@ def _missing_ablations(missing: list[str], what: str) -> list[str]:
     """A line saying which of our ablation rows the table lacks, so an absent row is not read as a tie."""
     if not missing:
         return []
-    return ["", f"_No row of ours for the ablation {what} {', '.join(repr(m) for m in missing)}: not trained "
-                "(`make ablations`, then `make results`)._"]  # fmt: skip
+    names = ", ".join(repr(m) for m in missing)
+    return ["", f"_No row of ours for the ablation {what} {names}: not trained (`make ablations`, then `make results`)._"]
 
 
 def _ours_t1(row: dict, metric: str, part: int = 0) -> float | None:
