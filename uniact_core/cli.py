@@ -181,6 +181,7 @@ def dataset_summary(data: Path) -> dict[str, Any]:
     from collections import Counter
 
     from uniact_core.dataset import Dataset
+    from uniact_core.dataset.real.build import add_checks
 
     dataset = Dataset(data)
     summary: dict[str, Any] = {"info": dataset.info, "modalities": {}}
@@ -211,22 +212,11 @@ def dataset_summary(data: Path) -> dict[str, Any]:
             row["clips"] += 1
             row["hours"] = round(row["hours"] + clip.duration / 3600, 4)
             if checks := clip.labels.get("checks"):
-                _add_checks(row.setdefault("checks", {}), checks, clip.duration)
+                add_checks(row.setdefault("checks", {}), checks, clip.duration)
     if sources:
         summary["sources"] = sources
         summary["missing"] = dataset.info.get("missing", [])
     return summary
-
-
-def _add_checks(total: dict[str, Any], checks: dict[str, Any], seconds: float) -> None:
-    """A source's retargeting checks summed over its clips; "at limit": the joint pinned at a limit
-    for the largest share of the source's time."""
-    for key in ("frames_beyond_limits", "velocity_spikes", "frames_penetrating"):
-        total[key] = total.get(key, 0) + int(checks.get(key, 0))
-    if "joint_most_at_limit" in checks:
-        pinned = total.setdefault("seconds_at_limit", {})
-        joint = checks["joint_most_at_limit"]
-        pinned[joint] = round(pinned.get(joint, 0.0) + seconds * checks["frames_at_limit_pct"] / 100, 2)
 
 
 CHECK_COLUMNS = ("frames beyond limits", "spikes", "frames penetrating", "most pinned at a limit")
@@ -236,10 +226,14 @@ def _checks_cells(row: dict[str, Any]) -> list[str]:
     checks = row.get("checks")
     if not checks:
         return [""] * len(CHECK_COLUMNS)
-    cells = [str(checks[k]) for k in ("frames_beyond_limits", "velocity_spikes", "frames_penetrating")]
-    pinned = checks.get("seconds_at_limit") or {"–": 0.0}
+    from uniact_core.dataset.real.build import SUMMED_CHECKS
+
+    cells = [str(checks[k]) for k in SUMMED_CHECKS]
+    if not (pinned := checks.get("seconds_at_limit")):  # a corpus assembled before the check existed
+        return [*cells, "–"]
     joint, seconds = max(pinned.items(), key=lambda kv: kv[1])
-    return [*cells, f"{joint.removesuffix('_joint')} {100 * seconds / (3600 * row['hours']):.0f} %"]
+    share = 100 * seconds / (3600 * row["hours"])
+    return [*cells, f"{joint.removesuffix('_joint')} {share:.0f} %" if share >= 0.5 else "none"]
 
 
 def data_show_command(

@@ -285,6 +285,21 @@ def check(clip: MotionClip, kinematics) -> dict[str, float | int]:
     }
 
 
+#: the counts of :func:`check` that add up over a source's clips (``uniact data show``)
+SUMMED_CHECKS = ("frames_beyond_limits", "velocity_spikes", "frames_penetrating")
+
+
+def add_checks(total: dict, checks: dict, seconds: float) -> None:
+    """Add one clip's :func:`check` to its source's ``total``: the counts, and per joint the seconds
+    it spent pinned at a limit (each clip contributes its most-pinned joint)."""
+    for key in SUMMED_CHECKS:
+        total[key] = total.get(key, 0) + int(checks.get(key, 0))
+    if "joint_most_at_limit" in checks:
+        pinned = total.setdefault("seconds_at_limit", {})
+        joint = checks["joint_most_at_limit"]
+        pinned[joint] = round(pinned.get(joint, 0.0) + seconds * checks["frames_at_limit_pct"] / 100, 2)
+
+
 def assemble(out: Path, entries: Sequence[RealSource], say: Callable[[str], None], max_pieces: int | None = None) -> Path:
     """Write every finished piece as one clip of the corpus (10 s each), split by source; with
     ``max_pieces``, only the first pieces of the build order (and every already-G1 source)."""
