@@ -90,8 +90,13 @@ def test_cli_trains_on_several_datasets_with_augmentation_and_never_on_eval_clip
     out = tmp_path / "tok"
     result = run_cli("train", "tokenizer", "motion", "--data", str(a), "--data", str(b), "--augment", "--out", str(out),
                      "--steps", "6", "--hidden", "16", "--levels", "4,4,3", "--batch-size", "4", "--window", "32",
-                     "--denoise", "0.5", "--denoise-scale", "1")
+                     "--denoise", "0.5", "--denoise-scale", "1", "--snapshot-every", "3")
     assert result.returncode == 0, result.stderr
+    # the snapshot at step 3 is a checkpoint of its own, and says it is part of a 6-step schedule
+    snapshot = json.loads((out / "step_3" / "config.json").read_text())["trained"]
+    assert snapshot["steps"] == 3 and snapshot["schedule_steps"] == 6
+    assert MotionTokenizer(checkpoint=out / "step_3").encode(MotionClip(clips(1)[0], 30.0)).size > 0
+    assert not (out / "step_6").exists()  # the final checkpoint is OUT itself
     saved = json.loads((out / "config.json").read_text())
     trained = saved["trained"]
     assert trained["train_clips"] == 4 + 3 and trained["val_clips"] == 2 and trained["augment"] is True

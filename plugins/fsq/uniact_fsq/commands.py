@@ -34,6 +34,8 @@ def train_tokenizer_command(
     share: list[float] | None = typer.Option(None, "--share", min=0.0,
         help="Share of training windows per --data, in the same order [default: by duration]."),
     eval_every: int = typer.Option(250, "--eval-every", min=1, help="Steps between validation passes."),
+    snapshot_every: int = typer.Option(0, "--snapshot-every", min=0,
+        help="Also write a usable checkpoint OUT/step_N every this many steps (0: never)."),
     shared_scale: bool | None = typer.Option(None, "--shared-scale/--per-feature-scale",
         help="Normalise features by one common std or each by its own [default: the modality's]."),
 ) -> None:
@@ -62,7 +64,7 @@ def train_tokenizer_command(
         levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
         seed=seed, batch_size=batch_size, window=window, lr=lr, causal_encoder=causal_encoder, denoise=denoise,
         denoise_max_scale=denoise_scale,
-        eval_every=eval_every, shared_scale=shared,
+        eval_every=eval_every, snapshot_every=snapshot_every, shared_scale=shared,
         extra={"data": [str(d) for d in data], "datasets": [d.provenance() for d in datasets], "augment": augment, "share": share,
                "shared_scale": shared},
     )  # fmt: skip

@@ -44,6 +44,9 @@ class TokenizerTraining:
     seed: int = 0
     eval_every: int = 250
     checkpoint_every: int = 250
+    # Also write a usable checkpoint as OUT/step_N every this many steps (0: never), so recipes
+    # can be compared at the same step without finishing either.
+    snapshot_every: int = 0
     half_precision_weights: bool = True  # shipped checkpoints stay small; loaded back as float32
     # Denoising: with probability ``denoise``, the encoder sees the window corrupted by the paper's
     # noise model (scale uniform in [0, denoise_max_scale]) and the loss compares with the clean
@@ -173,6 +176,14 @@ def train_tokenizer(
         with atomic_path(state_file) as tmp:
             torch.save(state, tmp)
 
+    def trained_record(steps_done: int, val: dict) -> dict:
+        return {
+            "steps": steps_done, "seed": config.seed, "lr": config.lr, "batch_size": config.batch_size,
+            "window": config.window, "denoise": config.denoise, "denoise_max_scale": config.denoise_max_scale,
+            "train_clips": len(train), "val_clips": len(val_n),
+            "seconds": round(time.perf_counter() - started, 1), "val": val, **config.extra,
+        }  # fmt: skip
+
     started = time.perf_counter()
     metrics: dict = {}
     model.train()
@@ -204,17 +215,17 @@ def train_tokenizer(
             metrics |= {f"val_{k}": v for k, v in evaluate(model, val_n).items()}
         if step % config.checkpoint_every == 0 or step == config.steps:
             save_state()
+        if config.snapshot_every and step % config.snapshot_every == 0 and step < config.steps:
+            # A snapshot of a run with a longer schedule: its record says so.
+            record = trained_record(step, evaluate(model, val_n)) | {"schedule_steps": config.steps}
+            write_checkpoint(out / f"step_{step}", modality, model, mean, std, feature_fps, record,
+                             config.half_precision_weights)  # fmt: skip
         if progress:
             progress(step, metrics)
 
     final = evaluate(model, val_n)
-    trained = {
-        "steps": config.steps, "seed": config.seed, "lr": config.lr, "batch_size": config.batch_size,
-        "window": config.window, "denoise": config.denoise, "denoise_max_scale": config.denoise_max_scale,
-        "train_clips": len(train), "val_clips": len(val_n),
-        "seconds": round(time.perf_counter() - started, 1), "val": final, **config.extra,
-    }  # fmt: skip
-    write_checkpoint(out, modality, model, mean, std, feature_fps, trained, config.half_precision_weights)
+    write_checkpoint(out, modality, model, mean, std, feature_fps, trained_record(config.steps, final),
+                     config.half_precision_weights)  # fmt: skip
     return final
 
 
