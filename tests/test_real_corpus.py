@@ -89,3 +89,39 @@ def test_unknown_source_is_one_line_and_exit_2(tmp_path):
     result = run_cli("data", "real", "--out", str(tmp_path / "x"), "--sources", "no-such-source", "--no-retarget")
     assert result.returncode == 2, result.stderr
     assert "unknown real source 'no-such-source'" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_segments_take_the_g1s_lengths_and_keep_the_humans_directions():
+    """A human whose proportions differ from the G1's (a shorter torso, longer forearms) comes out
+    with every mapped segment at the G1's length, each pointing where the human's did."""
+    from uniact_core.dataset.real.holosoma_worker import LAFAN_PARENT, match_segments
+
+    joints = ["Hips", *LAFAN_PARENT]  # an unmapped joint too: it must stay where it was
+    rng = np.random.default_rng(0)
+    robot = {name: rng.normal(size=3) for name in LAFAN_PARENT}
+    human = rng.normal(size=(5, len(joints), 3))
+    scale = 0.7
+    out = match_segments(human, joints, robot, scale)
+    mid = lambda p: (p[:, joints.index("LeftUpLeg")] + p[:, joints.index("RightUpLeg")]) / 2
+    assert np.allclose(out[:, 0], human[:, 0])
+    for name, parent in LAFAN_PARENT.items():
+        i = joints.index(name)
+        new = out[:, i] - (mid(out) if parent is None else out[:, joints.index(parent)])
+        old = human[:, i] - (mid(human) if parent is None else human[:, joints.index(parent)])
+        robot_parent = (robot["LeftUpLeg"] + robot["RightUpLeg"]) / 2 if parent is None else robot[parent]
+        assert np.allclose(np.linalg.norm(new, axis=1) * scale, np.linalg.norm(robot[name] - robot_parent))
+        assert np.allclose(new / np.linalg.norm(new, axis=1, keepdims=True), old / np.linalg.norm(old, axis=1, keepdims=True))
+    # the hip midpoint, which carries the root motion, does not move
+    assert np.allclose(mid(out), mid(human))
+
+
+def test_upright_spine_turns_the_lafan_rest_pose_spine_straight_up_and_keeps_its_length():
+    from uniact_core.dataset.real.holosoma_worker import LAFAN_SPINE_REST_BACK, upright_spine
+
+    joints = ["LeftUpLeg", "RightUpLeg", "Spine1"]
+    back = LAFAN_SPINE_REST_BACK
+    assert np.degrees(back) == pytest.approx(13.0, abs=0.1)
+    # facing +x, left is +y: the rest pose puts Spine1 behind the vertical through the hips
+    rest = np.array([[[0.0, 0.1, 1.0], [0.0, -0.1, 1.0], [-0.2 * np.sin(back), 0.0, 1.0 + 0.2 * np.cos(back)]]])
+    out = upright_spine(rest, joints)
+    assert np.allclose(out[0, 2], [0.0, 0.0, 1.2]) and np.allclose(out[0, :2], rest[0, :2])

@@ -107,8 +107,16 @@ def input_file(entry: RealSource, package: Path) -> Path:
     return target
 
 
+#: Raised when a kind's retargeting changes: its pieces then go to a folder of their own, so a build
+#: redoes them and never assembles one corpus from two methods. bvh 2: every segment at the G1's
+#: length and Spine1 turned upright (holosoma_worker.match_segments, upright_spine).
+RETARGET_REVISION = {"bvh": 2}
+
+
 def piece_path(entry: RealSource, start: int, stop: int) -> Path:
-    return real_root() / "retarget" / entry.name / f"{start:06d}-{stop:06d}.npz"
+    revision = RETARGET_REVISION.get(entry.kind, 1)
+    folder = entry.name if revision == 1 else f"{entry.name}.r{revision}"
+    return real_root() / "retarget" / folder / f"{start:06d}-{stop:06d}.npz"
 
 
 @dataclass
@@ -323,7 +331,7 @@ def assemble(out: Path, entries: Sequence[RealSource], say: Callable[[str], None
     if not samples:
         raise UniactInputError("no retargeted pieces yet: run `uniact data real` without --no-retarget first")
     info = {"name": "real-g1", "scale": "real", "sources": [e.name for e in entries], "missing": missing,
-            "max_pieces": max_pieces}  # fmt: skip
+            "max_pieces": max_pieces, "retarget_revision": RETARGET_REVISION}  # fmt: skip
     write_dataset(out, samples, info, seed=0, splits=splits)
     for line in missing:
         say(f"not yet retargeted: {line}")

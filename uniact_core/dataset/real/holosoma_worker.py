@@ -46,16 +46,62 @@ def leg_length(points: dict[str, np.ndarray], hip: str, knee: str, ankle: str) -
     return float(np.linalg.norm(points[knee] - points[hip]) + np.linalg.norm(points[ankle] - points[knee]))
 
 
-def robot_leg_length(xml: str) -> float:
-    """Hip → knee → ankle of the retargeter's own G1 model at the zero pose (the bodies LAFAN maps to)."""
+def robot_points(xml: str, mapping: dict[str, str]) -> dict[str, np.ndarray]:
+    """Where the retargeter's own G1 model puts each mapped body at the zero pose, by human joint name."""
     import mujoco
 
     model = mujoco.MjModel.from_xml_path(xml)
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
-    names = ("left_hip_pitch_link", "left_knee_link", "left_ankle_intermediate_1_link")
-    points = {name: data.xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)].copy() for name in names}
-    return leg_length(points, *names)
+    return {name: data.xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body)].copy() for name, body in mapping.items()}
+
+
+#: The LAFAN1 keypoints holosoma maps to the G1, each after its parent; None: the hip midpoint.
+LAFAN_PARENT = {
+    "LeftUpLeg": None, "RightUpLeg": None, "Spine1": None, "LeftArm": None, "RightArm": None,
+    "LeftForeArm": "LeftArm", "RightForeArm": "RightArm", "LeftHand": "LeftForeArm", "RightHand": "RightForeArm",
+    "LeftLeg": "LeftUpLeg", "RightLeg": "RightUpLeg", "LeftFoot": "LeftLeg", "RightFoot": "RightLeg",
+    "LeftToeBase": "LeftFoot", "RightToeBase": "RightFoot",
+}  # fmt: skip
+#: In the LAFAN1 rest pose Spine1 lies 13.0° behind the line straight up from the hip joints (BVH
+#: offsets in the Hips frame, x up and -y back: UpLeg (0.10, 1.86, ±10.55) cm, Spine (6.90, -2.60, 0),
+#: Spine1 (12.59, 0, 0)); the G1's pelvis contour is straight above its hip-pitch joints.
+LAFAN_SPINE_REST_BACK = float(np.arctan2(1.857840 + 2.603732, 6.901967 + 12.588099 - 0.103456))
+
+
+def hip_midpoint(points: np.ndarray, joints: list[str]) -> np.ndarray:
+    return (points[:, joints.index("LeftUpLeg")] + points[:, joints.index("RightUpLeg")]) / 2
+
+
+def upright_spine(points: np.ndarray, joints: list[str], rest_back: float = LAFAN_SPINE_REST_BACK) -> np.ndarray:
+    """Turn hip midpoint → Spine1 forward about the hip line by the skeleton's rest-pose angle, so a
+    pelvis the human holds upright asks the G1 for an upright pelvis (frames × joints × 3, Z up)."""
+    out = points.copy()
+    mid = hip_midpoint(points, joints)
+    axis = points[:, joints.index("LeftUpLeg")] - points[:, joints.index("RightUpLeg")]  # points left
+    axis /= np.linalg.norm(axis, axis=1, keepdims=True)
+    v = points[:, joints.index("Spine1")] - mid
+    c, s = np.cos(rest_back), np.sin(rest_back)  # Rodrigues about +left: the top turns forward
+    along = np.sum(axis * v, axis=1, keepdims=True) * axis
+    out[:, joints.index("Spine1")] = mid + v * c + np.cross(axis, v) * s + along * (1 - c)
+    return out
+
+
+def match_segments(points: np.ndarray, joints: list[str], robot: dict[str, np.ndarray], scale: float,
+                   parents: dict[str, str | None] = LAFAN_PARENT) -> np.ndarray:  # fmt: skip
+    """Give every segment the G1's length (divided by ``scale``, which the retargeter multiplies in
+    afterwards) and keep the human's directions. One global scale leaves the human's proportions,
+    and the interaction-mesh fit absorbs a torso shorter than the G1's by folding the pelvis back
+    against the waist: the waist then sits at its limit (docs/DATASET.md)."""
+    out = points.copy()
+    mid, robot_mid = hip_midpoint(points, joints), (robot["LeftUpLeg"] + robot["RightUpLeg"]) / 2
+    for name, parent in parents.items():  # parents come first
+        start = mid if parent is None else points[:, joints.index(parent)]
+        placed = mid if parent is None else out[:, joints.index(parent)]
+        length = np.linalg.norm(robot[name] - (robot_mid if parent is None else robot[parent])) / scale
+        v = points[:, joints.index(name)] - start
+        out[:, joints.index(name)] = placed + v / np.maximum(np.linalg.norm(v, axis=1, keepdims=True), 1e-9) * length
+    return out
 
 
 def main() -> int:
@@ -88,11 +134,13 @@ def main() -> int:
             joints = list(constants.DEMO_JOINTS)
             human = bvh_positions(source, joints, first, args.stop)
             frame0 = {name: human[0, i] for i, name in enumerate(joints)}
-            # Scale by leg length: end sites of the head vary between skeletons, legs do not.
-            scale = robot_leg_length(constants.ROBOT_URDF_FILE.replace(".urdf", ".xml")) / leg_length(
-                frame0, "LeftUpLeg", "LeftLeg", "LeftFoot"
-            )
-            human[:, joints.index("Spine1"), 2] -= 0.06  # holosoma's LAFAN spine offset
+            robot = robot_points(constants.ROBOT_URDF_FILE.replace(".urdf", ".xml"), constants.JOINTS_MAPPING)
+            # Root motion scales by leg length (end sites of the head vary between skeletons, legs do
+            # not); each segment then takes the G1's length. This replaces holosoma's fixed 6 cm drop
+            # of Spine1, which with one scale left the waist pinned at its limit.
+            leg = ("LeftUpLeg", "LeftLeg", "LeftFoot")
+            scale = leg_length(robot, *leg) / leg_length(frame0, *leg)
+            human = match_segments(upright_spine(human, joints), joints, robot, scale)
             object_poses = np.tile(np.array([[1.0, 0, 0, 0, 0, 0, 0]]), (len(human), 1))
             return human, object_poses, scale
         human, object_poses, scale = original_loader(
