@@ -4,6 +4,7 @@ import json
 
 import numpy as np
 import pytest
+import torch
 from uniact_fsq.training import train_tokenizer, training_config
 from uniact_motion import MotionTokenizer
 
@@ -96,7 +97,7 @@ def test_cli_trains_on_several_datasets_with_augmentation_and_never_on_eval_clip
     snapshot = json.loads((out / "step_3" / "config.json").read_text())["trained"]
     assert snapshot["steps"] == 3 and snapshot["schedule_steps"] == 6
     assert MotionTokenizer(checkpoint=out / "step_3").encode(MotionClip(clips(1)[0], 30.0)).size > 0
-    assert not (out / "step_6").exists()  # the final checkpoint is OUT itself
+    assert not (out / "step_6").exists() and not (out / "step_0").exists()  # the final checkpoint is OUT itself
     saved = json.loads((out / "config.json").read_text())
     trained = saved["trained"]
     assert trained["train_clips"] == 4 + 3 and trained["val_clips"] == 2 and trained["augment"] is True
@@ -121,3 +122,22 @@ def test_per_feature_scale_gives_each_feature_its_own_std():
     _, shared = _stats([x[:200], x[200:]], shared_scale=True)
     assert np.allclose(own, x.std(axis=0), rtol=1e-4)
     assert np.allclose(shared, np.sqrt((x.std(axis=0) ** 2).mean()), rtol=1e-4) and np.ptp(shared) == 0
+
+
+def test_a_run_resumed_at_a_snapshot_step_writes_that_snapshot_first(tmp_path):
+    """A run started without --snapshot-every and resumed with it at step 20 of 40 gives step_20 the
+    very model the interrupted run had there, so recipes already under way can be compared."""
+    data = clips()
+
+    def interrupt(step, _):
+        if step == 20:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        train_tokenizer("motion", data, data[:2], 30.0, config(steps=40), tmp_path / "run", progress=interrupt)
+    state = torch.load(tmp_path / "run" / "train_state.pt", weights_only=False)
+    train_tokenizer("motion", data, data[:2], 30.0, config(steps=40, snapshot_every=20), tmp_path / "run")
+    snapshot = json.loads((tmp_path / "run" / "step_20" / "config.json").read_text())["trained"]
+    assert snapshot["steps"] == 20 and snapshot["schedule_steps"] == 40
+    weights = torch.load(tmp_path / "run" / "step_20" / "model.pt")
+    assert all(np.allclose(weights[k].float().numpy(), v.half().float().numpy()) for k, v in state["model"].items())

@@ -184,8 +184,17 @@ def train_tokenizer(
             "seconds": round(time.perf_counter() - started, 1), "val": val, **config.extra,
         }  # fmt: skip
 
+    def snapshot() -> None:
+        """A usable checkpoint of a run with a longer schedule (its record says so)."""
+        folder = out / f"step_{step}"
+        if not (config.snapshot_every and step) or step % config.snapshot_every or step >= config.steps or folder.exists():
+            return
+        record = trained_record(step, evaluate(model, val_n)) | {"schedule_steps": config.steps}
+        write_checkpoint(folder, modality, model, mean, std, feature_fps, record, config.half_precision_weights)
+
     started = time.perf_counter()
     metrics: dict = {}
+    snapshot()  # a run resumed at a multiple of snapshot_every, started without the option
     model.train()
     while step < config.steps:
         if augment is None:
@@ -215,11 +224,7 @@ def train_tokenizer(
             metrics |= {f"val_{k}": v for k, v in evaluate(model, val_n).items()}
         if step % config.checkpoint_every == 0 or step == config.steps:
             save_state()
-        if config.snapshot_every and step % config.snapshot_every == 0 and step < config.steps:
-            # A snapshot of a run with a longer schedule: its record says so.
-            record = trained_record(step, evaluate(model, val_n)) | {"schedule_steps": config.steps}
-            write_checkpoint(out / f"step_{step}", modality, model, mean, std, feature_fps, record,
-                             config.half_precision_weights)  # fmt: skip
+        snapshot()
         if progress:
             progress(step, metrics)
 
