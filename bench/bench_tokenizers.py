@@ -5,7 +5,8 @@
 
 Each ``--data`` is reported on its own, the first first: held-out clips only (split ``test``, and
 ``eval`` — the real corpus's evaluation clip). Beside every tokenizer: the mean-pose baseline (each
-clip replaced by its own mean pose) and how much the output moves (joint std) against the input.
+clip replaced by its own mean pose), linear baselines (``--pca``: k principal directions of the
+training frames) and how much the output moves (joint std) against the input.
 Reconstruction: joint RMSE (rad), MPJPE (cm, root-relative, FK of the core
 model), joint-velocity error (rad/s), codebook usage and perplexity. Robustness (the kinematic
 half of the paper's Table 2): the noise model at ×1, ×2, ×4, ×8; error of the noisy input vs the
@@ -64,6 +65,22 @@ def mean_pose_baseline(clips: list[MotionClip]) -> dict[str, float]:
     kin = G1Kinematics()
     rows = [errors(kin, c.dof_pos, np.repeat(c.dof_pos.mean(axis=0, keepdims=True), c.num_frames, axis=0)) for c in clips]
     return mean_dicts(rows) | {"input_std_rad": float(np.mean([motion_std(c.dof_pos) for c in clips]))}
+
+
+def linear_baselines(data: Path, clips: list[MotionClip], dims: list[int]) -> dict[int, dict[str, float]]:
+    """A peer with no learning beyond a basis: each frame projected onto the first k principal
+    directions of the dataset's training frames. The k at which it reaches an error says how many
+    numbers per frame that error takes on this motion (a token carries len(levels) per downsample frames)."""
+    dataset = Dataset(data)
+    train = np.concatenate([dataset.motion(r).resample(30.0).dof_pos for r in dataset.select(modality="motion", split="train")])
+    mean = train.mean(axis=0)
+    _, _, basis = np.linalg.svd(train - mean, full_matrices=False)
+    kin = G1Kinematics()
+    out = {}
+    for k in dims:
+        project = basis[:k].T @ basis[:k]
+        out[k] = mean_dicts([errors(kin, c.dof_pos, (c.dof_pos - mean) @ project + mean) for c in clips])
+    return out
 
 
 def semantic(evaluator, clips: list[MotionClip], texts: list[str | None], decoded: list[MotionClip]) -> dict[str, float]:
@@ -156,13 +173,17 @@ def _label(r: dict) -> str:
     return r.get("label") or Path(r["checkpoint"]).name
 
 
-def markdown(results: list[dict], title: str = "held-out clips", baseline: dict | None = None) -> str:
+def markdown(results: list[dict], title: str = "held-out clips", baseline: dict | None = None,
+             linear: dict | None = None) -> str:  # fmt: skip
     lines = [f"### Reconstruction ({title})", "",
              "| tokenizer | codes | ds | joint RMSE (rad) | MPJPE (cm) | vel. err (rad/s) | output / input std (rad) | codes used | perplexity |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
     if baseline:
         lines.append(f"| mean pose of each clip | – | – | {baseline['joint_rmse_rad']:.4f} | {baseline['mpjpe_cm']:.2f} | "
                      f"{baseline['vel_err_rad_s']:.3f} | 0 / {baseline['input_std_rad']:.3f} | – | – |")  # fmt: skip
+    for k, m in (linear or {}).items():
+        lines.append(f"| linear: {k} numbers per frame (PCA of the train split) | – | – | {m['joint_rmse_rad']:.4f} | "
+                     f"{m['mpjpe_cm']:.2f} | {m['vel_err_rad_s']:.3f} | – | – | – |")  # fmt: skip
     for r in results:
         m = r["reconstruction"]
         std = f"{m['output_std_rad']:.3f} / {baseline['input_std_rad']:.3f}" if baseline else f"{m['output_std_rad']:.3f}"
@@ -212,6 +233,7 @@ def main() -> None:
     parser.add_argument("--noise", default="1,2,4,8")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--evaluator", type=Path, help="also score reconstructions with this evaluator (FID, text R@1)")
+    parser.add_argument("--pca", default="5,10,20", help="linear baselines: numbers per frame, comma-separated ('' for none)")
     parser.add_argument("--json-out", type=Path)
     args = parser.parse_args()
     evaluator = None
@@ -226,9 +248,10 @@ def main() -> None:
         for i, r in enumerate(results):
             r["label"] = args.labels[i] if args.labels else None
         baseline = mean_pose_baseline(clips)
+        linear = linear_baselines(data, clips, [int(k) for k in args.pca.split(",") if k])
         print(f"## {data} ({len(clips)} held-out clips)\n")
-        print(markdown(results, f"{Dataset(data).info.get('name')}, held out", baseline) + "\n")
-        report.append({"data": str(data), "clips": len(clips), "mean_pose": baseline, "results": results})
+        print(markdown(results, f"{Dataset(data).info.get('name')}, held out", baseline, linear) + "\n")
+        report.append({"data": str(data), "clips": len(clips), "mean_pose": baseline, "linear": linear, "results": results})
     if args.json_out:
         args.json_out.write_text(json.dumps(report, indent=2))
 
