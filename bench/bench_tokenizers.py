@@ -72,7 +72,7 @@ def linear_baselines(data: Path, clips: list[MotionClip], dims: list[int]) -> di
     directions of the dataset's training frames. The k at which it reaches an error says how many
     numbers per frame that error takes on this motion (a token carries len(levels) per downsample frames)."""
     dataset = Dataset(data)
-    train = np.concatenate([dataset.motion(r).resample(30.0).dof_pos for r in dataset.select(modality="motion", split="train")])
+    train = np.concatenate([dataset.motion(r).resample(30.0).dof_pos for r in dataset.select(split="train")])
     mean = train.mean(axis=0)
     _, _, basis = np.linalg.svd(train - mean, full_matrices=False)
     kin = G1Kinematics()
