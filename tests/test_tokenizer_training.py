@@ -108,20 +108,23 @@ def test_cli_trains_on_several_datasets_with_augmentation_and_never_on_eval_clip
     assert np.allclose(stats["mean"], expected.mean(axis=0), atol=1e-5)  # the eval clip is not in the statistics
     # motion normalises every joint by one scale (the RMS of the joints' stds), recorded in the checkpoint
     per_joint = expected.std(axis=0)
-    assert trained["shared_scale"] is True
+    assert trained["scale_sharing"] == 1.0
     assert np.allclose(stats["std"], np.sqrt((per_joint**2).mean()), rtol=1e-4)
     assert trained["lr"] == pytest.approx(3e-4)
 
 
-def test_per_feature_scale_gives_each_feature_its_own_std():
+def test_scale_sharing_runs_from_each_features_own_std_to_one_common_scale():
     from uniact_fsq.training import _stats
 
     rng = np.random.default_rng(0)
     x = rng.standard_normal((500, 3)) * np.array([0.01, 0.1, 1.0])
     _, own = _stats([x[:200], x[200:]])
-    _, shared = _stats([x[:200], x[200:]], shared_scale=True)
+    _, shared = _stats([x[:200], x[200:]], sharing=1.0)
+    _, half = _stats([x[:200], x[200:]], sharing=0.5)
+    common = np.sqrt((x.std(axis=0) ** 2).mean())
     assert np.allclose(own, x.std(axis=0), rtol=1e-4)
-    assert np.allclose(shared, np.sqrt((x.std(axis=0) ** 2).mean()), rtol=1e-4) and np.ptp(shared) == 0
+    assert np.allclose(shared, common, rtol=1e-4) and np.ptp(shared) == 0
+    assert np.allclose(half, np.sqrt(x.std(axis=0) * common), rtol=1e-4)  # the geometric mean of the two
 
 
 def test_a_run_resumed_at_a_snapshot_step_writes_that_snapshot_first(tmp_path):

@@ -36,8 +36,8 @@ def train_tokenizer_command(
     eval_every: int = typer.Option(250, "--eval-every", min=1, help="Steps between validation passes."),
     snapshot_every: int = typer.Option(0, "--snapshot-every", min=0,
         help="Also write a usable checkpoint OUT/step_N every this many steps (0: never)."),
-    shared_scale: bool | None = typer.Option(None, "--shared-scale/--per-feature-scale",
-        help="Normalise features by one common std or each by its own [default: the modality's]."),
+    scale_sharing: float | None = typer.Option(None, "--scale-sharing", min=0.0, max=1.0,
+        help="0: each feature normalised by its own std, 1: all by one common scale, between: a blend [default: the modality's]."),
 ) -> None:
     """Train an FSQ tokenizer on a dataset; resumable (run the same command again)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -58,15 +58,15 @@ def train_tokenizer_command(
     augmentation = tokenizer.training_augmentation() if augment else None
     if augment and augmentation is None:
         raise UniactInputError(f"modality {modality!r} has no training augmentation")
-    shared = tokenizer.shared_feature_scale if shared_scale is None else shared_scale
+    sharing = tokenizer.scale_sharing if scale_sharing is None else scale_sharing
     level_list = tuple(int(x) for x in levels.split(",")) if levels else tuple(tokenizer.default_levels)
     config = training_config(
         levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
         seed=seed, batch_size=batch_size, window=window, lr=lr, causal_encoder=causal_encoder, denoise=denoise,
         denoise_max_scale=denoise_scale,
-        eval_every=eval_every, snapshot_every=snapshot_every, shared_scale=shared,
+        eval_every=eval_every, snapshot_every=snapshot_every, scale_sharing=sharing,
         extra={"data": [str(d) for d in data], "datasets": [d.provenance() for d in datasets], "augment": augment, "share": share,
-               "shared_scale": shared},
+               "scale_sharing": sharing},
     )  # fmt: skip
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                   TimeRemainingColumn(), console=console) as bar:  # fmt: skip

@@ -33,10 +33,11 @@ class FSQTokenizer(ModalityTokenizer):
     feature_fps: ClassVar[float] = 30.0
     feature_dim: ClassVar[int]
     default_downsample: ClassVar[int] = 2
-    #: Normalise every feature by one common scale instead of its own std: right when the
-    #: features share a unit and the error that matters is in that unit (joint angles in rad),
-    #: where per-feature scaling would spend the codes on joints that barely move.
-    shared_feature_scale: ClassVar[bool] = False
+    #: How far features share one normalisation scale: 0 divides each by its own std, 1 all by one
+    #: common scale (the RMS of the stds), in between a geometric blend of the two. 1 suits features
+    #: that share a unit when the error that matters is in that unit; but then a feature that moves
+    #: little weighs little, and its small deliberate moves are the first thing the codes drop.
+    scale_sharing: ClassVar[float] = 0.0
 
     def __init__(self, checkpoint: str | os.PathLike | None = None):
         self.checkpoint = Path(checkpoint) if checkpoint else tokenizer_checkpoint(self.name)

@@ -53,22 +53,22 @@ class TokenizerTraining:
     # window, so quantization learns to map noisy references back to clean ones.
     denoise: float = 0.0
     denoise_max_scale: float = 4.0
-    shared_scale: bool = False  # one std for all features (see FSQTokenizer.shared_feature_scale)
+    scale_sharing: float = 0.0  # 0: each feature's own std, 1: one common scale (FSQTokenizer.scale_sharing)
     extra: dict = field(default_factory=dict)
 
 
 def _stats(features: list[np.ndarray], clip_weights: np.ndarray | None = None,
-           shared_scale: bool = False) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
-    """Per-feature mean and std of the frames training windows are drawn from (weighted like them);
-    with ``shared_scale`` every feature gets the root-mean-square of those stds."""
+           sharing: float = 0.0) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """Per-feature mean and scale of the frames training windows are drawn from (weighted like
+    them): each feature's std to the power ``1 - sharing`` times the stds' root-mean-square to the
+    power ``sharing`` (1: one scale for all)."""
     stacked = np.concatenate(features, axis=0).astype(np.float64)
     weights = None if clip_weights is None else np.repeat(clip_weights, [len(f) for f in features])
     mean = np.average(stacked, axis=0, weights=weights)
     std = np.sqrt(np.average((stacked - mean) ** 2, axis=0, weights=weights))
-    if shared_scale:
-        std = np.full_like(std, np.sqrt((std**2).mean()))
     # Constant features (e.g. a joint no clip moves) would divide by ~0.
     std = np.maximum(std, 1e-3)
+    std = std ** (1.0 - sharing) * np.sqrt((std**2).mean()) ** sharing
     return mean.astype(np.float32), std.astype(np.float32)
 
 
@@ -141,7 +141,7 @@ def train_tokenizer(
     out = Path(out)
     torch.manual_seed(config.seed)
     rng = np.random.default_rng(config.seed)
-    mean, std = _stats(train, clip_weights, config.shared_scale)
+    mean, std = _stats(train, clip_weights, config.scale_sharing)
     norm = lambda clips: [((c - mean) / std).astype(np.float32) for c in clips]
     val_n = norm(val or train[:8])
     train_raw = [np.asarray(c, dtype=np.float32) for c in train]

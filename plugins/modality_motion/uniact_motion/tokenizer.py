@@ -26,7 +26,7 @@ class MotionTokenizer(FSQTokenizer):
     feature_dim = 29
     # Joint angles share a unit and the error that matters is in rad (docs/BENCHMARKS.md: on
     # UA-Net-mini test 0.080 vs 0.104 rad with per-joint scaling, same data and steps).
-    shared_feature_scale = True
+    scale_sharing = 1.0
 
     def features(self, raw: Any) -> np.ndarray:
         clip = self.load(raw) if isinstance(raw, (str, os.PathLike)) else raw
