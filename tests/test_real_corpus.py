@@ -93,18 +93,19 @@ def test_unknown_source_is_one_line_and_exit_2(tmp_path):
 
 def test_segments_take_the_g1s_lengths_and_keep_the_humans_directions():
     """A human whose proportions differ from the G1's (a shorter torso, longer forearms) comes out
-    with every mapped segment at the G1's length, each pointing where the human's did."""
-    from uniact_core.dataset.real.holosoma_worker import LAFAN_PARENT, match_segments
+    with every upper-body segment at the G1's length, each pointing where the human's did, and
+    the legs and the hip midpoint untouched."""
+    from uniact_core.dataset.real.holosoma_worker import LAFAN_UPPER_BODY, match_segments
 
-    joints = ["Hips", *LAFAN_PARENT]  # an unmapped joint too: it must stay where it was
+    joints = ["Hips", "LeftUpLeg", "RightUpLeg", "LeftLeg", *LAFAN_UPPER_BODY]  # the rest must stay where it was
     rng = np.random.default_rng(0)
-    robot = {name: rng.normal(size=3) for name in LAFAN_PARENT}
+    robot = {name: rng.normal(size=3) for name in joints}
     human = rng.normal(size=(5, len(joints), 3))
     scale = 0.7
     out = match_segments(human, joints, robot, scale)
     mid = lambda p: (p[:, joints.index("LeftUpLeg")] + p[:, joints.index("RightUpLeg")]) / 2
-    assert np.allclose(out[:, 0], human[:, 0])
-    for name, parent in LAFAN_PARENT.items():
+    assert np.allclose(out[:, :4], human[:, :4])
+    for name, parent in LAFAN_UPPER_BODY.items():
         i = joints.index(name)
         new = out[:, i] - (mid(out) if parent is None else out[:, joints.index(parent)])
         old = human[:, i] - (mid(human) if parent is None else human[:, joints.index(parent)])

@@ -56,12 +56,12 @@ def robot_points(xml: str, mapping: dict[str, str]) -> dict[str, np.ndarray]:
     return {name: data.xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body)].copy() for name, body in mapping.items()}
 
 
-#: The LAFAN1 keypoints holosoma maps to the G1, each after its parent; None: the hip midpoint.
-LAFAN_PARENT = {
-    "LeftUpLeg": None, "RightUpLeg": None, "Spine1": None, "LeftArm": None, "RightArm": None,
+#: The LAFAN1 upper-body keypoints holosoma maps to the G1, each after its parent (None: the hip
+#: midpoint). The legs keep the one leg-length scale: at the G1's own segment lengths the feet land
+#: narrower than its stance and the ankles roll to their limits (docs/DATASET.md).
+LAFAN_UPPER_BODY = {
+    "Spine1": None, "LeftArm": None, "RightArm": None,
     "LeftForeArm": "LeftArm", "RightForeArm": "RightArm", "LeftHand": "LeftForeArm", "RightHand": "RightForeArm",
-    "LeftLeg": "LeftUpLeg", "RightLeg": "RightUpLeg", "LeftFoot": "LeftLeg", "RightFoot": "RightLeg",
-    "LeftToeBase": "LeftFoot", "RightToeBase": "RightFoot",
 }  # fmt: skip
 #: In the LAFAN1 rest pose Spine1 lies 13.0° behind the line straight up from the hip joints (BVH
 #: offsets in the Hips frame, x up and -y back: UpLeg (0.10, 1.86, ±10.55) cm, Spine (6.90, -2.60, 0),
@@ -88,11 +88,11 @@ def upright_spine(points: np.ndarray, joints: list[str], rest_back: float = LAFA
 
 
 def match_segments(points: np.ndarray, joints: list[str], robot: dict[str, np.ndarray], scale: float,
-                   parents: dict[str, str | None] = LAFAN_PARENT) -> np.ndarray:  # fmt: skip
-    """Give every segment the G1's length (divided by ``scale``, which the retargeter multiplies in
-    afterwards) and keep the human's directions. One global scale leaves the human's proportions,
-    and the interaction-mesh fit absorbs a torso shorter than the G1's by folding the pelvis back
-    against the waist: the waist then sits at its limit (docs/DATASET.md)."""
+                   parents: dict[str, str | None] = LAFAN_UPPER_BODY) -> np.ndarray:  # fmt: skip
+    """Give each segment in ``parents`` the G1's length (divided by ``scale``, which the retargeter
+    multiplies in afterwards) and keep the human's directions. One global scale leaves the human's
+    proportions, and the interaction-mesh fit absorbs a torso shorter than the G1's by folding the
+    pelvis back against the waist: the waist then sits at its limit (docs/DATASET.md)."""
     out = points.copy()
     mid, robot_mid = hip_midpoint(points, joints), (robot["LeftUpLeg"] + robot["RightUpLeg"]) / 2
     for name, parent in parents.items():  # parents come first
@@ -135,9 +135,9 @@ def main() -> int:
             human = bvh_positions(source, joints, first, args.stop)
             frame0 = {name: human[0, i] for i, name in enumerate(joints)}
             robot = robot_points(constants.ROBOT_URDF_FILE.replace(".urdf", ".xml"), constants.JOINTS_MAPPING)
-            # Root motion scales by leg length (end sites of the head vary between skeletons, legs do
-            # not); each segment then takes the G1's length. This replaces holosoma's fixed 6 cm drop
-            # of Spine1, which with one scale left the waist pinned at its limit.
+            # Everything scales by leg length (end sites of the head vary between skeletons, legs do
+            # not); the upper body's segments then take the G1's lengths. This replaces holosoma's
+            # fixed 6 cm drop of Spine1, which with one scale left the waist pinned at its limit.
             leg = ("LeftUpLeg", "LeftLeg", "LeftFoot")
             scale = leg_length(robot, *leg) / leg_length(frame0, *leg)
             human = match_segments(upright_spine(human, joints), joints, robot, scale)
