@@ -108,8 +108,8 @@ def input_file(entry: RealSource, package: Path) -> Path:
 
 
 #: Raised when a kind's retargeting changes: its pieces then go to a folder of their own, so a build
-#: redoes them and never assembles one corpus from two methods. bvh 2: every segment at the G1's
-#: length and Spine1 turned upright (holosoma_worker.match_segments, upright_spine).
+#: redoes them and never assembles one corpus from two methods. bvh 2: the upper body's segments at
+#: the G1's lengths and Spine1 turned upright (holosoma_worker.match_segments, upright_spine).
 RETARGET_REVISION = {"bvh": 2}
 
 
