@@ -126,3 +126,20 @@ def test_upright_spine_turns_the_lafan_rest_pose_spine_straight_up_and_keeps_its
     rest = np.array([[[0.0, 0.1, 1.0], [0.0, -0.1, 1.0], [-0.2 * np.sin(back), 0.0, 1.0 + 0.2 * np.cos(back)]]])
     out = upright_spine(rest, joints)
     assert np.allclose(out[0, 2], [0.0, 0.0, 1.2]) and np.allclose(out[0, :2], rest[0, :2])
+
+
+def test_pieces_of_a_new_retargeting_revision_live_apart_from_the_old(tmp_path, monkeypatch):
+    """A build after the BVH retargeting changed redoes those pieces instead of reusing the old
+    ones, and keeps the other kinds' pieces where they were."""
+    from uniact_core.dataset.real.build import RETARGET_REVISION
+
+    monkeypatch.setenv("UNIACT_CACHE", str(tmp_path))
+    bvh, smplh = source("lafan-test"), source("omomo-sub10-largebox-049")
+    assert RETARGET_REVISION["bvh"] >= 2 and "smplh" not in RETARGET_REVISION
+    assert piece_path(bvh, 0, 300).parent.name == f"lafan-test.r{RETARGET_REVISION['bvh']}"
+    assert piece_path(smplh, 0, 222).parent.name == "omomo-sub10-largebox-049"
+    old = tmp_path / "real" / "retarget" / "lafan-test" / "000000-000300.npz"  # a revision-1 piece
+    old.parent.mkdir(parents=True)
+    old.write_bytes(b"")
+    assert old.parent.parent == piece_path(smplh, 0, 222).parent.parent and old != piece_path(bvh, 0, 300)
+    assert next_pending(build_order([bvh], 1)) is not None
