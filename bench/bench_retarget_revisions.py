@@ -19,10 +19,13 @@ from uniact_core.dataset import Dataset
 from uniact_core.evaluation.tracking import pieces
 
 
-def windows(path: str, starts: set[int], seconds: float) -> list[tuple[str, str, object]]:
-    dataset = Dataset(path)
+def held_out_pieces(dataset: Dataset) -> dict[int, object]:
+    return {record.labels["start_frame"]: record for record in dataset.select(modality="motion", split="test")}
+
+
+def windows(dataset: Dataset, starts: set[int], seconds: float) -> list[tuple[str, str, object]]:
     return [("real-test", f"{record.labels['source']}@{record.labels['start_frame']}-{i}", piece)
-            for record in dataset.select(modality="motion", split="test") if record.labels["start_frame"] in starts
+            for start, record in held_out_pieces(dataset).items() if start in starts
             for i, piece in enumerate(pieces(dataset.motion(record), seconds, keep_root=True))]  # fmt: skip
 
 
@@ -34,11 +37,11 @@ def main() -> None:
     parser.add_argument("--seconds", type=float, default=10.0)
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
-    starts = [{r.labels["start_frame"] for r in Dataset(p).select(modality="motion", split="test")} for p in (args.old, args.new)]
-    common = starts[0] & starts[1]
+    datasets = {"old": Dataset(args.old), "new": Dataset(args.new)}
+    common = set(held_out_pieces(datasets["old"])) & set(held_out_pieces(datasets["new"]))
     print(f"{len(common)} test pieces in both")
     for label, path in (("old", args.old), ("new", args.new)):
-        out = evaluate(args.tracker, None, windows(path, common, args.seconds), workers=args.workers)
+        out = evaluate(args.tracker, None, windows(datasets[label], common, args.seconds), workers=args.workers)
         group = out["groups"]["real-test"]
         print(label, path, json.dumps({k: round(v, 3) for k, v in group.items()}))
         print("   seconds tracked:", [round(r["tracked_s"], 1) for r in out["runs"]])

@@ -76,14 +76,14 @@ def hip_midpoint(points: np.ndarray, joints: list[str]) -> np.ndarray:
 def upright_spine(points: np.ndarray, joints: list[str], rest_back: float = LAFAN_SPINE_REST_BACK) -> np.ndarray:
     """Turn hip midpoint → Spine1 forward about the hip line by the skeleton's rest-pose angle, so a
     pelvis the human holds upright asks the G1 for an upright pelvis (frames × joints × 3, Z up)."""
+    from scipy.spatial.transform import Rotation
+
     out = points.copy()
     mid = hip_midpoint(points, joints)
-    axis = points[:, joints.index("LeftUpLeg")] - points[:, joints.index("RightUpLeg")]  # points left
-    axis /= np.linalg.norm(axis, axis=1, keepdims=True)
-    v = points[:, joints.index("Spine1")] - mid
-    c, s = np.cos(rest_back), np.sin(rest_back)  # Rodrigues about +left: the top turns forward
-    along = np.sum(axis * v, axis=1, keepdims=True) * axis
-    out[:, joints.index("Spine1")] = mid + v * c + np.cross(axis, v) * s + along * (1 - c)
+    left = points[:, joints.index("LeftUpLeg")] - points[:, joints.index("RightUpLeg")]
+    # A positive turn about the left-pointing axis takes up towards forward (left × up).
+    turn = Rotation.from_rotvec(left / np.linalg.norm(left, axis=1, keepdims=True) * rest_back)
+    out[:, joints.index("Spine1")] = mid + turn.apply(points[:, joints.index("Spine1")] - mid)
     return out
 
 
