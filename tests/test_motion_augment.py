@@ -44,3 +44,21 @@ def test_augmentation_keeps_shape_limits_and_motion():
     fast = MotionAugmentation(mirror=0.0, speed=(1.25, 1.25), amplitude=(1.0, 1.0))(window, 64, np.random.default_rng(2))
     speed = lambda x: np.abs(np.diff(x, axis=1)).mean()
     assert speed(fast) / speed(slow) > 1.4  # 1.25 / 0.8 = 1.56
+
+
+def test_waist_swap_takes_another_windows_waist_and_leaves_the_rest():
+    """With ``waist_swap`` a window's three waist joints come from another window of the batch, so a
+    decoder cannot learn to predict the waist from the body; every other joint stays its own."""
+    from uniact_motion.augment import waist_columns
+
+    names = g1().joint_names
+    assert [names[j] for j in waist_columns()] == ["waist_yaw_joint", "waist_roll_joint", "waist_pitch_joint"]
+    windows = np.zeros((6, 40, 29), dtype=np.float32) + (np.arange(6, dtype=np.float32) * 0.01)[:, None, None]
+    keep = {"mirror": 0.0, "speed": (1.0, 1.0), "amplitude": (1.0, 1.0)}
+    out = MotionAugmentation(waist_swap=1.0, **keep)(windows, 32, np.random.default_rng(0))
+    rest = np.setdiff1d(np.arange(29), waist_columns())
+    assert np.allclose(out[:, :, rest], windows[:, :32, rest])
+    donor = out[:, 0, waist_columns()[0]] / 0.01
+    assert np.allclose(out[:, :, waist_columns()], donor.reshape(6, 1, 1) * 0.01)  # one donor per window
+    assert (np.rint(donor) != np.arange(6)).all()  # never its own waist
+    assert np.allclose(MotionAugmentation(**keep)(windows, 32, np.random.default_rng(0)), windows[:, :32])  # off by default

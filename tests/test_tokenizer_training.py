@@ -114,13 +114,12 @@ def test_cli_trains_on_several_datasets_with_augmentation_and_never_on_eval_clip
 
 
 def test_scale_sharing_runs_from_each_features_own_std_to_one_common_scale():
-    from uniact_fsq.training import _stats
+    from uniact_fsq.training import _shared_scale, _stats
 
     rng = np.random.default_rng(0)
     x = rng.standard_normal((500, 3)) * np.array([0.01, 0.1, 1.0])
-    _, own = _stats([x[:200], x[200:]])
-    _, shared = _stats([x[:200], x[200:]], sharing=1.0)
-    _, half = _stats([x[:200], x[200:]], sharing=0.5)
+    _, std = _stats([x[:200], x[200:]])
+    own, shared, half = (_shared_scale(std, sharing) for sharing in (0.0, 1.0, 0.5))
     common = np.sqrt((x.std(axis=0) ** 2).mean())
     assert np.allclose(own, x.std(axis=0), rtol=1e-4)
     assert np.allclose(shared, common, rtol=1e-4) and np.ptp(shared) == 0
@@ -144,3 +143,54 @@ def test_a_run_resumed_at_a_snapshot_step_writes_that_snapshot_first(tmp_path):
     assert snapshot["steps"] == 20 and snapshot["schedule_steps"] == 40
     weights = torch.load(tmp_path / "run" / "step_20" / "model.pt")
     assert all(np.allclose(weights[k].float().numpy(), v.half().float().numpy()) for k, v in state["model"].items())
+
+
+def test_augment_options_reach_the_modality_and_unknown_ones_are_refused(tmp_path):
+    tokenizer = MotionTokenizer(checkpoint=tmp_path / "none")
+    augment, _ = tokenizer.training_augmentation(waist_swap=0.25)
+    assert augment.waist_swap == 0.25
+    with pytest.raises(UniactInputError, match="no option 'twist'"):
+        tokenizer.training_augmentation(twist=1.0)
+
+
+def test_motion_error_weights_count_a_waist_error_more_than_a_wrist_error():
+    """``--weigh-errors`` for motion: half joint angle, half the body-position change a joint's error
+    causes; the waist moves the whole upper body, a wrist roll only its hand."""
+    from uniact_core.kinematics import position_sensitivity
+
+    names = list(g1().joint_names)
+    effect = position_sensitivity(np.zeros((1, 29)))
+    assert effect[names.index("waist_pitch_joint")] > 10 * effect[names.index("left_wrist_roll_joint")]
+    assert effect[names.index("left_hip_pitch_joint")] > effect[names.index("left_knee_joint")]
+    weights = MotionTokenizer(checkpoint=None).error_weights(clips(3))
+    assert weights.shape == (29,) and np.isclose(weights.mean(), 1.0) and (weights >= 0.5).all()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--augment", "--augment-option", "waist_swap"], "expected NAME=NUMBER"),
+    (["--augment-option", "waist_swap=0.3"], "needs --augment"),
+    (["--augment", "--augment-option", "twist=1"], "no option 'twist'"),
+])  # fmt: skip
+def test_bad_augment_options_are_refused_in_one_line(tmp_path, args, message):
+    from conftest import run_cli
+
+    result = run_cli("train", "tokenizer", "motion", "--data", str(tmp_path), "--out", str(tmp_path / "t"), *args)
+    assert result.returncode == 2 and message in result.stderr and "Traceback" not in result.stderr
+
+
+def test_error_weights_change_the_loss_and_a_resume_with_other_weights_is_refused(tmp_path):
+    data = clips()
+    heavy = np.ones(29)
+    heavy[0] = 20.0  # one joint's error counts 20x: its reconstruction must get better than unweighted
+    plain = train_tokenizer("motion", data, data[:2], 30.0, config(steps=40), tmp_path / "plain")
+    train_tokenizer("motion", data, data[:2], 30.0, config(steps=40), tmp_path / "heavy", error_weights=heavy)
+
+    def joint_error(out, joint):
+        tok = MotionTokenizer(checkpoint=out)
+        return np.mean([np.abs(tok.decode_features(tok.encode_features(c))[: len(c), joint] - c[:, joint]).mean() for c in data[:4]])
+
+    assert joint_error(tmp_path / "heavy", 0) < joint_error(tmp_path / "plain", 0)
+    assert plain["mse"] > 0
+    (tmp_path / "heavy" / "config.json").unlink()  # as if interrupted: only train_state.pt is left
+    with pytest.raises(UniactInputError, match="another configuration"):
+        train_tokenizer("motion", data, data[:2], 30.0, config(steps=60), tmp_path / "heavy")

@@ -17,6 +17,8 @@ import mujoco
 import numpy as np
 
 from uniact_core.g1_model import (
+    FOOT_SITES,
+    HAND_SITES,
     JOINT_QPOS,
     TORSO_BODY,
     build_model,
@@ -203,6 +205,23 @@ class G1Kinematics:
         of BeyondMimic-style trackers); on the floor without a root."""
         sweep = self._sweep_for(dof_pos, root_pos, root_quat)
         return self._shape(sweep, sweep["points"][:, self._torso], sweep["xquat"][:, self._torso])
+
+
+def position_sensitivity(dof_pos: Array, step: float = 1e-3) -> Array:
+    """Mean squared root-relative displacement (m²) of the G1's bodies, hands and feet per rad²
+    of each joint ``[29]``, to first order (central differences), averaged over ``dof_pos
+    [N, 29]``: how much an error in each joint angle shows in :func:`mpjpe`. A waist joint moves
+    the whole upper body and a wrist almost nothing."""
+    frames = np.asarray(dof_pos, dtype=np.float64).reshape(-1, 29)
+    kinematics = G1Kinematics(g1().body_names + FOOT_SITES + HAND_SITES)
+    offsets = np.concatenate([np.eye(29), -np.eye(29)]) * step
+    total = np.zeros(29)
+    for q in frames:
+        points, _ = kinematics.forward(q + offsets)
+        points = points - points[:, :1]
+        jacobian = (points[:29] - points[29:]) / (2 * step)
+        total += (jacobian**2).sum(axis=-1).mean(axis=-1)
+    return total / len(frames)
 
 
 def mpjpe(body_pos_a: Array, body_pos_b: Array, root_index: int = 0) -> float:

@@ -31,6 +31,8 @@ def train_tokenizer_command(
     denoise_scale: float = typer.Option(4.0, "--denoise-scale", min=0.0,
         help="Largest noise scale of a denoising window (uniform in [0, this]; 1 = the paper's model)."),
     augment: bool = typer.Option(False, "--augment", help="The modality's augmentation (motion: mirroring, speed, amplitude)."),
+    augment_option: list[str] | None = typer.Option(None, "--augment-option",
+        help="NAME=VALUE setting of the modality's augmentation, e.g. waist_swap=0.3 (motion); repeatable."),
     share: list[float] | None = typer.Option(None, "--share", min=0.0,
         help="Share of training windows per --data, in the same order [default: by duration]."),
     eval_every: int = typer.Option(250, "--eval-every", min=1, help="Steps between validation passes."),
@@ -38,6 +40,8 @@ def train_tokenizer_command(
         help="Also write a usable checkpoint OUT/step_N every this many steps (0: never)."),
     scale_sharing: float | None = typer.Option(None, "--scale-sharing", min=0.0, max=1.0,
         help="0: each feature normalised by its own std, 1: all by one common scale, between: a blend [default: the modality's]."),
+    weigh_errors: bool = typer.Option(False, "--weigh-errors",
+        help="Weigh each feature's error by what it costs in the modality's measure (motion: joint angle and body position)."),
 ) -> None:
     """Train an FSQ tokenizer on a dataset; resumable (run the same command again)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -53,11 +57,24 @@ def train_tokenizer_command(
         raise UniactInputError(f"modality {modality!r} has no FSQ tokenizer to train")
     if share and (len(share) != len(data) or sum(share) <= 0):
         raise UniactInputError(f"--share needs one non-negative value per --data ({len(data)}), not all zero")
-    datasets = [Dataset(d) for d in data]
-    out = out or tokenizer_checkpoint(modality)
-    augmentation = tokenizer.training_augmentation() if augment else None
+    options = {}
+    for item in augment_option or []:
+        name, sep, value = item.partition("=")
+        try:
+            options[name.strip()] = float(value)
+        except ValueError:
+            sep = ""
+        if not sep:
+            raise UniactInputError(f"--augment-option {item!r}: expected NAME=NUMBER")
+    if options and not augment:
+        raise UniactInputError("--augment-option needs --augment")
+    augmentation = tokenizer.training_augmentation(**options) if augment else None
     if augment and augmentation is None:
         raise UniactInputError(f"modality {modality!r} has no training augmentation")
+    if weigh_errors and type(tokenizer).error_weights is FSQTokenizer.error_weights:
+        raise UniactInputError(f"modality {modality!r} has no error weights")
+    datasets = [Dataset(d) for d in data]
+    out = out or tokenizer_checkpoint(modality)
     sharing = tokenizer.scale_sharing if scale_sharing is None else scale_sharing
     level_list = tuple(int(x) for x in levels.split(",")) if levels else tuple(tokenizer.default_levels)
     config = training_config(
@@ -65,8 +82,8 @@ def train_tokenizer_command(
         seed=seed, batch_size=batch_size, window=window, lr=lr, causal_encoder=causal_encoder, denoise=denoise,
         denoise_max_scale=denoise_scale,
         eval_every=eval_every, snapshot_every=snapshot_every, scale_sharing=sharing,
-        extra={"data": [str(d) for d in data], "datasets": [d.provenance() for d in datasets], "augment": augment, "share": share,
-               "scale_sharing": sharing},
+        extra={"data": [str(d) for d in data], "datasets": [d.provenance() for d in datasets], "augment": augment, "augment_options": options, "share": share,
+               "scale_sharing": sharing, "weigh_errors": weigh_errors},
     )  # fmt: skip
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                   TimeRemainingColumn(), console=console) as bar:  # fmt: skip
@@ -94,6 +111,8 @@ def train_tokenizer_command(
             totals = np.bincount(owner, weights=frames, minlength=len(datasets))
             weights = np.array(share)[owner] / np.maximum(totals[owner], 1.0)
         augment_fn, span = augmentation or (None, 1.0)
+        error_weights = tokenizer.error_weights(features["train"]) if weigh_errors else None
         final = train_tokenizer(modality, features["train"], features["test"], tokenizer.feature_fps, config, out,
-                                progress, augment=augment_fn, augment_span=span, clip_weights=weights)  # fmt: skip
+                                progress, augment=augment_fn, augment_span=span, clip_weights=weights,
+                                error_weights=error_weights)  # fmt: skip
     console.print(f"{modality} tokenizer → {out}: " + ", ".join(f"{k} {v:.4g}" for k, v in final.items()))

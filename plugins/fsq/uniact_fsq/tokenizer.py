@@ -118,10 +118,17 @@ class FSQTokenizer(ModalityTokenizer):
         """The dataset clips this tokenizer trains on (all of them unless overridden)."""
         return dataset.select(split=split)
 
-    def training_augmentation(self) -> tuple[Any, float] | None:
+    def training_augmentation(self, **options: float) -> tuple[Any, float] | None:
         """``(augment, span)`` used by ``uniact train tokenizer --augment``: ``augment(windows
         [B, ceil(T · span), D], T, rng) -> [B, T, D]`` (see :func:`uniact_fsq.training.train_tokenizer`);
-        ``None`` when the modality has no augmentation."""
+        ``None`` when the modality has no augmentation. ``options`` come from ``--augment-option
+        NAME=VALUE``; raise :class:`UniactInputError` for one the modality does not know."""
+        return None
+
+    def error_weights(self, features: list[np.ndarray]) -> np.ndarray | None:
+        """How much an error in each feature costs, relative to the others, in the measure this
+        modality is judged by, given the training features (``uniact train tokenizer
+        --weigh-errors``); ``None``: each feature's error counts as it is."""
         return None
 
     def clip_features(self, dataset, record) -> np.ndarray:

@@ -57,19 +57,20 @@ class TokenizerTraining:
     extra: dict = field(default_factory=dict)
 
 
-def _stats(features: list[np.ndarray], clip_weights: np.ndarray | None = None,
-           sharing: float = 0.0) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
-    """Per-feature mean and scale of the frames training windows are drawn from (weighted like
-    them): each feature's std to the power ``1 - sharing`` times the stds' root-mean-square to the
-    power ``sharing`` (1: one scale for all)."""
+def _stats(features: list[np.ndarray], clip_weights: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Per-feature mean and std of the frames training windows are drawn from (weighted like them)."""
     stacked = np.concatenate(features, axis=0).astype(np.float64)
     weights = None if clip_weights is None else np.repeat(clip_weights, [len(f) for f in features])
     mean = np.average(stacked, axis=0, weights=weights)
     std = np.sqrt(np.average((stacked - mean) ** 2, axis=0, weights=weights))
     # Constant features (e.g. a joint no clip moves) would divide by ~0.
-    std = np.maximum(std, 1e-3)
-    std = std ** (1.0 - sharing) * np.sqrt((std**2).mean()) ** sharing
-    return mean.astype(np.float32), std.astype(np.float32)
+    return mean, np.maximum(std, 1e-3)
+
+
+def _shared_scale(std: np.ndarray, sharing: float) -> np.ndarray:
+    """Each feature's std to the power ``1 - sharing`` times the stds' root-mean-square to the
+    power ``sharing`` (1: one scale for all)."""
+    return std ** (1.0 - sharing) * np.sqrt((std**2).mean()) ** sharing
 
 
 def _windows(features: list[np.ndarray], window: int, batch: int, rng: np.random.Generator,
@@ -128,6 +129,7 @@ def train_tokenizer(
     augment: Augment | None = None,
     augment_span: float = 1.0,
     clip_weights: np.ndarray | None = None,
+    error_weights: np.ndarray | None = None,
 ) -> dict:
     """Train and write a tokenizer checkpoint directory; returns the final metrics.
 
@@ -135,13 +137,18 @@ def train_tokenizer(
     turns them into ``window`` frames (the modality's plugin decides what that means: mirroring,
     speed, amplitude for motion). Augmentation happens before the noise model, so the denoising
     target is the augmented clean window. ``clip_weights`` multiplies each clip's chance of giving
-    a window (by default proportional to its length), e.g. to give a small real corpus its share."""
+    a window (by default proportional to its length), e.g. to give a small real corpus its share.
+    ``error_weights`` multiplies each feature's squared error (normalised features; the loss keeps
+    mean weight 1): how much an error in it costs (:meth:`FSQTokenizer.error_weights`)."""
     if not train:
         raise UniactInputError(f"no training clips for the {modality} tokenizer")
     out = Path(out)
     torch.manual_seed(config.seed)
     rng = np.random.default_rng(config.seed)
-    mean, std = _stats(train, clip_weights, config.scale_sharing)
+    mean, spread = _stats(train, clip_weights)
+    weights = np.ones(spread.shape) if error_weights is None else np.asarray(error_weights, dtype=np.float64)
+    weights = torch.from_numpy((weights / weights.mean()).astype(np.float32))
+    mean, std = mean.astype(np.float32), _shared_scale(spread, config.scale_sharing).astype(np.float32)
     norm = lambda clips: [((c - mean) / std).astype(np.float32) for c in clips]
     val_n = norm(val or train[:8])
     train_raw = [np.asarray(c, dtype=np.float32) for c in train]
@@ -158,7 +165,8 @@ def train_tokenizer(
     step = 0
     if state_file.is_file():
         state = torch.load(state_file, map_location="cpu", weights_only=False)
-        if state["fsq"] != fsq.to_dict() or state["seed"] != config.seed:
+        same_loss = np.allclose(state.get("loss_weights", 1.0), weights.numpy(), rtol=1e-5)
+        if state["fsq"] != fsq.to_dict() or state["seed"] != config.seed or not same_loss:
             raise UniactInputError(f"{state_file} was written with another configuration; use a new --out")
         model.load_state_dict(state["model"])
         optimiser.load_state_dict(state["optimiser"])
@@ -171,7 +179,7 @@ def train_tokenizer(
         state = {
             "fsq": fsq.to_dict(), "seed": config.seed, "step": step, "model": model.state_dict(),
             "optimiser": optimiser.state_dict(), "schedule": schedule.state_dict(),
-            "rng": rng.bit_generator.state, "torch_rng": torch.get_rng_state(),
+            "rng": rng.bit_generator.state, "torch_rng": torch.get_rng_state(), "loss_weights": weights.numpy(),
         }  # fmt: skip
         with atomic_path(state_file) as tmp:
             torch.save(state, tmp)
@@ -212,7 +220,7 @@ def train_tokenizer(
                 inputs[row] += noise.sample(inputs[row].shape, rng).astype(np.float32)
         target = torch.from_numpy((clean - mean) / std)
         x_hat, _ = model(torch.from_numpy((inputs - mean) / std))
-        loss = torch.nn.functional.mse_loss(x_hat, target)
+        loss = ((x_hat - target) ** 2 * weights).mean()
         optimiser.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)

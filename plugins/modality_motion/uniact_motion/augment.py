@@ -1,5 +1,6 @@
 """Augmentation real robots need, for training the motion tokenizer on few real sources: left/right
-mirroring with the G1's joint sign conventions, speed warping and amplitude scaling.
+mirroring with the G1's joint sign conventions, speed warping, amplitude scaling, and waists
+swapped between windows.
 
 Everything works on joint-position windows ``[B, T, 29]`` in :func:`uniact_core.robot.g1` order."""
 
@@ -40,11 +41,17 @@ def mirror(dof_pos: np.ndarray) -> np.ndarray:
 class MotionAugmentation:
     """Per training window: mirror with probability ``mirror``; play at a speed uniform in
     ``speed`` (the window is cut longer or shorter and resampled); scale the deviation from the
-    window's mean pose by a factor uniform in ``amplitude``. Results stay inside the joint limits."""
+    window's mean pose by a factor uniform in ``amplitude``; with probability ``waist_swap`` take
+    the waist joints from another window of the batch. Results stay inside the joint limits.
+
+    Real waists move with the rest of the body; a decoder that learned that predicts a procedural
+    twist or lean, which moves the waist alone, back to the still waist the body implies. Swapped
+    waists make the waist a motion of its own (docs/BENCHMARKS.md)."""
 
     mirror: float = 0.5
     speed: tuple[float, float] = (0.8, 1.25)
     amplitude: tuple[float, float] = (0.8, 1.2)
+    waist_swap: float = 0.0
 
     @property
     def max_source_frames_per_frame(self) -> float:
@@ -68,4 +75,14 @@ class MotionAugmentation:
             mean = piece.mean(axis=0, keepdims=True)
             piece = mean + float(rng.uniform(*self.amplitude)) * (piece - mean)
             out[row] = np.clip(piece, spec.lower, spec.upper)
+        swapped = np.flatnonzero(rng.random(len(out)) < self.waist_swap) if len(out) > 1 else []
+        if len(swapped):
+            donors = (swapped + rng.integers(1, len(out), size=len(swapped))) % len(out)  # never itself
+            waist = waist_columns()
+            out[swapped[:, None], :, waist] = out[donors[:, None], :, waist].copy()
         return out
+
+
+@lru_cache(maxsize=1)
+def waist_columns() -> np.ndarray:
+    return np.array([j for j, name in enumerate(g1().joint_names) if name.startswith("waist_")])

@@ -50,10 +50,26 @@ class MotionTokenizer(FSQTokenizer):
             raise UniactInputError(f"{path}: motion files are MotionClip .npz archives")
         return MotionClip.load(path)
 
-    def training_augmentation(self):
+    def error_weights(self, features: list[np.ndarray]) -> np.ndarray:
+        """Half the joint angle, half the body-position error it causes (first order, over 256
+        training frames), each relative to its mean: the two errors the motion is judged by
+        (joint RMSE and MPJPE). A waist error moves the whole upper body, a wrist's almost nothing."""
+        from uniact_core.kinematics import position_sensitivity
+
+        frames = np.concatenate(features)
+        picks = np.random.default_rng(0).choice(len(frames), size=min(256, len(frames)), replace=False)
+        effect = position_sensitivity(frames[picks])
+        return 0.5 * (1.0 + effect / effect.mean())
+
+    def training_augmentation(self, **options: float):
+        import dataclasses
+
         from uniact_motion.augment import MotionAugmentation
 
-        augmentation = MotionAugmentation()
+        known = {f.name for f in dataclasses.fields(MotionAugmentation) if f.type == "float"}
+        if unknown := sorted(set(options) - known):
+            raise UniactInputError(f"motion augmentation has no option {unknown[0]!r} (known: {', '.join(sorted(known))})")
+        augmentation = MotionAugmentation(**options)
         return augmentation, augmentation.max_source_frames_per_frame
 
     def dataset_inputs(self, dataset, record) -> list[MotionClip]:
