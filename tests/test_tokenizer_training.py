@@ -194,3 +194,28 @@ def test_error_weights_change_the_loss_and_a_resume_with_other_weights_is_refuse
     (tmp_path / "heavy" / "config.json").unlink()  # as if interrupted: only train_state.pt is left
     with pytest.raises(UniactInputError, match="another configuration"):
         train_tokenizer("motion", data, data[:2], 30.0, config(steps=60), tmp_path / "heavy")
+
+
+def test_source_scales_measure_each_windows_error_in_its_own_sources_scale():
+    """With ``source_scales`` a source that moves 10x less gets 100x the weight per squared
+    normalised error, so its moves count as much as the large source's; one source: weights 1."""
+    from uniact_fsq.training import _shared_scale, _stats, source_loss_weights
+
+    rng = np.random.default_rng(0)
+    big = [rng.standard_normal((300, 3)) * [1.0, 1.0, 0.5] for _ in range(3)]
+    small = [c * 0.1 for c in big]
+    _, spread = _stats(big + small)
+    scale = _shared_scale(spread, 1.0)
+    w = source_loss_weights(big + small, None, np.array([0, 0, 0, 1, 1, 1]), scale, 1.0)
+    assert w.shape == (2, 3) and np.allclose(w[1] / w[0], 100.0, rtol=1e-6)
+    alone = source_loss_weights(big, None, np.zeros(3, dtype=np.int64), _shared_scale(_stats(big)[1], 0.5), 0.5)
+    assert np.allclose(alone, 1.0)
+
+
+def test_a_run_with_source_scales_trains_and_needs_the_sources(tmp_path):
+    data = clips()
+    groups = np.array([0] * 6 + [1] * 6)
+    train_tokenizer("motion", data, data[:2], 30.0, config(steps=4, source_scales=True), tmp_path / "a", clip_groups=groups)
+    assert (tmp_path / "a" / "config.json").is_file()
+    with pytest.raises(UniactInputError, match="source of each training clip"):
+        train_tokenizer("motion", data, data[:2], 30.0, config(steps=4, source_scales=True), tmp_path / "b")

@@ -40,6 +40,8 @@ def train_tokenizer_command(
         help="Also write a usable checkpoint OUT/step_N every this many steps (0: never)."),
     scale_sharing: float | None = typer.Option(None, "--scale-sharing", min=0.0, max=1.0,
         help="0: each feature normalised by its own std, 1: all by one common scale, between: a blend [default: the modality's]."),
+    source_scales: bool = typer.Option(False, "--source-scales",
+        help="Measure each window's error in its own --data's feature scale (a source that moves little counts as much)."),
     weigh_errors: bool = typer.Option(False, "--weigh-errors",
         help="Weigh each feature's error by what it costs in the modality's measure (motion: joint angle and body position)."),
 ) -> None:
@@ -81,9 +83,10 @@ def train_tokenizer_command(
         levels=level_list, downsample=downsample or tokenizer.default_downsample, hidden=hidden, steps=steps,
         seed=seed, batch_size=batch_size, window=window, lr=lr, causal_encoder=causal_encoder, denoise=denoise,
         denoise_max_scale=denoise_scale,
-        eval_every=eval_every, snapshot_every=snapshot_every, scale_sharing=sharing,
+        eval_every=eval_every, snapshot_every=snapshot_every, scale_sharing=sharing, source_scales=source_scales,
         extra={"data": [str(d) for d in data], "datasets": [d.provenance() for d in datasets], "augment": augment, "augment_options": options, "share": share,
-               "scale_sharing": sharing, "weigh_errors": weigh_errors},
+               "scale_sharing": sharing, "source_scales": source_scales,
+               "weigh_errors": weigh_errors},
     )  # fmt: skip
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                   TimeRemainingColumn(), console=console) as bar:  # fmt: skip
@@ -105,8 +108,8 @@ def train_tokenizer_command(
                 print(f"step {step}/{steps} {shown}", flush=True)
 
         weights = None
+        owner = np.array([datasets.index(d) for d, _ in records["train"]])
         if share:  # each dataset's windows get its share, whatever its duration
-            owner = np.array([datasets.index(d) for d, _ in records["train"]])
             frames = np.array([len(f) for f in features["train"]], dtype=np.float64)
             totals = np.bincount(owner, weights=frames, minlength=len(datasets))
             weights = np.array(share)[owner] / np.maximum(totals[owner], 1.0)
@@ -114,5 +117,5 @@ def train_tokenizer_command(
         error_weights = tokenizer.error_weights(features["train"]) if weigh_errors else None
         final = train_tokenizer(modality, features["train"], features["test"], tokenizer.feature_fps, config, out,
                                 progress, augment=augment_fn, augment_span=span, clip_weights=weights,
-                                error_weights=error_weights)  # fmt: skip
+                                error_weights=error_weights, clip_groups=owner)  # fmt: skip
     console.print(f"{modality} tokenizer → {out}: " + ", ".join(f"{k} {v:.4g}" for k, v in final.items()))

@@ -54,6 +54,10 @@ class TokenizerTraining:
     denoise: float = 0.0
     denoise_max_scale: float = 4.0
     scale_sharing: float = 0.0  # 0: each feature's own std, 1: one common scale (FSQTokenizer.scale_sharing)
+    # Measure each window's error in the scale of its own source (``clip_groups``: e.g. one per
+    # --data), blended the same way, so a source that moves little counts as much as one that
+    # moves a lot; the inputs keep the one scale of all sources.
+    source_scales: bool = False
     extra: dict = field(default_factory=dict)
 
 
@@ -74,7 +78,8 @@ def _shared_scale(std: np.ndarray, sharing: float) -> np.ndarray:
 
 
 def _windows(features: list[np.ndarray], window: int, batch: int, rng: np.random.Generator,
-             clip_weights: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
+             clip_weights: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """``[batch, window, D]`` windows and the clip each came from."""
     lengths = np.array([len(f) for f in features])
     weights = np.maximum(lengths - window + 1, 1).astype(np.float64)
     if clip_weights is not None:
@@ -89,7 +94,19 @@ def _windows(features: list[np.ndarray], window: int, batch: int, rng: np.random
         else:  # short clip: hold the last frame, as the encoder's own padding does
             out[row, : len(clip)] = clip
             out[row, len(clip) :] = clip[-1]
-    return out
+    return out, picks
+
+
+def source_loss_weights(train: list[np.ndarray], clip_weights: np.ndarray | None, groups: np.ndarray,
+                        scale: np.ndarray, sharing: float) -> np.ndarray:  # fmt: skip
+    """``[groups, D]`` weights of the squared normalised error that measure a window's error in its
+    own group's scale (``_shared_scale`` of the group's stds) instead of the inputs' ``scale``."""
+    weights = np.ones((int(groups.max()) + 1, len(scale)))
+    for g in np.unique(groups):
+        members = np.flatnonzero(groups == g)
+        _, std = _stats([train[i] for i in members], None if clip_weights is None else clip_weights[members])
+        weights[g] = (scale / _shared_scale(std, sharing)) ** 2
+    return weights
 
 
 @torch.no_grad()
@@ -130,6 +147,7 @@ def train_tokenizer(
     augment_span: float = 1.0,
     clip_weights: np.ndarray | None = None,
     error_weights: np.ndarray | None = None,
+    clip_groups: np.ndarray | None = None,
 ) -> dict:
     """Train and write a tokenizer checkpoint directory; returns the final metrics.
 
@@ -139,16 +157,26 @@ def train_tokenizer(
     target is the augmented clean window. ``clip_weights`` multiplies each clip's chance of giving
     a window (by default proportional to its length), e.g. to give a small real corpus its share.
     ``error_weights`` multiplies each feature's squared error (normalised features; the loss keeps
-    mean weight 1): how much an error in it costs (:meth:`FSQTokenizer.error_weights`)."""
+    mean weight 1): how much an error in it costs (:meth:`FSQTokenizer.error_weights`).
+    ``clip_groups`` (one integer per training clip) are the sources of ``config.source_scales``."""
     if not train:
         raise UniactInputError(f"no training clips for the {modality} tokenizer")
     out = Path(out)
     torch.manual_seed(config.seed)
     rng = np.random.default_rng(config.seed)
     mean, spread = _stats(train, clip_weights)
-    weights = np.ones(spread.shape) if error_weights is None else np.asarray(error_weights, dtype=np.float64)
-    weights = torch.from_numpy((weights / weights.mean()).astype(np.float32))
     mean, std = mean.astype(np.float32), _shared_scale(spread, config.scale_sharing).astype(np.float32)
+    groups = np.zeros(len(train), dtype=np.int64)
+    if config.source_scales:
+        if clip_groups is None:
+            raise UniactInputError("source scales need the source of each training clip")
+        groups = np.asarray(clip_groups, dtype=np.int64)
+    weights = np.ones((int(groups.max()) + 1, len(std)))
+    if config.source_scales:
+        weights = source_loss_weights(train, clip_weights, groups, std.astype(np.float64), config.scale_sharing)
+    if error_weights is not None:
+        weights = weights * np.asarray(error_weights, dtype=np.float64)
+    weights = torch.from_numpy((weights / weights.mean()).astype(np.float32))
     norm = lambda clips: [((c - mean) / std).astype(np.float32) for c in clips]
     val_n = norm(val or train[:8])
     train_raw = [np.asarray(c, dtype=np.float32) for c in train]
@@ -206,10 +234,11 @@ def train_tokenizer(
     model.train()
     while step < config.steps:
         if augment is None:
-            clean = _windows(train_raw, config.window, config.batch_size, rng, clip_weights)
+            clean, picks = _windows(train_raw, config.window, config.batch_size, rng, clip_weights)
         else:
             span = math.ceil(config.window * augment_span)
-            clean = augment(_windows(train_raw, span, config.batch_size, rng, clip_weights), config.window, rng)
+            windows, picks = _windows(train_raw, span, config.batch_size, rng, clip_weights)
+            clean = augment(windows, config.window, rng)
             clean = clean.astype(np.float32)
         inputs = clean.copy()
         if config.denoise > 0:
@@ -220,7 +249,7 @@ def train_tokenizer(
                 inputs[row] += noise.sample(inputs[row].shape, rng).astype(np.float32)
         target = torch.from_numpy((clean - mean) / std)
         x_hat, _ = model(torch.from_numpy((inputs - mean) / std))
-        loss = ((x_hat - target) ** 2 * weights).mean()
+        loss = ((x_hat - target) ** 2 * weights[groups[picks]][:, None, :]).mean()
         optimiser.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
