@@ -219,3 +219,13 @@ def test_a_run_with_source_scales_trains_and_needs_the_sources(tmp_path):
     assert (tmp_path / "a" / "config.json").is_file()
     with pytest.raises(UniactInputError, match="source of each training clip"):
         train_tokenizer("motion", data, data[:2], 30.0, config(steps=4, source_scales=True), tmp_path / "b")
+
+
+def test_statistics_from_one_source_normalise_every_input(tmp_path):
+    data = clips()
+    groups = np.array([0] * 6 + [1] * 6)
+    train_tokenizer("motion", data, data[:2], 30.0, config(steps=2, stats_source=1), tmp_path / "a", clip_groups=groups)
+    stats = np.load(tmp_path / "a" / "stats.npz")
+    assert np.allclose(stats["mean"], np.concatenate(data[6:]).mean(axis=0), atol=1e-5)
+    with pytest.raises(UniactInputError, match="no training clips in source 2"):
+        train_tokenizer("motion", data, data[:2], 30.0, config(steps=2, stats_source=2), tmp_path / "b", clip_groups=groups)

@@ -40,6 +40,8 @@ def train_tokenizer_command(
         help="Also write a usable checkpoint OUT/step_N every this many steps (0: never)."),
     scale_sharing: float | None = typer.Option(None, "--scale-sharing", min=0.0, max=1.0,
         help="0: each feature normalised by its own std, 1: all by one common scale, between: a blend [default: the modality's]."),
+    stats_from: int | None = typer.Option(None, "--stats-from", min=1,
+        help="Normalise inputs with the statistics of the Nth --data only [default: of all of them]."),
     source_scales: bool = typer.Option(False, "--source-scales",
         help="Measure each window's error in its own --data's feature scale (a source that moves little counts as much)."),
     weigh_errors: bool = typer.Option(False, "--weigh-errors",
@@ -75,6 +77,8 @@ def train_tokenizer_command(
         raise UniactInputError(f"modality {modality!r} has no training augmentation")
     if weigh_errors and type(tokenizer).error_weights is FSQTokenizer.error_weights:
         raise UniactInputError(f"modality {modality!r} has no error weights")
+    if stats_from is not None and stats_from > len(data):
+        raise UniactInputError(f"--stats-from {stats_from}: there are {len(data)} --data")
     datasets = [Dataset(d) for d in data]
     out = out or tokenizer_checkpoint(modality)
     sharing = tokenizer.scale_sharing if scale_sharing is None else scale_sharing
@@ -84,8 +88,9 @@ def train_tokenizer_command(
         seed=seed, batch_size=batch_size, window=window, lr=lr, causal_encoder=causal_encoder, denoise=denoise,
         denoise_max_scale=denoise_scale,
         eval_every=eval_every, snapshot_every=snapshot_every, scale_sharing=sharing, source_scales=source_scales,
+        stats_source=None if stats_from is None else stats_from - 1,
         extra={"data": [str(d) for d in data], "datasets": [d.provenance() for d in datasets], "augment": augment, "augment_options": options, "share": share,
-               "scale_sharing": sharing, "source_scales": source_scales,
+               "scale_sharing": sharing, "source_scales": source_scales, "stats_from": stats_from,
                "weigh_errors": weigh_errors},
     )  # fmt: skip
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),

@@ -58,6 +58,9 @@ class TokenizerTraining:
     # --data), blended the same way, so a source that moves little counts as much as one that
     # moves a lot; the inputs keep the one scale of all sources.
     source_scales: bool = False
+    # Normalise the inputs with the statistics of this source only (an index into ``clip_groups``;
+    # None: of all training clips).
+    stats_source: int | None = None
     extra: dict = field(default_factory=dict)
 
 
@@ -164,13 +167,16 @@ def train_tokenizer(
     out = Path(out)
     torch.manual_seed(config.seed)
     rng = np.random.default_rng(config.seed)
-    mean, spread = _stats(train, clip_weights)
-    mean, std = mean.astype(np.float32), _shared_scale(spread, config.scale_sharing).astype(np.float32)
     groups = np.zeros(len(train), dtype=np.int64)
-    if config.source_scales:
+    if config.source_scales or config.stats_source is not None:
         if clip_groups is None:
-            raise UniactInputError("source scales need the source of each training clip")
+            raise UniactInputError("source scales and statistics need the source of each training clip")
         groups = np.asarray(clip_groups, dtype=np.int64)
+    members = np.arange(len(train)) if config.stats_source is None else np.flatnonzero(groups == config.stats_source)
+    if not len(members):
+        raise UniactInputError(f"no training clips in source {config.stats_source} for the statistics")
+    mean, spread = _stats([train[i] for i in members], None if clip_weights is None else clip_weights[members])
+    mean, std = mean.astype(np.float32), _shared_scale(spread, config.scale_sharing).astype(np.float32)
     weights = np.ones((int(groups.max()) + 1, len(std)))
     if config.source_scales:
         weights = source_loss_weights(train, clip_weights, groups, std.astype(np.float64), config.scale_sharing)
