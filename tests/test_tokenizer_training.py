@@ -229,3 +229,11 @@ def test_statistics_from_one_source_normalise_every_input(tmp_path):
     assert np.allclose(stats["mean"], np.concatenate(data[6:]).mean(axis=0), atol=1e-5)
     with pytest.raises(UniactInputError, match="no training clips in source 2"):
         train_tokenizer("motion", data, data[:2], 30.0, config(steps=2, stats_source=2), tmp_path / "b", clip_groups=groups)
+
+
+def test_help_shows_the_defaults_that_options_describe_in_words():
+    """Square brackets in a help text are rich markup to typer and vanish; the words must not."""
+    from conftest import run_cli
+
+    shown = " ".join(run_cli("train", "tokenizer", "--help", env={"COLUMNS": "400"}).stdout.split())
+    assert "(default: by duration)" in shown and "(default: the modality's)" in shown

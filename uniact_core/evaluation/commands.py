@@ -16,7 +16,7 @@ def default_evaluator_dir() -> Path:
 
 def train_evaluator_command(
     data: Path = typer.Option(..., "--data", help="Dataset directory (uniact data synth)."),
-    out: Path | None = typer.Option(None, "--out", help="Checkpoint directory [default: models/evaluator]."),
+    out: Path | None = typer.Option(None, "--out", help="Checkpoint directory (default: models/evaluator)."),
     steps: int = typer.Option(1200, "--steps"),
     seed: int = typer.Option(0, "--seed"),
     batch_size: int = typer.Option(64, "--batch-size"),
@@ -41,15 +41,15 @@ def train_evaluator_command(
 def eval_generation_command(
     data: Path = typer.Option(..., "--data", help="Dataset directory (its test split is evaluated)."),
     model: list[str] = typer.Option(
-        [], "--model", help="NAME=DIR of a generator (repeatable) [default: ours=models/generator]."
+        [], "--model", help="NAME=DIR of a generator (repeatable) (default: ours=models/generator)."
     ),
-    evaluator: Path | None = typer.Option(None, "--evaluator", help="Evaluator directory [default: models/evaluator]."),
+    evaluator: Path | None = typer.Option(None, "--evaluator", help="Evaluator directory (default: models/evaluator)."),
     tracker: str | None = typer.Option(None, "--tracker", help="Also run every motion through this tracker (success rate)."),
     clips: int = typer.Option(64, "--clips", help="Test clips per modality."),
     seconds: float = typer.Option(10.0, "--seconds", help="Music / trajectory condition length."),
     replications: int = typer.Option(20, "--replications"),
     seed: int = typer.Option(0, "--seed"),
-    modalities: str = typer.Option("", "--modalities", help="Comma-separated condition modalities [default: every condition the model takes]."),
+    modalities: str = typer.Option("", "--modalities", help="Comma-separated condition modalities (default: every condition the model takes)."),
     json_out: Path | None = typer.Option(None, "--json-out"),
     md_out: Path | None = typer.Option(None, "--md-out"),
     resume: bool = typer.Option(True, "--resume/--no-resume", help="Reuse the finished pieces of an interrupted identical command."),

@@ -31,7 +31,7 @@ def boosts(items: list[str]) -> dict[str, int]:
 
 def train_generator_command(
     data: list[Path] = typer.Option(..., "--data", help="Dataset directory (uniact data synth, uniact data trajectory-pairs); repeat to train on several."),
-    out: Path | None = typer.Option(None, "--out", help="Checkpoint directory [default: models/generator]."),
+    out: Path | None = typer.Option(None, "--out", help="Checkpoint directory (default: models/generator)."),
     tokenizer: list[str] = typer.Option([], "--tokenizer", help="MODALITY=DIR: train on this tokenizer checkpoint instead of the installed one (ablations)."),
     base_model: Path | None = typer.Option(None, "--base-model", help="Local Qwen2/2.5 checkpoint to fine-tune."),
     lora: bool = typer.Option(False, "--lora", help="Fine-tune the base model with peft LoRA adapters."),
@@ -87,7 +87,7 @@ def unseen_share(generator, text: str) -> float:
 def generate_command(
     instructions: dict[str, str],
     compose: bool = typer.Option(False, "--compose", help="Upper body from the text instruction, lower body from the others (e.g. --trajectory)."),
-    model: Path | None = typer.Option(None, "--model", help="Generator directory [default: the shipped demo model]."),
+    model: Path | None = typer.Option(None, "--model", help="Generator directory (default: the shipped demo model)."),
     seconds: float | None = typer.Option(None, "--seconds", help="Maximum duration."),
     seed: int = typer.Option(0, "--seed"),
     temperature: float = typer.Option(0.8, "--temperature"),

@@ -17,7 +17,7 @@ def serve_command(
     allowed_root: Path | None = typer.Option(None, "--allowed-root", help="Folder file paths in instructions may point into (default: none allowed)."),
     chunk: int = typer.Option(2, "--chunk", help="Motion tokens per decoder push."),
     lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Seconds of motion the server may run ahead of the client (inf: no pacing)."),
-    max_sessions: int | None = typer.Option(None, "--max-sessions", help="Sessions served at once [default: measured, as many as stream in real time]."),
+    max_sessions: int | None = typer.Option(None, "--max-sessions", help="Sessions served at once (default: measured, as many as stream in real time)."),
 ) -> None:
     """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md);
     the same port serves the live viewer page at http://HOST:PORT/ (docs/VIEWER.md)."""

@@ -10,7 +10,7 @@ import typer
 def data_trajectory_pairs_command(
     corpus: Path = typer.Argument(..., help="Real corpus directory (uniact data real --out DIR)."),
     out: Path = typer.Option(..., "--out", help="Dataset directory to write (replaced atomically)."),
-    sources: str | None = typer.Option(None, "--sources", help="Comma-separated sources [default: every locomotion source]."),
+    sources: str | None = typer.Option(None, "--sources", help="Comma-separated sources (default: every locomotion source)."),
     min_path: float = typer.Option(1.5, "--min-path", help="Keep a 10 s piece if its root travels at least this far (m)."),
     path: str = typer.Option("root", "--path", help="root: the captured root path; odometry: the path its feet imply."),
 ) -> None:
