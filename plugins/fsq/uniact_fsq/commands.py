@@ -63,13 +63,11 @@ def train_tokenizer_command(
         raise UniactInputError(f"--share needs one non-negative value per --data ({len(data)}), not all zero")
     options = {}
     for item in augment_option or []:
-        name, sep, value = item.partition("=")
+        name, _, value = item.partition("=")  # no "=": value "" is not a number either
         try:
             options[name.strip()] = float(value)
         except ValueError:
-            sep = ""
-        if not sep:
-            raise UniactInputError(f"--augment-option {item!r}: expected NAME=NUMBER")
+            raise UniactInputError(f"--augment-option {item!r}: expected NAME=NUMBER") from None
     if options and not augment:
         raise UniactInputError("--augment-option needs --augment")
     augmentation = tokenizer.training_augmentation(**options) if augment else None

@@ -64,8 +64,13 @@ class TokenizerTraining:
     extra: dict = field(default_factory=dict)
 
 
-def _stats(features: list[np.ndarray], clip_weights: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Per-feature mean and std of the frames training windows are drawn from (weighted like them)."""
+def _stats(features: list[np.ndarray], clip_weights: np.ndarray | None = None,
+           members: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """Per-feature mean and std of the frames training windows are drawn from (weighted like them),
+    of the clips ``members`` only when given."""
+    if members is not None:
+        features = [features[i] for i in members]
+        clip_weights = None if clip_weights is None else clip_weights[members]
     stacked = np.concatenate(features, axis=0).astype(np.float64)
     weights = None if clip_weights is None else np.repeat(clip_weights, [len(f) for f in features])
     mean = np.average(stacked, axis=0, weights=weights)
@@ -106,10 +111,20 @@ def source_loss_weights(train: list[np.ndarray], clip_weights: np.ndarray | None
     own group's scale (``_shared_scale`` of the group's stds) instead of the inputs' ``scale``."""
     weights = np.ones((int(groups.max()) + 1, len(scale)))
     for g in np.unique(groups):
-        members = np.flatnonzero(groups == g)
-        _, std = _stats([train[i] for i in members], None if clip_weights is None else clip_weights[members])
+        _, std = _stats(train, clip_weights, np.flatnonzero(groups == g))
         weights[g] = (scale / _shared_scale(std, sharing)) ** 2
     return weights
+
+
+def _loss_weights(train: list[np.ndarray], clip_weights: np.ndarray | None, groups: np.ndarray, std: np.ndarray,
+                  config: TokenizerTraining, error_weights: np.ndarray | None) -> np.ndarray:  # fmt: skip
+    """``[groups, D]`` weights of each window's squared normalised error, mean 1."""
+    weights = np.ones((int(groups.max()) + 1, len(std)))
+    if config.source_scales:
+        weights = source_loss_weights(train, clip_weights, groups, std.astype(np.float64), config.scale_sharing)
+    if error_weights is not None:
+        weights = weights * np.asarray(error_weights, dtype=np.float64)
+    return weights / weights.mean()
 
 
 @torch.no_grad()
@@ -172,17 +187,12 @@ def train_tokenizer(
         if clip_groups is None:
             raise UniactInputError("source scales and statistics need the source of each training clip")
         groups = np.asarray(clip_groups, dtype=np.int64)
-    members = np.arange(len(train)) if config.stats_source is None else np.flatnonzero(groups == config.stats_source)
-    if not len(members):
+    members = None if config.stats_source is None else np.flatnonzero(groups == config.stats_source)
+    if members is not None and not len(members):
         raise UniactInputError(f"no training clips in source {config.stats_source} for the statistics")
-    mean, spread = _stats([train[i] for i in members], None if clip_weights is None else clip_weights[members])
+    mean, spread = _stats(train, clip_weights, members)
     mean, std = mean.astype(np.float32), _shared_scale(spread, config.scale_sharing).astype(np.float32)
-    weights = np.ones((int(groups.max()) + 1, len(std)))
-    if config.source_scales:
-        weights = source_loss_weights(train, clip_weights, groups, std.astype(np.float64), config.scale_sharing)
-    if error_weights is not None:
-        weights = weights * np.asarray(error_weights, dtype=np.float64)
-    weights = torch.from_numpy((weights / weights.mean()).astype(np.float32))
+    weights = torch.from_numpy(_loss_weights(train, clip_weights, groups, std, config, error_weights).astype(np.float32))
     norm = lambda clips: [((c - mean) / std).astype(np.float32) for c in clips]
     val_n = norm(val or train[:8])
     train_raw = [np.asarray(c, dtype=np.float32) for c in train]

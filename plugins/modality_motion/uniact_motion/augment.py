@@ -79,7 +79,7 @@ class MotionAugmentation:
         if len(swapped):
             donors = (swapped + rng.integers(1, len(out), size=len(swapped))) % len(out)  # never itself
             waist = waist_columns()
-            out[swapped[:, None], :, waist] = out[donors[:, None], :, waist].copy()
+            out[swapped[:, None], :, waist] = out[donors[:, None], :, waist]  # read in full before written
         return out
 
 

@@ -66,7 +66,7 @@ class MotionTokenizer(FSQTokenizer):
 
         from uniact_motion.augment import MotionAugmentation
 
-        known = {f.name for f in dataclasses.fields(MotionAugmentation) if f.type == "float"}
+        known = {f.name for f in dataclasses.fields(MotionAugmentation) if isinstance(f.default, float)}
         if unknown := sorted(set(options) - known):
             raise UniactInputError(f"motion augmentation has no option {unknown[0]!r} (known: {', '.join(sorted(known))})")
         augmentation = MotionAugmentation(**options)
