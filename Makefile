@@ -46,20 +46,22 @@ bench: install
 clean:
 	rm -rf $(VENV) .pytest_cache build *.egg-info plugins/*/*.egg-info
 
-# Reproduce every shipped model from scratch (≈ 6-7 h on 2 CPU cores, most of it retargeting); see docs/MODELS.md.
+# Reproduce every shipped model from scratch (≈ 8 h on 2 CPU cores, most of it retargeting); see docs/MODELS.md.
+# REAL is the whole real corpus and REAL_TRAJ its walks (built here as data/real-g1-r2 and
+# data/real-traj-r2: `make models REAL=data/real-g1-r2 REAL_TRAJ=data/real-traj-r2`).
 DATA ?= data/ua-net-mini-demo
-TOK_MOTION_ARGS := --data data/real-g1-k32 --data $(DATA) --share 0.5 --share 0.5 --augment --hidden 256 --steps 6000 --lr 1e-3 --eval-every 500 --seed 0
-GEN_DATA := --data $(DATA) --data data/ua-net-mini-walks-s1 --data data/real-traj-k35
+REAL ?= data/real-g1
+REAL_TRAJ ?= data/real-traj
+TOK_MOTION_ARGS := --data $(REAL) --data $(DATA) --share 0.5 --share 0.5 --augment --weigh-errors --hidden 256 --steps 6000 --lr 1e-3 --eval-every 500 --seed 0
+GEN_DATA := --data $(DATA) --data data/ua-net-mini-walks-s1 --data $(REAL_TRAJ)
 GEN_ARGS := --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 --layers 4 --window-seconds 8 --boost trajectory=4 --seed 0
 models: install
 	$(VENV)/bin/uniact data synth --out $(DATA) --scale demo --seed 0
-	@# The first 35 pieces of the real corpus's build order (~3-4 h of retargeting on 2 cores), and
-	@# the snapshots each model was trained on: 32 pieces (motion tokenizer v3), 9 (tracker v2), the
-	@# real walks of 35 (generator); real music beside UA-Net-mini (docs/MODELS.md).
-	$(VENV)/bin/uniact data real --out data/real-g1-k35 --max-pieces 35 --workers 2
-	$(VENV)/bin/uniact data real --out data/real-g1-k32 --max-pieces 32 --no-retarget
+	@# The whole real corpus (≈ 5–6 h of retargeting on 2 cores, resumable), its held-out walks, the
+	@# 9-piece snapshot the tracker was trained on, real music beside UA-Net-mini (docs/MODELS.md).
+	$(VENV)/bin/uniact data real --out $(REAL) --workers 2
 	$(VENV)/bin/uniact data real --out data/real-g1-k9 --max-pieces 9 --no-retarget
-	$(VENV)/bin/uniact data trajectory-pairs data/real-g1-k35 --out data/real-traj-k35
+	$(VENV)/bin/uniact data trajectory-pairs $(REAL) --out $(REAL_TRAJ)
 	$(VENV)/bin/uniact data synth --out data/ua-net-mini-walks-s1 --scale demo --seed 1 --only trajectory
 	$(VENV)/bin/uniact data music --out data/real-music
 	$(VENV)/bin/uniact train tokenizer motion $(TOK_MOTION_ARGS) --denoise 0.5 --out models/tokenizers/motion
@@ -74,7 +76,6 @@ models: install
 
 # The real G1 corpus: motion capture from PyPI packages retargeted with holosoma-retargeting
 # (hours of CPU from scratch, resumable piece by piece; docs/DATASET.md).
-REAL ?= data/real-g1
 real: install
 	$(VENV)/bin/uniact data real --out $(REAL) --workers 2
 
@@ -96,7 +97,7 @@ results: install
 		--model ours=models/generator --model "0.25x codes=runs/gen_c3840" --model "downsample 4=runs/gen_ds4" \
 		--held-out paraphrases --json-out runs/results/generation.json --md-out runs/results/generation.md
 	@# Issue 15 on held-out real data: the corpus's held-out walks (trajectory) and real songs (BAS).
-	$(VENV)/bin/uniact eval generation --data data/real-traj-k35 --modalities trajectory --clips 64 --replications 20 \
+	$(VENV)/bin/uniact eval generation --data $(REAL_TRAJ) --modalities trajectory --clips 64 --replications 20 \
 		--tracker beyondmimic --model ours=models/generator \
 		--json-out runs/results/generation_real.json --md-out runs/results/generation_real.md
 	$(PY) bench/bench_real_song_bas.py --data data/real-music --model ours=models/generator --clips 40 \
