@@ -46,7 +46,7 @@ bench: install
 clean:
 	rm -rf $(VENV) .pytest_cache build *.egg-info plugins/*/*.egg-info
 
-# Reproduce every shipped model from scratch (≈ 8 h on 2 CPU cores, most of it retargeting); see docs/MODELS.md.
+# Reproduce every shipped model from scratch (≈ 5–8 h on 2 CPU cores, most of it retargeting); see docs/MODELS.md.
 # REAL is the whole real corpus and REAL_TRAJ its walks (built here as data/real-g1-r2 and
 # data/real-traj-r2: `make models REAL=data/real-g1-r2 REAL_TRAJ=data/real-traj-r2`).
 DATA ?= data/ua-net-mini-demo
@@ -57,7 +57,7 @@ GEN_DATA := --data $(DATA) --data data/ua-net-mini-walks-s1 --data $(REAL_TRAJ)
 GEN_ARGS := --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 --layers 4 --window-seconds 8 --boost trajectory=4 --seed 0
 models: install
 	$(VENV)/bin/uniact data synth --out $(DATA) --scale demo --seed 0
-	@# The whole real corpus (≈ 5–6 h of retargeting on 2 cores, resumable), its held-out walks, the
+	@# The whole real corpus (≈ 2–2.5 h of retargeting on 2 idle cores, resumable), its held-out walks, the
 	@# 9-piece snapshot the tracker was trained on, real music beside UA-Net-mini (docs/MODELS.md).
 	$(VENV)/bin/uniact data real --out $(REAL) --workers 2
 	$(VENV)/bin/uniact data real --out data/real-g1-k9 --max-pieces 9 --no-retarget
