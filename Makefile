@@ -89,8 +89,8 @@ ablations: install
 	$(VENV)/bin/uniact train generator $(GEN_DATA) --tokenizer motion=runs/tok_motion_ds4 --out runs/gen_ds4 $(GEN_ARGS)
 
 # The paper's three tables on UA-Net-mini (demo) → docs/RESULTS.md, with machine and commit
-# (needs `make models`, `make ablations` and `make real` first: the real walks and songs, the
-# ablation rows, and Table 2 (b) "unseen" is the real corpus's held-out sources in 10 s windows).
+# (needs `make models` and `make ablations` first, with the same REAL and REAL_TRAJ: the real walks
+# and songs, the ablation rows; Table 2 (b) "unseen" is the real corpus's held-out sources in 10 s windows).
 results: install
 	mkdir -p runs/results
 	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --tracker beyondmimic \

@@ -41,7 +41,7 @@ def train_evaluator_command(
 def eval_generation_command(
     data: Path = typer.Option(..., "--data", help="Dataset directory (its test split is evaluated)."),
     model: list[str] = typer.Option(
-        [], "--model", help="NAME=DIR of a generator (repeatable) (default: ours=models/generator)."
+        [], "--model", help="NAME=DIR of a generator (repeatable; default: ours=models/generator)."
     ),
     evaluator: Path | None = typer.Option(None, "--evaluator", help="Evaluator directory (default: models/evaluator)."),
     tracker: str | None = typer.Option(None, "--tracker", help="Also run every motion through this tracker (success rate)."),
