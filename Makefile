@@ -53,8 +53,10 @@ DATA ?= data/ua-net-mini-demo
 REAL ?= data/real-g1
 REAL_TRAJ ?= data/real-traj
 TOK_MOTION_ARGS := --data $(REAL) --data $(DATA) --share 0.5 --share 0.5 --augment --weigh-errors --hidden 256 --steps 6000 --lr 1e-3 --eval-every 500 --seed 0
-GEN_DATA := --data $(DATA) --data data/ua-net-mini-walks-s1 --data $(REAL_TRAJ)
-GEN_ARGS := --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 --layers 4 --window-seconds 8 --boost trajectory=4 --seed 0
+# Generator v5: 6x more procedural walks and trajectory codes with speed (docs/MODELS.md, "Generator v5").
+GEN_DATA := --data $(DATA) --data data/ua-net-mini-walks-s1 --data data/ua-net-mini-walks-full-s2
+GEN_ARGS := --tokenizer trajectory=models/tokenizers/trajectory-speed --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 \
+	--layers 4 --window-seconds 8 --boost trajectory=1 --seed 0
 models: install
 	$(VENV)/bin/uniact data synth --out $(DATA) --scale demo --seed 0
 	@# The whole real corpus (≈ 2–2.5 h of retargeting on 2 idle cores, resumable), its held-out walks, the
@@ -63,6 +65,7 @@ models: install
 	$(VENV)/bin/uniact data real --out data/real-g1-k9 --max-pieces 9 --no-retarget
 	$(VENV)/bin/uniact data trajectory-pairs $(REAL) --out $(REAL_TRAJ)
 	$(VENV)/bin/uniact data synth --out data/ua-net-mini-walks-s1 --scale demo --seed 1 --only trajectory
+	$(VENV)/bin/uniact data synth --out data/ua-net-mini-walks-full-s2 --scale full --seed 2 --only trajectory
 	$(VENV)/bin/uniact data music --out data/real-music
 	$(VENV)/bin/uniact train tokenizer motion $(TOK_MOTION_ARGS) --denoise 0.5 --out models/tokenizers/motion
 	$(VENV)/bin/uniact train tokenizer music --data data/real-music --data $(DATA) --share 0.5 --share 0.5 \
@@ -96,6 +99,10 @@ results: install
 	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --tracker beyondmimic \
 		--model ours=models/generator --model "0.25x codes=runs/gen_c3840" --model "downsample 4=runs/gen_ds4" \
 		--held-out paraphrases --json-out runs/results/generation.json --md-out runs/results/generation.md
+	@# 64 walks of a synthesis seed no generator trains on (UA-Net-mini's own test split has 10).
+	$(VENV)/bin/uniact data synth --out data/ua-net-mini-walks-full-s9 --scale full --seed 9 --only trajectory
+	$(VENV)/bin/uniact eval generation --data data/ua-net-mini-walks-full-s9 --modalities trajectory --clips 64 --replications 20 \
+		--model ours=models/generator --json-out runs/results/generation_walks.json --md-out runs/results/generation_walks.md
 	@# Issue 15 on held-out real data: the corpus's held-out walks (trajectory) and real songs (BAS).
 	$(VENV)/bin/uniact eval generation --data $(REAL_TRAJ) --modalities trajectory --clips 64 --replications 20 \
 		--tracker beyondmimic --model ours=models/generator \

@@ -47,4 +47,8 @@ PY
 "$UNIACT" vocab --model "$("$PY" -c 'import uniact_core.paths as p; print(p.models_dir() / "generator")')" > /dev/null
 "$UNIACT" generate --text "wave the right hand twice" --seconds 3 --seed 0 --out wave.npz
 "$PY" -c "from uniact_core.motion import MotionClip; c = MotionClip.load('wave.npz'); assert c.num_frames > 10, c.num_frames; print('generated', c.num_frames, 'frames')"
+# the shipped generator walks on the installed speed codes (models/tokenizers/trajectory-speed)
+echo '{"waypoints": [[0, 0], [1.5, 0], [1.5, 1.5]], "speed": 0.6}' > path.json
+"$UNIACT" generate --trajectory path.json --seconds 3 --seed 0 --out walk.npz
+"$PY" -c "from uniact_core.motion import MotionClip; c = MotionClip.load('walk.npz'); assert c.num_frames > 10, c.num_frames; print('walked', c.num_frames, 'frames')"
 echo "CI: wheel smoke test passed"

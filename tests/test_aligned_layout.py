@@ -165,3 +165,12 @@ def test_an_unknown_condition_layout_is_refused():
         GeneratorSpec(condition_layout="interleaved")
     with pytest.raises(UniactInputError, match="lookahead must be in"):
         GeneratorSpec(condition_layout="aligned", lookahead_seconds=float("nan"))
+
+
+def test_speed_bins_ride_above_the_summed_heading():
+    from uniact_core.generator.sequences import cumulative_codes
+
+    turns = np.array([1, 1, 59, 2, 0])  # +6°, +6°, −6°, +12°, 0
+    bins = np.array([1, 4, 4, 0, 5])
+    np.testing.assert_array_equal(cumulative_codes(turns, BINS), [1, 2, 1, 3, 3])
+    np.testing.assert_array_equal(cumulative_codes(bins * BINS + turns, BINS), bins * BINS + [1, 2, 1, 3, 3])

@@ -166,3 +166,22 @@ def test_a_clip_without_side_labels_gets_the_side_its_texts_name():
     assert _clip_side(record(["wave hello"])) is None
     # a label wins over the words (UA-Net-mini records the side it made the clip with)
     assert _clip_side(record(["wave the left hand"], {"verb_params": {"side": "right"}})) == "right"
+
+
+def test_a_test_only_set_is_scored_without_a_retrieval_row(trained, tiny_evaluator, tmp_path):
+    """One held-out source (the real corpus's test walks) has no training clips to retrieve from."""
+    from uniact_core.dataset import Dataset
+    from uniact_core.dataset.format import Sample, write_dataset
+    from uniact_core.evaluation.generation import evaluate_generation
+
+    root, registry, _ = trained
+    source = Dataset(root / "data")
+    records = source.select("text")
+    samples = [Sample("text", r.group, source.motion(r), texts=list(r.texts), verbs=list(r.verbs)) for r in records]
+    write_dataset(tmp_path / "test_only", samples, {"name": "tiny", "scale": "test"}, seed=0,
+                  splits={f"text:{r.group}": "test" for r in records})  # fmt: skip
+    said = []
+    result = evaluate_generation(tmp_path / "test_only", {"ours": root / "gen"}, tiny_evaluator, clips=8, seconds=3.0,
+                                 replications=2, modalities=("text",), progress=said.append, registry=registry)  # fmt: skip
+    assert list(result["tables"]["text"]) == ["ground truth", "ours"]
+    assert any("no training clips" in line and "no retrieval row" in line for line in said)

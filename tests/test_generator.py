@@ -148,6 +148,31 @@ def test_a_generator_decodes_with_the_tokenizer_it_was_trained_on(tiny_world, tm
         MotionGenerator.load(tmp_path / "gen", registry=registry)
 
 
+def test_a_generator_trained_on_speed_codes_walks_with_them(tiny_world, tmp_path):
+    """A condition tokenizer configured by a directory (the trajectory's speed codes) is recorded like
+    trained weights: the generator loads with it, and never with the paper's 60 heading codes."""
+    import shutil
+    from pathlib import Path
+
+    from uniact_core.generator.model import GeneratorSpec, MotionGenerator
+    from uniact_core.generator.training import GeneratorTraining, train_generator
+    from uniact_core.vocabulary import build_vocabulary
+
+    _, data, registry = tiny_world
+    codes = tmp_path / "speed_codes"
+    shutil.copytree(Path(__file__).resolve().parents[1] / "models" / "tokenizers" / "trajectory-speed", codes)
+    vocab = build_vocabulary("substitute", registry, checkpoints={"trajectory": codes})
+    assert len(vocab.range_of("trajectory")) == 360
+    spec = GeneratorSpec(hidden_size=32, layers=1, heads=1, kv_heads=1, intermediate_size=64, window_seconds=4.0)
+    train_generator(vocab, data, tmp_path / "gen", spec, GeneratorTraining(steps=2, batch_size=4, eval_steps=2, save_steps=2),
+                    log=lambda *_: None)  # fmt: skip
+    loaded = MotionGenerator.load(tmp_path / "gen", registry=registry)
+    assert loaded.vocab.tokenizer("trajectory").speed_bins == 6
+    assert len(loaded.vocab.range_of("trajectory")) == 360
+    with pytest.raises(VocabularyError, match="trained with the trajectory tokenizer at ../speed_codes"):
+        MotionGenerator.load(tmp_path / "gen", build_vocabulary("substitute", registry))
+
+
 def test_a_checkpoint_for_an_unknown_modality_is_refused(tiny_world, tmp_path):
     from uniact_core.vocabulary import build_vocabulary
 

@@ -78,3 +78,21 @@ def test_report_has_every_section_machine_commit_and_says_what_is_missing(tmp_pa
     assert "| 2 | 33 |" in text
     assert "## Table 1, held-out real songs (Beat Align Score)\n\n| generator | clips | BAS ↑ |" in text
     assert f"_not produced: `{results / 'generation_real.md'}` is missing_" in text
+
+
+def test_keep_rewrites_the_tables_that_were_re_run_and_keeps_the_others(tmp_path):
+    results = tmp_path / "results"
+    results.mkdir()
+    (results / "latency.json").write_text(json.dumps({"markdown": "| chunk | Model latency |\n|---|---|\n| 2 | 33 |"}))
+    (results / "bas_real.json").write_text(json.dumps({"markdown": "| generator | BAS |\n|---|---:|\n| ours | 0.25 |"}))
+    out = tmp_path / "RESULTS.md"
+    write_report(results, out)
+    (results / "bas_real.json").unlink()
+    (results / "latency.json").write_text(json.dumps({"markdown": "| chunk | Model latency |\n|---|---|\n| 2 | 21 |"}))
+    write_report(results, out, keep=True)
+    text = out.read_text()
+    assert "| 2 | 21 |" in text and "| 2 | 33 |" not in text  # re-run: replaced
+    assert "## Table 1, held-out real songs (Beat Align Score)\n\n| generator | BAS |\n|---|---:|\n| ours | 0.25 |" in text  # kept
+    assert f"_not produced: `{results / 'tracking.md'}` is missing_" in text  # never produced: still said so
+    write_report(results, out)  # without keep a missing table is said missing
+    assert f"_not produced: `{results / 'bas_real.json'}` is missing_" in out.read_text()

@@ -105,3 +105,51 @@ def test_file_formats(tok, tmp_path):
         tok.encode(tmp_path / "e.json")
     with pytest.raises(UniactInputError, match="not found"):
         tok.encode(tmp_path / "missing.json")
+
+
+SPEED_CODES = "models/tokenizers/trajectory-speed"
+
+
+@pytest.fixture
+def speed_tok():
+    from pathlib import Path
+
+    return TrajectoryTokenizer().at(Path(__file__).resolve().parents[1] / SPEED_CODES)
+
+
+@pytest.mark.parametrize(("speed", "speed_bin"), [(0.05, 0), (0.2, 1), (0.6, 3), (0.9, 4), (1.05, 5), (1.8, 5)])
+def test_speed_codes_carry_the_speed_bin(speed_tok, speed, speed_bin):
+    codes = speed_tok.encode((line(301, speed=speed, heading=0.4), 30.0))
+    assert speed_tok.codebook_size == 360
+    assert set((codes // 60).tolist()) == {speed_bin} and set((codes % 60).tolist()) == {0}
+
+
+def test_speed_codes_decode_to_paths_that_encode_back(speed_tok):
+    rng = np.random.default_rng(3)
+    turns = rng.integers(-3, 4, size=40) % 60
+    bins = rng.integers(1, 6, size=40)
+    codes = bins * 60 + turns
+    path = speed_tok.decode(codes, heading=0.3)
+    steps = np.linalg.norm(np.diff(path.positions, axis=0), axis=1) * 5.0
+    np.testing.assert_allclose(steps, (bins - 0.5) * 0.25)  # each step at its bin's centre speed
+    np.testing.assert_array_equal(speed_tok.encode(Trajectory(path.positions, 5.0, heading=0.3)), codes)
+    # the paper's codes of the same path are the heading part
+    np.testing.assert_array_equal(TrajectoryTokenizer().encode(Trajectory(path.positions, 5.0, heading=0.3)), turns)
+
+
+def test_speed_codes_are_recorded_by_digest(speed_tok, tmp_path):
+    assert TrajectoryTokenizer().weights() is None  # the paper's codes are fixed by code alone
+    copy = tmp_path / "codes"
+    copy.mkdir()
+    (copy / "trajectory.json").write_text(json.dumps({"speed_bins": 6, "speed_bin_width": 0.25}))
+    assert TrajectoryTokenizer().at(copy).weights()["sha256"] != speed_tok.weights()["sha256"]  # the text differs
+
+
+@pytest.mark.parametrize(("text", "message"), [(None, "no trajectory.json"), ("[1]", "expected a JSON object"),
+                                               ('{"speed_bins": 2.5}', "whole number"),
+                                               ('{"speed_bins": 6, "speed_bin_width": 0}', "speed_bin_width")])  # fmt: skip
+def test_bad_speed_code_directories_are_one_line_errors(tmp_path, text, message):
+    if text is not None:
+        (tmp_path / "trajectory.json").write_text(text)
+    with pytest.raises(UniactInputError, match=message):
+        TrajectoryTokenizer().at(tmp_path)

@@ -311,8 +311,14 @@ def pinned_vocabulary(
             if failed:
                 reason += f" ({failed[0].distribution or failed[0].name} did not load: {failed[0].error})"
         else:
-            tokenizer = entry.tokenizer.at(checkpoints[pinned.name]) if pinned.name in checkpoints else entry.tokenizer
-            reason = _changed(pinned, entry.plugin.distribution, tokenizer, ranges, source)
+            tokenizer, reason = entry.tokenizer, None
+            # another distribution's tokenizer is not asked to read this one's checkpoint: _changed names it
+            if pinned.name in checkpoints and entry.plugin.distribution == pinned.distribution:
+                try:
+                    tokenizer = entry.tokenizer.at(checkpoints[pinned.name])
+                except UniactInputError as exc:
+                    reason = f"the {source}'s {pinned.name} tokenizer cannot be read: {exc}"
+            reason = reason or _changed(pinned, entry.plugin.distribution, tokenizer, ranges, source)
             if reason is None and accept is not None:
                 reason = accept(pinned.name, tokenizer)
             if reason is None and entry.plugin.version != pinned.version:

@@ -74,9 +74,10 @@ def eval_generation_command(
 def eval_report_command(
     results: Path = typer.Option(Path("runs/results"), "--results", help="Folder with generation.md, tracking.md, latency.json."),
     out: Path = typer.Option(Path("docs/RESULTS.md"), "--out"),
+    keep: bool = typer.Option(False, "--keep", help="Keep the sections of the existing --out whose results are missing (re-run one table)."),
 ) -> None:
     """Assemble docs/RESULTS.md from the three tables, with the machine and commit that made them."""
     from uniact_core.evaluation.report import write_report
 
-    write_report(results, out)
+    write_report(results, out, keep)
     typer.echo(f"wrote {out}")

@@ -297,7 +297,11 @@ def evaluate_generation(
         result["cases"][modality] = len(cases)
         gt = [c.motion for c in cases]
         gt_features = evaluator.motion_features(gt)
-        rows = {"ground truth": gt, "retrieval": retrieval_baseline(dataset, modality, cases, evaluator, vocab)}
+        rows = {"ground truth": gt}
+        if dataset.select(modality, "train"):
+            rows["retrieval"] = retrieval_baseline(dataset, modality, cases, evaluator, vocab)
+        else:  # a test-only set (one held-out source): nothing to retrieve from
+            progress(f"{modality}: no training clips in {data}, so no retrieval row")
         multimodal: dict[str, np.ndarray] = {}  # row → [instructions, repeats, D] features
         for name, generator in generators.items():
             made = []

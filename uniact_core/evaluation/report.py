@@ -172,7 +172,24 @@ def table2_comparison(tracking: dict) -> str:
     return "\n".join(lines)
 
 
-def write_report(results: Path, out: Path) -> None:
+def kept_sections(report: Path) -> dict[str, str]:
+    """``## title`` → the body of that section in an existing report (its own "computed at" stamp
+    included), for :func:`write_report`'s ``keep``."""
+    if not report.is_file():
+        return {}
+    sections = {}
+    for chunk in ("\n" + report.read_text()).split("\n## ")[1:]:
+        title, _, body = chunk.partition("\n")
+        if "_not produced:" not in body:
+            sections[title.strip()] = body.strip("\n")
+    return sections
+
+
+def write_report(results: Path, out: Path, keep: bool = False) -> None:
+    """Assemble the report at ``out`` from the files in ``results``. With ``keep``, a section whose
+    files are missing is kept as ``out`` has it (with the stamp of the commit that computed it), so
+    one table can be re-run without the others' inputs."""
+    previous = kept_sections(out) if keep else {}
     parts = [
         "# Results",
         "",
@@ -182,6 +199,7 @@ def write_report(results: Path, out: Path) -> None:
     ]
     sections = (
         ("Table 1 analog: multimodal generation", "generation.md", "generation.json", table1_comparison),
+        ("Table 1, 64 more UA-Net-mini walks (trajectory, synthesis seed 9)", "generation_walks.md", "generation_walks.json", None),
         ("Table 1, held-out real walks (trajectory)", "generation_real.md", "generation_real.json", None),
         ("Table 1, held-out real songs (Beat Align Score)", None, "bas_real.json", None),
         ("Table 2 analog: tracking with and without FSQ", "tracking.md", "tracking.json", table2_comparison),
@@ -189,6 +207,10 @@ def write_report(results: Path, out: Path) -> None:
     )
     for title, md, js, compare in sections:
         parts += [f"## {title}", ""]
+        produced = (results / md).is_file() if md else (results / js).is_file()
+        if not produced and title in previous:
+            parts += [previous[title], ""]
+            continue
         data = json.loads((results / js).read_text()) if (results / js).is_file() else None
         made = (data or {}).get("made")
         if made:

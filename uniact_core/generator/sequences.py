@@ -136,10 +136,12 @@ def window_examples(
 
 def cumulative_codes(codes: np.ndarray, size: int) -> np.ndarray:
     """Increments modulo ``size`` (code ``c`` > size/2 means ``c - size``) summed from the first,
-    modulo ``size``: heading changes become the heading relative to the start."""
+    modulo ``size``: heading changes become the heading relative to the start. A code ``c >= size``
+    carries more than the increment (``c // size``, e.g. a speed bin), which stays as it is."""
     codes = np.asarray(codes, dtype=np.int64)
-    signed = np.where(codes > size // 2, codes - size, codes)
-    return np.cumsum(signed) % size
+    step, rest = codes % size, codes // size
+    signed = np.where(step > size // 2, step - size, step)
+    return np.cumsum(signed) % size + rest * size
 
 
 def aligned_placements(n_target: int, target_rate: float, timed: dict[str, tuple[np.ndarray, float]],
@@ -160,8 +162,10 @@ def aligned_placements(n_target: int, target_rate: float, timed: dict[str, tuple
 
 
 def cumulative_sizes(vocab: UnifiedVocabulary, modalities: list[str]) -> dict[str, int]:
-    """``cumulative`` for :func:`aligned_feeds`: each listed modality the vocabulary has → its codebook size."""
-    return {m: int(vocab.tokenizer(m).codebook_size) for m in modalities if m in vocab.modalities}
+    """``cumulative`` for :func:`aligned_feeds`: each listed modality the vocabulary has → the size of
+    its increments' cycle (its ``increment_cycle``; the codebook size by default)."""
+    return {m: int(vocab.tokenizer(m).increment_cycle or vocab.tokenizer(m).codebook_size)
+            for m in modalities if m in vocab.modalities}  # fmt: skip
 
 
 def aligned_feeds(vocab: UnifiedVocabulary, n_target: int, target_rate: float, conditions: dict[str, np.ndarray],

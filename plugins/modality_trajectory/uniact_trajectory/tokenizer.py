@@ -6,6 +6,12 @@ change, quantized into 6° bins centred on multiples of 6° (code 0 = straight o
 back), 60 codes in all. Steps shorter than ``still_threshold`` keep the heading (code 0), so
 standing still never produces spurious turns. Speed is not coded: ``decode`` rebuilds a path
 from a given step length.
+
+Beyond the paper, a tokenizer read from a directory (``TrajectoryTokenizer.at(DIR)``, ``DIR/trajectory.json``
+with ``speed_bins`` and ``speed_bin_width``) also codes each step's speed: code = speed bin × 60 +
+heading code, bin 0 for a still step, then bins of ``speed_bin_width`` m/s (the last one open).
+Heading codes alone leave a walk that follows every code at the mean speed 0.55–0.78 m off its
+path on UA-Net-mini (``bench/bench_trajectory_codes.py``).
 """
 
 from __future__ import annotations
@@ -28,6 +34,7 @@ from uniact_core.tokenizer import Instruction, MessageContext, ModalityTokenizer
 TOKEN_FPS = 5.0
 BIN_DEGREES = 6.0
 NUM_BINS = round(360.0 / BIN_DEGREES)
+CONFIG_FILE = "trajectory.json"
 MAX_POINTS = 1_000_000  # a path this long (~9 h at 30 Hz) is a mistake, not a walk; also bounds the 5 FPS resampling
 
 
@@ -120,11 +127,14 @@ class TrajectoryStreamEncoder:
     of the whole path.
     """
 
-    def __init__(self, fps: float, heading: float | None = None, still_threshold: float = 0.02):
+    def __init__(self, fps: float, heading: float | None = None, still_threshold: float = 0.02,
+                 speed_bins: int = 1, speed_bin_width: float = 0.25):  # fmt: skip
         if not (math.isfinite(fps) and fps > 0):
             raise UniactInputError(f"trajectory fps must be a positive number, got {fps!r}")
         self.fps = float(fps)
         self.still_threshold = still_threshold
+        self.speed_bins = speed_bins
+        self.speed_bin_width = speed_bin_width
         self._heading = heading
         self._count = 0  # input points seen
         self._last_point: np.ndarray | None = None  # last input point (for interpolation)
@@ -158,7 +168,11 @@ class TrajectoryStreamEncoder:
         for point in samples:
             if self._prev_sample is not None:
                 step = point - self._prev_sample
-                if np.hypot(*step) >= self.still_threshold:
+                length = float(np.hypot(*step))
+                speed_bin = 0
+                if length >= self.still_threshold:
+                    if self.speed_bins > 1:
+                        speed_bin = 1 + min(int(length * TOKEN_FPS / self.speed_bin_width), self.speed_bins - 2)
                     direction = math.atan2(step[1], step[0])
                     if self._heading is None:
                         self._heading = direction
@@ -170,7 +184,7 @@ class TrajectoryStreamEncoder:
                     self._heading = float(_wrap(self._heading + math.radians(code * BIN_DEGREES)))
                 else:
                     code = 0
-                codes.append(code % NUM_BINS)
+                codes.append(speed_bin * NUM_BINS + code % NUM_BINS)
             self._prev_sample = point
         return np.asarray(codes, dtype=np.int64)
 
@@ -179,13 +193,53 @@ class TrajectoryTokenizer(ModalityTokenizer):
     name = "trajectory"
     token_rate = TOKEN_FPS
     order = 30
+    increment_cycle = NUM_BINS  # heading changes (a speed bin rides above them)
 
-    def __init__(self, still_threshold: float = 0.02):
+    def __init__(self, still_threshold: float = 0.02, speed_bins: int = 1, speed_bin_width: float = 0.25,
+                 checkpoint: Path | None = None):  # fmt: skip
         self.still_threshold = still_threshold
+        bins = limits.number(speed_bins, "speed_bins", 1, 64)
+        if bins != int(bins):
+            raise UniactInputError(f"speed_bins must be a whole number, got {speed_bins!r}")
+        self.speed_bins = int(bins)
+        self.speed_bin_width = limits.number(speed_bin_width, "speed_bin_width (m/s)", 0.0, limits.MAX_SPEED, low_open=True)
+        self.checkpoint = checkpoint
 
     @property
     def codebook_size(self) -> int:
-        return NUM_BINS
+        return NUM_BINS * self.speed_bins
+
+    def at(self, checkpoint: str | os.PathLike) -> TrajectoryTokenizer:
+        """The tokenizer configured by ``checkpoint/trajectory.json`` (``speed_bins``, ``speed_bin_width``)."""
+        config_file = Path(checkpoint) / CONFIG_FILE
+        if not config_file.is_file():
+            raise UniactInputError(f"{checkpoint}: no {CONFIG_FILE} (a trajectory tokenizer directory holds one)")
+        config = limits.loads_json(config_file.read_bytes(), str(config_file))
+        if not isinstance(config, dict):
+            raise UniactInputError(f"{config_file}: expected a JSON object")
+        return type(self)(self.still_threshold, config.get("speed_bins", 1), config.get("speed_bin_width", 0.25),
+                          Path(checkpoint))  # fmt: skip
+
+    def weights(self) -> dict[str, str] | None:
+        if self.checkpoint is None:
+            return None
+        from uniact_core.resume import file_digest
+
+        return {"checkpoint": str(Path(self.checkpoint).resolve()), "sha256": file_digest(Path(self.checkpoint) / CONFIG_FILE)}
+
+    def describe(self) -> dict[str, Any]:
+        return {"speed_bins": self.speed_bins, **({"checkpoint": str(self.checkpoint)} if self.checkpoint else {})}
+
+    def _stream(self, fps: float, heading: float | None) -> TrajectoryStreamEncoder:
+        return TrajectoryStreamEncoder(fps, heading, self.still_threshold, self.speed_bins, self.speed_bin_width)
+
+    def step_lengths(self, codes: np.ndarray, default: float) -> np.ndarray:
+        """Metres per 5 FPS step that ``codes`` imply: the speed bin's centre (the last, open bin half a
+        width past its start; 0 when still), or ``default`` where the codes carry no speed."""
+        bins = np.asarray(codes) // NUM_BINS
+        if self.speed_bins == 1:
+            return np.full(len(bins), float(default))
+        return np.where(bins == 0, 0.0, (bins - 0.5) * self.speed_bin_width / TOKEN_FPS)
 
     def _coerce(self, raw: Any) -> Trajectory:
         if isinstance(raw, Trajectory):
@@ -204,22 +258,23 @@ class TrajectoryTokenizer(ModalityTokenizer):
             raise UniactInputError(
                 f"trajectory lasts {trajectory.duration:.3f} s; at least {1 / TOKEN_FPS:.1f} s is needed for one token"
             )
-        stream = TrajectoryStreamEncoder(trajectory.fps, trajectory.heading, self.still_threshold)
-        return stream.push(trajectory.positions)
+        return self._stream(trajectory.fps, trajectory.heading).push(trajectory.positions)
 
     def encode_stream(self, chunks: Iterable[np.ndarray], fps: float, heading: float | None = None) -> Iterator[np.ndarray]:
-        stream = TrajectoryStreamEncoder(fps, heading, self.still_threshold)
+        stream = self._stream(fps, heading)
         for chunk in chunks:
             yield stream.push(chunk)
 
     def decode(
         self, codes: np.ndarray, step_length: float = 0.16, start: tuple[float, float] = (0.0, 0.0), heading: float = 0.0
     ) -> Trajectory:
-        """Rebuild a 5 FPS path: each code turns the heading, then one step of ``step_length`` m."""
+        """Rebuild a 5 FPS path: each code turns the heading, then one step of its speed bin's length
+        (:meth:`step_lengths`; ``step_length`` m where the codes carry no speed)."""
         codes = self.check_codes(codes)
-        changes = np.where(codes > NUM_BINS // 2, codes - NUM_BINS, codes) * math.radians(BIN_DEGREES)
+        turns = codes % NUM_BINS
+        changes = np.where(turns > NUM_BINS // 2, turns - NUM_BINS, turns) * math.radians(BIN_DEGREES)
         headings = heading + np.cumsum(changes)
-        steps = step_length * np.stack([np.cos(headings), np.sin(headings)], axis=1)
+        steps = self.step_lengths(codes, step_length)[:, None] * np.stack([np.cos(headings), np.sin(headings)], axis=1)
         path = np.concatenate([np.asarray(start, dtype=np.float64)[None], np.asarray(start) + np.cumsum(steps, axis=0)])
         return Trajectory(path, TOKEN_FPS, heading)
 
