@@ -19,7 +19,6 @@ Prints one markdown row per dataset (mean ± 95 % bootstrap interval over its te
 from __future__ import annotations
 
 import argparse
-import math
 
 import numpy as np
 
@@ -29,16 +28,6 @@ from uniact_core.evaluation import metrics
 
 def step_lengths(path: np.ndarray) -> np.ndarray:
     return np.linalg.norm(np.diff(path, axis=0), axis=1)
-
-
-def walk(codes: np.ndarray, steps: np.ndarray, start: np.ndarray, heading: float) -> np.ndarray:
-    """The 5 FPS path of heading-only ``codes`` with one step length per code (the true ones)."""
-    from uniact_trajectory.tokenizer import BIN_DEGREES, NUM_BINS
-
-    changes = np.where(codes > NUM_BINS // 2, codes - NUM_BINS, codes) * math.radians(BIN_DEGREES)
-    headings = heading + np.cumsum(changes)
-    moves = steps[:, None] * np.stack([np.cos(headings), np.sin(headings)], axis=1)
-    return np.concatenate([start[None], start + np.cumsum(moves, axis=0)])
 
 
 def main() -> None:
@@ -71,7 +60,7 @@ def main() -> None:
             heading = cut.heading if cut.heading is not None else 0.0
             start = tuple(target[0])
             paths = {"mean": tokenizer.decode(codes, mean_step, start, heading).positions,
-                     "true": walk(codes, true, target[0], heading),
+                     "true": tokenizer.decode(codes, true, start, heading).positions,
                      "bins": speed.decode(speed.encode(cut), mean_step, start, heading).positions,
                      "straight": tokenizer.decode(0 * codes, mean_step, start, heading).positions}  # fmt: skip
             for key, path in paths.items():

@@ -189,15 +189,15 @@ def test_a_test_only_set_is_scored_without_a_retrieval_row(trained, tiny_evaluat
 
 def test_genre_intervals_resample_distinct_clips():
     from uniact_core.evaluation import metrics
-    from uniact_core.evaluation.generation import Case, _genre_score_of
+    from uniact_core.evaluation.generation import _genre_score_of
 
     rng = np.random.default_rng(0)
     genres = ["house"] * 6 + ["waltz"] * 6
     features = rng.normal(size=(12, 4)) + np.repeat([[0.0], [3.0]], 6, axis=0)  # two clusters
-    cases = [Case(None, None, genre=g) for g in genres]
+    labels = np.array(genres)
     full = metrics.genre_score(features, genres)
-    assert _genre_score_of(features, cases, np.arange(12)) == pytest.approx(full) and full > 1.5
+    assert _genre_score_of(features, labels, np.arange(12)) == pytest.approx(full) and full > 1.5
     drawn = np.array([0, 0, 0, 1, 2, 6, 7, 7, 8])  # duplicates count once
     distinct = [0, 1, 2, 6, 7, 8]
-    assert _genre_score_of(features, cases, drawn) == pytest.approx(metrics.genre_score(features[distinct], [genres[i] for i in distinct]))
-    assert np.isnan(_genre_score_of(features, cases, np.array([0, 1, 2])))  # one genre: undefined
+    assert _genre_score_of(features, labels, drawn) == pytest.approx(metrics.genre_score(features[distinct], [genres[i] for i in distinct]))
+    assert np.isnan(_genre_score_of(features, labels, np.array([0, 1, 2])))  # one genre: undefined

@@ -176,12 +176,12 @@ def path_scores(cases: list[Case], motions: list[MotionClip], seed: int) -> dict
     return out
 
 
-def _genre_score_of(features: np.ndarray, cases: list[Case], idx: np.ndarray) -> float:
+def _genre_score_of(features: np.ndarray, genres: np.ndarray, idx: np.ndarray) -> float:
     """The Genre score of the distinct clips among ``idx``: a clip drawn twice would pair with itself
     at distance 0 and inflate the same-genre closeness. NaN where a resample has too few genres."""
     idx = np.unique(idx)
     try:
-        return metrics.genre_score(np.asarray(features)[idx], [cases[i].genre for i in idx])
+        return metrics.genre_score(features[idx], genres[idx])
     except ValueError:
         return float("nan")
 
@@ -244,7 +244,8 @@ def score(tokenizer, cases: list[Case], motions: list[MotionClip], gt_features: 
         if len(values) < len(cases):
             row[f"{key}_clips"] = len(values)
     if all(c.genre is not None for c in cases):  # clips labelled with a genre (music)
-        row["genre"] = _pm(metrics.bootstrap(lambda idx: _genre_score_of(features, cases, idx), len(cases), seed=seed))
+        x, genres = np.asarray(features), np.array([c.genre for c in cases])
+        row["genre"] = _pm(metrics.bootstrap(lambda idx: _genre_score_of(x, genres, idx), len(cases), seed=seed))
     if successes is not None:
         row["success_pct"] = metrics.success_rate(successes)
     return row

@@ -21,6 +21,7 @@ import math
 import os
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +36,7 @@ TOKEN_FPS = 5.0
 BIN_DEGREES = 6.0
 NUM_BINS = round(360.0 / BIN_DEGREES)
 CONFIG_FILE = "trajectory.json"
+SPEED_BIN_WIDTH = 0.25  # m/s per speed bin of a speed-coding tokenizer, unless its directory says otherwise
 MAX_POINTS = 1_000_000  # a path this long (~9 h at 30 Hz) is a mistake, not a walk; also bounds the 5 FPS resampling
 
 
@@ -128,7 +130,7 @@ class TrajectoryStreamEncoder:
     """
 
     def __init__(self, fps: float, heading: float | None = None, still_threshold: float = 0.02,
-                 speed_bins: int = 1, speed_bin_width: float = 0.25):  # fmt: skip
+                 speed_bins: int = 1, speed_bin_width: float = SPEED_BIN_WIDTH):  # fmt: skip
         if not (math.isfinite(fps) and fps > 0):
             raise UniactInputError(f"trajectory fps must be a positive number, got {fps!r}")
         self.fps = float(fps)
@@ -195,7 +197,7 @@ class TrajectoryTokenizer(ModalityTokenizer):
     order = 30
     increment_cycle = NUM_BINS  # heading changes (a speed bin rides above them)
 
-    def __init__(self, still_threshold: float = 0.02, speed_bins: int = 1, speed_bin_width: float = 0.25,
+    def __init__(self, still_threshold: float = 0.02, speed_bins: int = 1, speed_bin_width: float = SPEED_BIN_WIDTH,
                  checkpoint: Path | None = None):  # fmt: skip
         self.still_threshold = still_threshold
         bins = limits.number(speed_bins, "speed_bins", 1, 64)
@@ -217,15 +219,19 @@ class TrajectoryTokenizer(ModalityTokenizer):
         config = limits.loads_json(config_file.read_bytes(), str(config_file))
         if not isinstance(config, dict):
             raise UniactInputError(f"{config_file}: expected a JSON object")
-        return type(self)(self.still_threshold, config.get("speed_bins", 1), config.get("speed_bin_width", 0.25),
+        return type(self)(self.still_threshold, config.get("speed_bins", 1), config.get("speed_bin_width", SPEED_BIN_WIDTH),
                           Path(checkpoint))  # fmt: skip
 
     def weights(self) -> dict[str, str] | None:
         if self.checkpoint is None:
             return None
+        return {"checkpoint": str(Path(self.checkpoint).resolve()), "sha256": self._config_digest}
+
+    @cached_property
+    def _config_digest(self) -> str | None:
         from uniact_core.resume import file_digest
 
-        return {"checkpoint": str(Path(self.checkpoint).resolve()), "sha256": file_digest(Path(self.checkpoint) / CONFIG_FILE)}
+        return file_digest(Path(self.checkpoint) / CONFIG_FILE)
 
     def describe(self) -> dict[str, Any]:
         return {"speed_bins": self.speed_bins, **({"checkpoint": str(self.checkpoint)} if self.checkpoint else {})}
@@ -233,12 +239,13 @@ class TrajectoryTokenizer(ModalityTokenizer):
     def _stream(self, fps: float, heading: float | None) -> TrajectoryStreamEncoder:
         return TrajectoryStreamEncoder(fps, heading, self.still_threshold, self.speed_bins, self.speed_bin_width)
 
-    def step_lengths(self, codes: np.ndarray, default: float) -> np.ndarray:
+    def step_lengths(self, codes: np.ndarray, default: float | np.ndarray) -> np.ndarray:
         """Metres per 5 FPS step that ``codes`` imply: the speed bin's centre (the last, open bin half a
-        width past its start; 0 when still), or ``default`` where the codes carry no speed."""
+        width past its start; 0 when still), or ``default`` (one length, or one per code) where the
+        codes carry no speed."""
         bins = np.asarray(codes) // NUM_BINS
         if self.speed_bins == 1:
-            return np.full(len(bins), float(default))
+            return np.broadcast_to(np.asarray(default, dtype=np.float64), bins.shape)
         return np.where(bins == 0, 0.0, (bins - 0.5) * self.speed_bin_width / TOKEN_FPS)
 
     def _coerce(self, raw: Any) -> Trajectory:
@@ -265,11 +272,10 @@ class TrajectoryTokenizer(ModalityTokenizer):
         for chunk in chunks:
             yield stream.push(chunk)
 
-    def decode(
-        self, codes: np.ndarray, step_length: float = 0.16, start: tuple[float, float] = (0.0, 0.0), heading: float = 0.0
-    ) -> Trajectory:
+    def decode(self, codes: np.ndarray, step_length: float | np.ndarray = 0.16, start: tuple[float, float] = (0.0, 0.0),
+               heading: float = 0.0) -> Trajectory:  # fmt: skip
         """Rebuild a 5 FPS path: each code turns the heading, then one step of its speed bin's length
-        (:meth:`step_lengths`; ``step_length`` m where the codes carry no speed)."""
+        (:meth:`step_lengths`; ``step_length`` m, one or one per code, where the codes carry no speed)."""
         codes = self.check_codes(codes)
         turns = codes % NUM_BINS
         changes = np.where(turns > NUM_BINS // 2, turns - NUM_BINS, turns) * math.radians(BIN_DEGREES)
