@@ -32,7 +32,7 @@ def boosts(items: list[str]) -> dict[str, int]:
 def train_generator_command(
     data: list[Path] = typer.Option(..., "--data", help="Dataset directory (uniact data synth, uniact data trajectory-pairs); repeat to train on several."),
     out: Path | None = typer.Option(None, "--out", help="Checkpoint directory (default: models/generator)."),
-    tokenizer: list[str] = typer.Option([], "--tokenizer", help="MODALITY=DIR: train on this tokenizer checkpoint instead of the installed one (ablations)."),
+    tokenizer: list[str] = typer.Option([], "--tokenizer", help="MODALITY=DIR: train on this tokenizer directory instead of the installed one (ablations; trajectory=models/tokenizers/trajectory-speed: codes with speed)."),
     base_model: Path | None = typer.Option(None, "--base-model", help="Local Qwen2/2.5 checkpoint to fine-tune."),
     lora: bool = typer.Option(False, "--lora", help="Fine-tune the base model with peft LoRA adapters."),
     steps: int = typer.Option(2000, "--steps"),
