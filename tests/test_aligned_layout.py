@@ -130,9 +130,11 @@ def test_an_aligned_generator_records_its_layout_and_generates_as_it_was_trained
     train_generator(vocab, data, tmp_path / "gen", spec, GeneratorTraining(steps=4, batch_size=4, eval_steps=4, save_steps=4),
                     log=lambda *_: None)  # fmt: skip
     meta = json.loads((tmp_path / "gen" / "generator.json").read_text())["spec"]
-    assert meta["condition_layout"] == "aligned" and meta["lookahead_seconds"] == 1.0 and meta["cumulative"] == ["trajectory"]
+    assert meta["condition_layout"] == "aligned" and meta["lookahead_seconds"] == 1.0 and meta["cumulative"] is None
     generator = MotionGenerator.load(tmp_path / "gen", registry=registry)
     assert generator.spec.condition_layout == "aligned"
+    # the modalities summed are those whose tokenizer says its codes are increments: the core names none
+    assert cumulative_sizes(generator.vocab, None) == {"trajectory": 60}
 
     vocab = generator.vocab
     target_rate = float(vocab.tokenizer("motion").token_rate)

@@ -70,8 +70,9 @@ class ModalityTokenizer(abc.ABC):
     #: Width of :meth:`condition_vectors`' output; 0 when this modality gives none.
     condition_vector_size: ClassVar[int] = 0
     #: For codes that are increments modulo this number (``code % increment_cycle``; a path's heading
-    #: changes), which a generator's ``aligned`` layout sums from the window's start; ``None``: the
-    #: whole codebook is the cycle. Codes above it carry more (``code // increment_cycle``), kept as they are.
+    #: changes), which a generator's ``aligned`` layout sums from the window's start; ``None``: codes
+    #: that are not increments (summed only where a generator's spec lists the modality, the whole
+    #: codebook as the cycle). Codes above it carry more (``code // increment_cycle``), kept as they are.
     increment_cycle: ClassVar[int | None] = None
 
     @property

@@ -119,11 +119,12 @@ class GeneratorSpec:
     # How timed conditions (music, trajectory) sit in a sequence (generator/sequences.py): "prefix"
     # (the paper's, the shipped model's) or "aligned" (each code just before the motion tokens of its
     # time, ``lookahead_seconds`` early; codes of the ``cumulative`` modalities summed from the
-    # window's start). Recorded in generator.json so generation lays conditions out as training did;
+    # window's start; None: every modality whose tokenizer declares an ``increment_cycle``, so the
+    # core names none). Recorded in generator.json so generation lays conditions out as training did;
     # checkpoints written before these fields load as "prefix".
     condition_layout: str = "prefix"
     lookahead_seconds: float = 1.0
-    cumulative: list[str] = field(default_factory=lambda: ["trajectory"])
+    cumulative: list[str] | None = None
     # Modalities whose condition vector (e.g. text's sentence embedding) is added, projected, to
     # their closing delimiter's embedding (generator/condition_vectors.py); empty: the paper's model.
     condition_vectors: list[str] = field(default_factory=list)

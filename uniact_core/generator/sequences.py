@@ -161,9 +161,12 @@ def aligned_placements(n_target: int, target_rate: float, timed: dict[str, tuple
     return feeds
 
 
-def cumulative_sizes(vocab: UnifiedVocabulary, modalities: list[str]) -> dict[str, int]:
+def cumulative_sizes(vocab: UnifiedVocabulary, modalities: list[str] | None) -> dict[str, int]:
     """``cumulative`` for :func:`aligned_feeds`: each listed modality the vocabulary has → the size of
-    its increments' cycle (its ``increment_cycle``; the codebook size by default)."""
+    its increments' cycle (its ``increment_cycle``; the codebook size by default). ``None`` lists
+    every modality whose tokenizer declares an ``increment_cycle``."""
+    if modalities is None:
+        modalities = [m for m in vocab.modalities if vocab.tokenizer(m).increment_cycle is not None]
     return {m: int(vocab.tokenizer(m).increment_cycle or vocab.tokenizer(m).codebook_size)
             for m in modalities if m in vocab.modalities}  # fmt: skip
 
