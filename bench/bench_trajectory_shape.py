@@ -2,7 +2,7 @@
 generated walk (seed 0) scored by foot odometry as ``uniact eval generation`` does, then the same
 path re-timed along the target's arc length (the pace made right, the shape kept):
 
-    .venv/bin/python bench/bench_trajectory_shape.py --model models/generator --data data/ua-net-mini-walks-full-s9
+    .venv/bin/python bench/bench_trajectory_shape.py --model models/generator --data data/ua-net-mini-walks-full-s9 [--temperature 0.3]
 
 Prints one line per walk and the means: root error, re-timed root error, path lengths (generated /
 target), net turns (generated / target) and the turn correlation (docs/MODELS.md, "Generator v5").
@@ -29,13 +29,14 @@ def main() -> None:
     parser.add_argument("--model", default="models/generator")
     parser.add_argument("--data", default="data/ua-net-mini-walks-full-s9")
     parser.add_argument("--clips", type=int, default=64)
+    parser.add_argument("--temperature", type=float, help="sampling temperature (default: the evaluator's, 0.8); 0 is greedy")
     args = parser.parse_args()
     generator = MotionGenerator.load(args.model)
     dataset = Dataset(args.data)
     cases = test_cases(dataset, "trajectory", args.clips, 10.0, 0, generator.vocab.tokenizer("trajectory"))
     rows = []
     for case in cases:
-        made = odometry_path(generate_for(generator, "trajectory", case, dataset, 0, 10.0), case)
+        made = odometry_path(generate_for(generator, "trajectory", case, dataset, 0, 10.0, args.temperature), case)
         n = min(len(made), len(case.target_path))
         made, target = made[:n], case.target_path[:n]
         made_arc, target_arc = arc_length(made), arc_length(target)

@@ -96,7 +96,8 @@ def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed
 # -- generation ------------------------------------------------------------------------------------
 
 
-def generate_for(generator, modality: str, case: Case, dataset: Dataset, seed: int, seconds: float) -> MotionClip:
+def generate_for(generator, modality: str, case: Case, dataset: Dataset, seed: int, seconds: float,
+                 temperature: float | None = None) -> MotionClip:  # fmt: skip
     from uniact_core.generator.sampling import Sampling, generate_conditioned, stream_frames
 
     vocab = generator.vocab
@@ -105,7 +106,8 @@ def generate_for(generator, modality: str, case: Case, dataset: Dataset, seed: i
     tokenizer = vocab.tokenizer(modality)
     raw = case.text if tokenizer.is_text else case.raw if case.raw is not None else tokenizer.dataset_inputs(dataset, case.record)[0]
     conditions = {modality: tokenizer.encode(raw)}
-    tokens = generate_conditioned(generator, conditions, rates, float(target.token_rate), None, seconds, Sampling(seed=seed))
+    sampling = Sampling(seed=seed) if temperature is None else Sampling(temperature=temperature, seed=seed)
+    tokens = generate_conditioned(generator, conditions, rates, float(target.token_rate), None, seconds, sampling)
     frames = list(stream_frames(tokens, target.stream_decoder(), chunk=4))
     if not frames:  # the model ended at once: an empty motion is scored as the default stance
         from uniact_core.robot import g1
