@@ -514,3 +514,12 @@ def test_condition_vectors_of_a_modality_that_gives_none_are_refused_before_trai
     one_line_error(cli(*args, "nonexistent"), "--condition-vector nonexistent", "no installed condition modality")
     one_line_error(cli(*args, "motion"), "--condition-vector motion", "gives no condition vector")
     assert not out.exists()
+
+
+def test_boosts_must_be_whole_numbers_of_at_least_one(cli, tmp_path):
+    out = tmp_path / "g"
+    args = ("train", "generator", "--data", tmp_path, "--out", out, "--steps", "1")
+    one_line_error(cli(*args, "--boost", "music=0"), "--boost", "whole number N >= 1, got music=0")
+    one_line_error(cli(*args, "--data-boost", f"{tmp_path}=two"), "--data-boost", "whole number N >= 1")
+    one_line_error(cli(*args, "--boost", "music"), "--boost takes NAME=VALUE, got 'music'")
+    assert not out.exists()

@@ -181,3 +181,26 @@ def test_a_checkpoint_for_an_unknown_modality_is_refused(tiny_world, tmp_path):
         build_vocabulary("substitute", registry, checkpoints={"gesture": tmp_path})
     with pytest.raises(Exception, match="no trained weights"):
         build_vocabulary("substitute", registry, checkpoints={"text": tmp_path})
+
+
+def test_a_data_boost_draws_more_windows_from_that_dataset_and_is_recorded(tiny_world, tmp_path):
+    """``--data-boost DIR=N``: the train clips of one dataset give N times the windows (the others
+    as many as before), the checkpoint records it, and a directory not trained on is refused."""
+    from uniact_core.errors import UniactInputError
+    from uniact_core.generator.model import GeneratorSpec
+    from uniact_core.generator.training import GeneratorTraining, train_generator
+    from uniact_core.vocabulary import build_vocabulary
+
+    _, data, registry = tiny_world
+    vocab = build_vocabulary("substitute", registry)
+    spec = GeneratorSpec(hidden_size=32, layers=1, heads=1, kv_heads=1, intermediate_size=64, window_seconds=4.0)
+
+    def examples(boost: dict[str, int], out: str) -> dict:
+        config = GeneratorTraining(steps=1, batch_size=4, eval_steps=1, save_steps=1, reference_share=0.0, data_boost=boost)
+        return train_generator(vocab, data, tmp_path / out, spec, config, log=lambda *_: None).spec.trained
+
+    plain, boosted = examples({}, "plain"), examples({f"{data}/": 3}, "boosted")  # "dir/" names dir
+    assert boosted["train_examples"] == 3 * plain["train_examples"] > 0
+    assert boosted["data_boost"] == {f"{data}/": 3} and plain["data_boost"] == {}
+    with pytest.raises(UniactInputError, match="not among the datasets"):
+        examples({str(tmp_path / "elsewhere"): 2}, "refused")

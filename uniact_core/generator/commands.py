@@ -22,11 +22,14 @@ def default_generator_dir() -> Path:
     return models_dir() / "generator"
 
 
-def boosts(items: list[str]) -> dict[str, int]:
-    try:
-        return {m: int(n) for m, n in name_values(items, "--boost").items()}
-    except ValueError:
-        raise UniactInputError(f"--boost takes MODALITY=N with an integer N, got {items}") from None
+def boosts(items: list[str], option: str = "--boost") -> dict[str, int]:
+    """``NAME=N`` items → ``{NAME: N}``, N a whole number ≥ 1 (how many times the windows)."""
+    out = {}
+    for name, n in name_values(items, option).items():
+        if not n.isdigit() or int(n) < 1:
+            raise UniactInputError(f"{option} takes NAME=N with a whole number N >= 1, got {name}={n}")
+        out[name] = int(n)
+    return out
 
 
 def train_generator_command(
@@ -43,6 +46,7 @@ def train_generator_command(
     layers: int = typer.Option(4, "--layers", help="Demo model depth."),
     window_seconds: float = typer.Option(10.0, "--window-seconds", help="Sliding window over music/trajectory."),
     boost: list[str] = typer.Option([], "--boost", help="MODALITY=N: N times the windows for clips with that condition."),
+    data_boost: list[str] = typer.Option([], "--data-boost", help="DIR=N: N times the windows for the train clips of that --data directory (e.g. a few real walks beside many procedural ones)."),
     condition_layout: str = typer.Option("prefix", "--condition-layout", help="Timed conditions (music, trajectory): 'prefix' (the paper's) or 'aligned' (each code before the motion tokens of its time; docs/MODELS.md)."),
     lookahead: float = typer.Option(1.0, "--lookahead", help="Aligned layout: seconds a code comes before the motion of its time."),
     condition_vector: list[str] = typer.Option([], "--condition-vector", help="MODALITY: also condition on its plugin's fixed-size vector (text: a frozen sentence encoder's embedding), projected onto its closing delimiter (repeatable; docs/MODELS.md)."),
@@ -59,7 +63,8 @@ def train_generator_command(
                          condition_layout=condition_layout, lookahead_seconds=lookahead,
                          condition_vectors=list(dict.fromkeys(condition_vector)))  # fmt: skip
     vector_sizes(vocab, spec.condition_vectors)  # refused before the dataset is read
-    config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost))
+    config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost),
+                               data_boost=boosts(data_boost, "--data-boost"))  # fmt: skip
     train_generator(vocab, list(data), out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
 
 

@@ -17,6 +17,7 @@ import torch
 
 from uniact_core.dataset import Dataset
 from uniact_core.dataset.noise import NoiseModel
+from uniact_core.errors import UniactInputError
 from uniact_core.generator.condition_vectors import ATTRIBUTE, VectorTable, add_to_embeddings, collate_vectors
 from uniact_core.generator.model import GeneratorSpec, MotionGenerator
 from uniact_core.generator.sequences import IGNORE, ClipTokens, Example, window_examples
@@ -35,6 +36,9 @@ class GeneratorTraining:
     epochs_of_windows: int = 8  # window draws per clip (fresh random windows each draw)
     # extra draws for clips with a given condition, e.g. {"trajectory": 4} when it has few clips
     condition_boost: dict[str, int] = field(default_factory=dict)
+    # extra draws for every train clip of a dataset (its directory as given in ``data``), e.g. the
+    # few real walks beside hundreds of procedural ones
+    data_boost: dict[str, int] = field(default_factory=dict)
     eval_steps: int = 250
     save_steps: int = 250
 
@@ -184,13 +188,19 @@ def train_generator(
     from transformers import TrainingArguments
 
     out = Path(out)
-    datasets = [Dataset(d) for d in (data if isinstance(data, list) else [data])]
+    data = data if isinstance(data, list) else [data]
+    data_boost = {str(Path(d)): n for d, n in config.data_boost.items()}  # "dir/" names dir
+    unknown = sorted(set(data_boost) - {str(Path(d)) for d in data})
+    if unknown:
+        raise UniactInputError(f"data boost for {', '.join(unknown)}, which is not among the datasets ({', '.join(map(str, data))})")
+    datasets = [Dataset(d) for d in data]
     rng = np.random.default_rng(config.seed)
     # several datasets (e.g. UA-Net-mini and the real corpus's walks) train one model: their train
     # splits together, and their test splits for the eval loss
     train_clips, test_clips, pairs = [], [], []
-    for dataset in datasets:
-        train_clips += tokenize_dataset(vocab, dataset, "train", spec.target_modality, log)
+    for given, dataset in zip(data, datasets):
+        # a boosted dataset's clips are listed N times: each copy draws its own random windows
+        train_clips += tokenize_dataset(vocab, dataset, "train", spec.target_modality, log) * data_boost.get(str(Path(given)), 1)
         test_clips += tokenize_dataset(vocab, dataset, "test", spec.target_modality, log)
         pairs += reference_examples(vocab, dataset, "train", spec.target_modality, config.reference_share, rng)
     if base_model:
@@ -234,6 +244,7 @@ def train_generator(
     spec.trained = {
         "steps": config.steps, "seed": config.seed, "data": [str(d.root) for d in datasets],
         "datasets": [d.provenance() for d in datasets],
+        "condition_boost": config.condition_boost, "data_boost": config.data_boost,
         "train_examples": len(train_examples), "train_loss": round(float(result.training_loss), 4),
         "eval_loss": round(float(metrics["eval_loss"]), 4), "seconds": round(seconds, 1),
         "train_tokens_per_s": round(tokens_seen / seconds, 1) if not resume else None,
