@@ -104,8 +104,9 @@ results: install
 	$(VENV)/bin/uniact eval generation --data data/ua-net-mini-walks-full-s9 --modalities trajectory --clips 64 --replications 20 \
 		--model ours=models/generator --json-out runs/results/generation_walks.json --md-out runs/results/generation_walks.md
 	@# Issue 15 on held-out real data: the corpus's held-out walks (trajectory) and real songs (BAS).
+	@# Walks go through holosoma-loco, the one tracker that walks a path (beyondmimic follows joints only).
 	$(VENV)/bin/uniact eval generation --data $(REAL_TRAJ) --modalities trajectory --clips 64 --replications 20 \
-		--tracker beyondmimic --model ours=models/generator \
+		--tracker holosoma-loco --model ours=models/generator \
 		--json-out runs/results/generation_real.json --md-out runs/results/generation_real.md
 	$(PY) bench/bench_real_song_bas.py --data data/real-music --model ours=models/generator --clips 40 \
 		--json-out runs/results/bas_real.json

@@ -215,7 +215,7 @@ def write_report(results: Path, out: Path, keep: bool = False) -> None:
         made = (data or {}).get("made")
         if made:
             parts += [f"_Computed at commit {made['commit']}, {made['date']}, on {made['machine']}._", ""]
-        if md == "generation.md" and data is not None:
+        if md and md.startswith("generation") and data is not None:  # which models, clips and tracker
             parts += [generation_setup(data), ""]
         if md and (results / md).is_file():
             text = (results / md).read_text().strip()
