@@ -103,6 +103,11 @@ results: install
 	$(VENV)/bin/uniact data synth --out data/ua-net-mini-walks-full-s9 --scale full --seed 9 --only trajectory
 	$(VENV)/bin/uniact eval generation --data data/ua-net-mini-walks-full-s9 --modalities trajectory --clips 64 --replications 20 \
 		--model ours=models/generator --json-out runs/results/generation_walks.json --md-out runs/results/generation_walks.md
+	@# Issue 15's tracked target on UA-Net-mini's walks: through holosoma-loco, which walks a path
+	@# (the table above tracks every modality with beyondmimic, which follows joints only).
+	$(VENV)/bin/uniact eval generation --data $(DATA) --modalities trajectory --clips 64 --replications 20 \
+		--tracker holosoma-loco --model ours=models/generator \
+		--json-out runs/results/generation_walks_tracked.json --md-out runs/results/generation_walks_tracked.md
 	@# Issue 15 on held-out real data: the corpus's held-out walks (trajectory) and real songs (BAS).
 	@# Walks go through holosoma-loco, the one tracker that walks a path (beyondmimic follows joints only).
 	$(VENV)/bin/uniact eval generation --data $(REAL_TRAJ) --modalities trajectory --clips 64 --replications 20 \

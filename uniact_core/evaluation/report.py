@@ -200,6 +200,8 @@ def write_report(results: Path, out: Path, keep: bool = False) -> None:
     sections = (
         ("Table 1 analog: multimodal generation", "generation.md", "generation.json", table1_comparison),
         ("Table 1, 64 more UA-Net-mini walks (trajectory, synthesis seed 9)", "generation_walks.md", "generation_walks.json", None),
+        ("Table 1, UA-Net-mini walks through a path-walking tracker (trajectory)", "generation_walks_tracked.md",
+         "generation_walks_tracked.json", None),
         ("Table 1, held-out real walks (trajectory)", "generation_real.md", "generation_real.json", None),
         ("Table 1, held-out real songs (Beat Align Score)", None, "bas_real.json", None),
         ("Table 2 analog: tracking with and without FSQ", "tracking.md", "tracking.json", table2_comparison),
