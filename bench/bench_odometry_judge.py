@@ -13,13 +13,14 @@ from __future__ import annotations
 import argparse
 
 import numpy as np
+from uniact_trajectory.real_pairs import path_length
 
 from uniact_core.dataset import Dataset
 from uniact_core.evaluation import metrics
 from uniact_core.evaluation.generation import odometry_path, test_cases
 from uniact_core.g1_model import FOOT_SITES
 from uniact_core.kinematics import G1Kinematics
-from uniact_core.odometry import lower_foot, root_from_stance, yaw_from_stance
+from uniact_core.odometry import kinematic_root, lower_foot
 from uniact_core.plugins import get_registry
 from uniact_core.rotations import quat_conj, quat_mul, quat_to_mat, yaw_of, yaw_quat
 
@@ -27,18 +28,15 @@ from uniact_core.rotations import quat_conj, quat_mul, quat_to_mat, yaw_of, yaw_
 def walk_row(kin: G1Kinematics, clip, case) -> dict[str, float]:
     n = min(clip.num_frames, len(case.target_path))
     dof, root_pos, root_quat, target = clip.dof_pos[:n], clip.root_pos[:n], clip.root_quat[:n], case.target_path[:n]
-    upright = odometry_path(clip, case)[:n]
     tilt = quat_mul(quat_conj(yaw_quat(yaw_of(root_quat))), root_quat)  # roll and pitch, no yaw
-    feet, foot_quats = kin.forward(dof, root_pos=np.zeros((n, 3)), root_quat=tilt)
-    stance = lower_foot(feet)
-    tilted = root_from_stance(feet, yaw_from_stance(yaw_of(foot_quats), stance, case.start_yaw), stance, start=target[0])
+    tilted, _ = kinematic_root(dof, start_xy=target[0], start_yaw=case.start_yaw, tilt=tilt)
     world, _ = kin.forward(dof, root_pos=root_pos, root_quat=root_quat)
     planted = lower_foot(world)
     foot = world[np.arange(n), planted, :2]
     same = np.diff(planted) == 0
     return {
-        "walked_m": float(np.linalg.norm(np.diff(root_pos[:, :2], axis=0), axis=1).sum()),
-        "upright_m": metrics.root_rmse(upright, target),
+        "walked_m": path_length(root_pos[:, :2]),
+        "upright_m": metrics.root_rmse(odometry_path(clip, case)[:n], target),
         "tilted_m": metrics.root_rmse(tilted[:, :2], target),
         "slip_m": float(np.linalg.norm(np.diff(foot, axis=0), axis=1)[same].sum()),
         "tilt_deg": float(np.degrees(np.arccos(np.clip(quat_to_mat(root_quat)[:, 2, 2], -1.0, 1.0))).mean()),

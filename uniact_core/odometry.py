@@ -59,11 +59,14 @@ def root_from_stance(feet_rel: np.ndarray, yaw: np.ndarray, stance: np.ndarray, 
     return root
 
 
-def kinematic_root(dof_pos: np.ndarray, start_xy=(0.0, 0.0), start_yaw: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-    """Root positions ``[N, 3]`` and yaw ``[N]`` implied by the stance feet of ``dof_pos [N, 29]``."""
+def kinematic_root(dof_pos: np.ndarray, start_xy=(0.0, 0.0), start_yaw: float = 0.0,
+                   tilt: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """Root positions ``[N, 3]`` and yaw ``[N]`` implied by the stance feet of ``dof_pos [N, 29]``;
+    the pelvis upright, or with ``tilt`` (``[N, 4]`` wxyz, roll and pitch only) where a captured
+    motion has it."""
     dof_pos = np.asarray(dof_pos, dtype=np.float64)
     kin = G1Kinematics(body_names=FOOT_SITES)
-    feet, quats = kin.forward(dof_pos, root_pos=np.zeros(3), root_quat=np.array([1.0, 0, 0, 0]))
+    feet, quats = kin.forward(dof_pos, root_pos=np.zeros(3), root_quat=np.array([1.0, 0, 0, 0]) if tilt is None else tilt)
     stance = lower_foot(feet)
     yaw = yaw_from_stance(yaw_of(quats), stance, start_yaw)
     return root_from_stance(feet, yaw, stance, start=start_xy), yaw
