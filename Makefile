@@ -2,7 +2,7 @@
 VENV ?= .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
-PLUGINS := plugins/fsq plugins/dataset_ua_net_mini plugins/modality_text plugins/modality_motion plugins/modality_music plugins/modality_trajectory plugins/tracker_beyondmimic
+PLUGINS := plugins/fsq plugins/dataset_ua_net_mini plugins/modality_text plugins/modality_motion plugins/modality_music plugins/modality_trajectory plugins/tracker_beyondmimic plugins/tracker_twist2
 
 .PHONY: install system-deps demo test lint bench clean models ablations results real viewer
 

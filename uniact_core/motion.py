@@ -15,6 +15,7 @@ from uniact_core import limits
 from uniact_core.atomic import save_npz
 from uniact_core.errors import UniactInputError
 from uniact_core.robot import g1
+from uniact_core.rotations import slerp_resample
 
 
 @dataclass
@@ -70,7 +71,8 @@ class MotionClip:
         return np.gradient(self.dof_pos, 1.0 / self.fps, axis=0).astype(np.float32)
 
     def resample(self, fps: float) -> MotionClip:
-        """Linear resampling of joints and root position; root orientation by nearest frame."""
+        """Linear resampling of joints and root position; root orientation by slerp (a nearest-frame
+        orientation makes a 30 fps clip's yaw rate jump at 50 Hz)."""
         if fps == self.fps:
             return self
         fps = limits.number(fps, "fps", 0.0, limits.MAX_FPS, low_open=True)
@@ -78,12 +80,11 @@ class MotionClip:
         n_out = limits.resampled_frames(self.duration, fps)  # before allocating them
         dst_t = np.minimum(np.arange(n_out) / fps, src_t[-1])
         interp = lambda x: np.stack([np.interp(dst_t, src_t, x[:, j]) for j in range(x.shape[1])], axis=1)
-        nearest = np.clip(np.round(dst_t * self.fps).astype(int), 0, self.num_frames - 1)
         return MotionClip(
             dof_pos=interp(self.dof_pos),
             fps=fps,
             root_pos=None if self.root_pos is None else interp(self.root_pos),
-            root_quat=None if self.root_quat is None else self.root_quat[nearest],
+            root_quat=None if self.root_quat is None else slerp_resample(self.root_quat, self.fps, dst_t).astype(self.root_quat.dtype),
             meta=dict(self.meta),
         )
 

@@ -76,3 +76,30 @@ def quat_rotvec(q: np.ndarray) -> np.ndarray:
     angle = 2.0 * np.arctan2(s, q[..., :1])
     scale = np.where(s > 1e-12, angle / np.maximum(s, 1e-12), 2.0)  # small angles: 2 v
     return v * scale
+
+
+def continuous(q: np.ndarray) -> np.ndarray:
+    """Flip signs so consecutive quaternions lie in one hemisphere (same rotations)."""
+    q = np.array(q, dtype=np.float64)
+    signs = np.where(np.sum(q[1:] * q[:-1], axis=-1) < 0, -1.0, 1.0)
+    q[1:] *= np.cumprod(signs)[:, None]  # each flip carries on to every later frame
+    return q
+
+
+def slerp_resample(quat: np.ndarray, src_fps: float, dst_t: np.ndarray) -> np.ndarray:
+    """Quaternions ``[N, 4]`` at ``src_fps`` interpolated (slerp) at times ``dst_t``."""
+    q = continuous(quat)
+    n = len(q)
+    pos = np.clip(np.asarray(dst_t) * src_fps, 0, n - 1)
+    i0 = np.minimum(np.floor(pos).astype(int), n - 1)
+    i1 = np.minimum(i0 + 1, n - 1)
+    u = (pos - i0)[:, None]
+    a, b = q[i0], q[i1]
+    dot = np.clip(np.sum(a * b, axis=1, keepdims=True), -1.0, 1.0)
+    theta = np.arccos(dot)
+    sin = np.sin(theta)
+    small = sin < 1e-6
+    wa = np.where(small, 1.0 - u, np.sin((1.0 - u) * theta) / np.where(small, 1.0, sin))
+    wb = np.where(small, u, np.sin(u * theta) / np.where(small, 1.0, sin))
+    out = wa * a + wb * b
+    return out / np.linalg.norm(out, axis=1, keepdims=True)

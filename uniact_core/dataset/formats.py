@@ -40,7 +40,7 @@ from uniact_core.atomic import save_npz, write_text_atomic
 from uniact_core.errors import UniactInputError
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
-from uniact_core.rotations import quat_conj, quat_mul, quat_rotvec
+from uniact_core.rotations import continuous, quat_conj, quat_mul, quat_rotvec
 
 FORMATS = ("beyondmimic", "holosoma", "lafan-csv", "generic")
 #: "g1": our table's order (URDF / MuJoCo: left leg, right leg, waist, left arm, right arm);
@@ -58,44 +58,9 @@ ROOT_POS_COLUMNS = ("root_x", "root_y", "root_z")
 ROOT_QUAT_COLUMNS = ("root_qw", "root_qx", "root_qy", "root_qz")
 
 
-def _continuous(q: np.ndarray) -> np.ndarray:
-    """Flip signs so consecutive quaternions lie in one hemisphere (same rotations)."""
-    q = np.array(q, dtype=np.float64)
-    for i in range(1, len(q)):
-        if np.dot(q[i], q[i - 1]) < 0:
-            q[i] = -q[i]
-    return q
-
-
-def slerp_resample(quat: np.ndarray, src_fps: float, dst_t: np.ndarray) -> np.ndarray:
-    """Quaternions ``[N, 4]`` at ``src_fps`` interpolated (slerp) at times ``dst_t``."""
-    q = _continuous(quat)
-    n = len(q)
-    pos = np.clip(np.asarray(dst_t) * src_fps, 0, n - 1)
-    i0 = np.minimum(np.floor(pos).astype(int), n - 1)
-    i1 = np.minimum(i0 + 1, n - 1)
-    u = (pos - i0)[:, None]
-    a, b = q[i0], q[i1]
-    dot = np.clip(np.sum(a * b, axis=1, keepdims=True), -1.0, 1.0)
-    theta = np.arccos(dot)
-    sin = np.sin(theta)
-    small = sin < 1e-6
-    wa = np.where(small, 1.0 - u, np.sin((1.0 - u) * theta) / np.where(small, 1.0, sin))
-    wb = np.where(small, u, np.sin(u * theta) / np.where(small, 1.0, sin))
-    out = wa * a + wb * b
-    return out / np.linalg.norm(out, axis=1, keepdims=True)
-
-
 def resample(clip: MotionClip, fps: float) -> MotionClip:
-    """:meth:`MotionClip.resample` (same frame count and time grid) with slerp for the root
-    orientation instead of nearest frame."""
-    if float(fps) == clip.fps:
-        return clip
-    out = clip.resample(fps)
-    if clip.root_quat is not None:
-        dst_t = np.minimum(np.arange(out.num_frames) / fps, (clip.num_frames - 1) / clip.fps)
-        out.root_quat = slerp_resample(clip.root_quat, clip.fps, dst_t).astype(np.float32)
-    return out
+    """:meth:`MotionClip.resample` (slerp for the root orientation)."""
+    return clip.resample(fps)
 
 
 # -- validation ----------------------------------------------------------------------------------
@@ -504,7 +469,7 @@ def beyondmimic_arrays(clip: MotionClip, fps: float = EXPORT_FPS, joint_order: s
         root_quat = ground_quat if root_quat is None else root_quat
     elif root_quat is None:
         root_quat = np.tile([1.0, 0.0, 0.0, 0.0], (len(dof), 1))
-    root_quat = _continuous(root_quat)
+    root_quat = continuous(root_quat)
     body_pos, body_quat = kin.forward(dof, root_pos, root_quat)
     dt = 1.0 / fps
     if len(dof) > 1:
