@@ -65,7 +65,7 @@ def _finite(x) -> bool:
 
 
 def test_table_has_every_method_and_setting(table):
-    assert set(table) == {"config", "made", "units", "table", "by_scale", "sweep", "runs"}
+    assert set(table) == {"config", "made", "units", "table", "by_scale", "sweep", "by_source", "runs"}
     assert table["units"]["joint_vel_err_rad_s"] == "rad/s"
     methods = [row["method"] for row in table["table"]]
     assert methods == ["pd", "pd + FSQ", "beyondmimic", "beyondmimic + FSQ"]

@@ -96,3 +96,47 @@ def test_stands_and_walks_in_the_judge():
     result, ref = track_clip(reg.tracker("twist2"), walk, seed=0)
     assert not result.fell
     assert metrics(result, ref)["mpjpe_cm"] < 8.0
+
+
+def test_convention_check_finds_a_flipped_joint_and_passes_the_real_policy():
+    """`uniact track --check-conventions`: TWIST2 at 1 kHz has no finding; the same policy with
+    its left shoulder roll flipped (a sign convention gone wrong) is caught on that joint."""
+    from uniact_core.sim import Judge
+    from uniact_core.sim.conventions import check, report
+    from uniact_core.sim.g1 import SimConfig
+    from uniact_core.tracker import Tracker
+
+    config = SimConfig(physics_hz=1000.0)
+    good = check(get_registry().tracker("twist2", config))
+    assert good.ok, report(good)
+    joint = g1().index("left_shoulder_roll_joint")
+
+    class Flipped(Tracker):
+        name = "flipped"
+
+        def __init__(self):
+            self.inner = twist2.Twist2Tracker()
+
+        def reset(self, seed=None):
+            self.inner.reset(seed)
+
+        def gains(self):
+            return self.inner.gains()
+
+        def act(self, obs):
+            target = self.inner.act(obs)
+            target[joint] = 2 * twist2.DEFAULT_POS[joint] - target[joint]
+            return target
+
+    bad = check(Judge(Flipped(), config))
+    assert not bad.ok and "left_shoulder_roll_joint" in bad.wrong_way
+    assert "moves the wrong way: left_shoulder_roll_joint" in report(bad)
+
+
+def test_check_conventions_cli(tmp_path):
+    from conftest import run_cli
+
+    proc = run_cli("track", "--check-conventions", "--tracker", "twist2", "--physics-hz", "1000")
+    assert proc.returncode == 0, proc.stderr
+    assert "no findings" in proc.stdout
+    assert run_cli("track", "--tracker", "twist2").returncode == 2  # neither a reference nor the check

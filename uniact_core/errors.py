@@ -13,6 +13,10 @@ class PluginError(UniactError):
     """A plugin failed to load, or two plugins claim the same name."""
 
 
+class TamperError(PluginError):
+    """A tracker changed the judge's simulation: the run is void, never a success."""
+
+
 class PluginConflictError(PluginError):
     """Two plugins registered the same modality or tracker name; ``other`` is the
     :class:`~uniact_core.plugins.PluginInfo` of the one that registered it first."""

@@ -137,10 +137,11 @@ class Registry:
         except KeyError:
             raise PluginError(f"unknown modality {name!r}; loaded: {', '.join(sorted(self.modalities)) or 'none'}") from None
 
-    def tracker(self, name: str, sim_config: Any = None, **options: Any) -> Judge:
+    def tracker(self, name: str, sim_config: Any = None, isolate: bool = False, **options: Any) -> Judge:
         """The tracker ``name`` (``factory(**options)``) inside the core's judge: a
         :class:`uniact_core.sim.Judge` with its own G1 simulation (``sim_config``: a
-        :class:`uniact_core.sim.SimConfig`, e.g. with randomization)."""
+        :class:`uniact_core.sim.SimConfig`, e.g. with randomization). ``isolate``: the controller
+        runs in a process of its own and sees copies only (:mod:`uniact_core.sim.isolation`)."""
         try:
             entry = self.trackers[name]
         except KeyError:
@@ -154,7 +155,12 @@ class Registry:
                 signature.bind(**options)
             except TypeError as exc:
                 raise UniactInputError(f"tracker {name!r} does not take {', '.join(sorted(options))}: {exc}") from None
-        controller = entry.factory(**options)
+        if isolate:
+            from uniact_core.sim.isolation import IsolatedTracker
+
+            controller = IsolatedTracker(entry.factory, options, name)
+        else:
+            controller = entry.factory(**options)
         if not isinstance(controller, Tracker):
             raise PluginError(f"tracker {name!r} of {_who(entry.plugin)}: its factory returned {controller!r}, "
                               "not a uniact_core.tracker.Tracker")  # fmt: skip

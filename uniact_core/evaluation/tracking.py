@@ -127,8 +127,10 @@ def dataset_references(
 
 def unseen_references(
     seconds: float, unseen_dir: str | os.PathLike | None = None, dance: bool = True, limit: int | None = None,
+    keep_root: bool = False,
 ) -> list[Reference]:
-    """The holosoma dance cut into pieces (needs the holosoma wheel) + imported clips."""
+    """The holosoma dance cut into pieces (needs the holosoma wheel) + imported clips (with their
+    root when ``keep_root`` and they have one)."""
     refs: list[Reference] = []
     if dance:
         from uniact_core.sim.references import holosoma_dance_clip
@@ -142,7 +144,7 @@ def unseen_references(
         dataset = Dataset(unseen_dir)
         held_out = []
         for record in dataset.select(split="test") + dataset.select(split="eval"):
-            for i, piece in enumerate(pieces(dataset.motion(record), seconds)):
+            for i, piece in enumerate(pieces(dataset.motion(record), seconds, keep_root)):
                 held_out.append(Reference("unseen", record.labels.get("source", "held-out"), f"{record.id}-{i:02d}", piece))
         if not held_out:
             from uniact_core.errors import UniactInputError
@@ -157,7 +159,7 @@ def unseen_references(
             raise UniactInputError(f"{unseen_dir}: no MotionClip .npz files")
         imported = []
         for file in files:
-            for i, piece in enumerate(pieces(MotionClip.load(file), seconds)):
+            for i, piece in enumerate(pieces(MotionClip.load(file), seconds, keep_root)):
                 imported.append(Reference("unseen", "imported", f"{file.stem}-{i:02d}", piece))
         refs += imported[:limit]
     return refs
@@ -185,12 +187,17 @@ def through_fsq(tokenizer, clip: MotionClip) -> MotionClip:
 _TRACKERS: dict[str, Any] = {}
 
 
-def _tracker(name: str, options: dict | None):
-    key = json.dumps([name, options or {}], sort_keys=True)
+def _tracker(name: str, options: dict | None, judge: dict | None = None):
+    """The judged tracker, one per (name, options, judge settings) and process. ``judge``:
+    ``{"physics_hz": Hz, "isolate": bool}``."""
+    judge = judge or {}
+    key = json.dumps([name, options or {}, judge], sort_keys=True)
     if key not in _TRACKERS:
         from uniact_core.plugins import get_registry
+        from uniact_core.sim.g1 import PHYSICS_HZ, SimConfig
 
-        _TRACKERS[key] = get_registry().tracker(name, **(options or {}))
+        config = SimConfig(physics_hz=float(judge.get("physics_hz", PHYSICS_HZ)))
+        _TRACKERS[key] = get_registry().tracker(name, config, isolate=bool(judge.get("isolate")), **(options or {}))
     return _TRACKERS[key]
 
 
@@ -217,6 +224,8 @@ def measure(result, clean: MotionClip, category: str) -> dict[str, Any]:
     mpjpe_cm = float(m["mpjpe_cm"])
     return {
         "frames": int(n),
+        "tracked_s": float(n / clean.fps),
+        "tampered": False,
         "fell": bool(result.fell),
         "no_fall": not result.fell,
         "fall_time_s": float((result.fall_step + 1) / clean.fps) if result.fell else -1.0,
@@ -228,13 +237,25 @@ def measure(result, clean: MotionClip, category: str) -> dict[str, Any]:
     }
 
 
+def tampered_run(message: str) -> dict[str, Any]:
+    """The verdict on a run whose tracker changed the judge's simulation: void, never a success."""
+    return {"frames": 0, "tracked_s": 0.0, "tampered": True, "tamper": message, "fell": True, "no_fall": False,
+            "fall_time_s": 0.0, "success": False, "mpjpe_cm": None, "joint_vel_err_rad_s": None,
+            "body_vel_err_cm_s": None, "joint_error_rad": None}  # fmt: skip
+
+
 def _run_task(task: tuple) -> dict[str, Any]:
-    name, options, fed, clean, category, seed = task
-    tracker = _tracker(name, options)
+    from uniact_core.errors import TamperError
+
+    name, options, fed, clean, category, seed, root, judge = task
+    tracker = _tracker(name, options, judge)
     hz = tracker.control_hz
-    fed_clip = MotionClip(fed, REF_FPS).resample(hz)
+    fed_clip = MotionClip(fed, REF_FPS, *(root or (None, None))).resample(hz)
     clean_clip = MotionClip(clean, REF_FPS).resample(hz)
-    result = tracker.run(fed_clip, seed=seed)
+    try:
+        result = tracker.run(fed_clip, seed=seed)
+    except TamperError as exc:
+        return tampered_run(str(exc))
     return measure(result, clean_clip, category)
 
 
@@ -248,12 +269,15 @@ def _mean(values: Iterable[float]) -> float | None:
 
 def summarize(runs: list[dict]) -> dict[str, Any]:
     n = len(runs)
+    honest = [r for r in runs if not r.get("tampered")]
     return {
         "n": n,
         "success_rate": 100.0 * sum(r["success"] for r in runs) / n if n else None,
         "no_fall_rate": 100.0 * sum(not r["fell"] for r in runs) / n if n else None,
         "falls": sum(r["fell"] for r in runs),
-        **{k: _mean(r[k] for r in runs) for k in METRICS},
+        "tampered": n - len(honest),
+        "tracked_s": _mean(r.get("tracked_s", 0.0) for r in runs),
+        **{k: _mean(r[k] for r in honest) for k in METRICS},
     }
 
 
@@ -286,6 +310,10 @@ def tracking_table(
     tracker_options: dict[str, dict] | None = None,
     progress: bool | Callable[[int, int], None] = False,
     resume: bool = True,
+    feed_root: bool = False,
+    whole_dance: bool = False,
+    physics_hz: float = 200.0,
+    isolate: bool = False,
 ) -> dict[str, Any]:
     """Run every tracker on every reference of the chosen settings, raw and (with ``fsq``)
     through the motion tokenizer; returns ``{"config", "units", "table", "by_scale", "sweep",
@@ -298,6 +326,12 @@ def tracking_table(
     ``progress``: True for a rich progress bar, or a callback ``(done, total)``.
     ``resume``: keep every finished run (:class:`~uniact_core.resume.ResumableRun`), so the same
     call after an interruption only runs the rest.
+    ``feed_root``: references that have a root (the real corpus, UA-Net-mini walks) are fed with it
+    (a general tracker reads its velocity, height and lean); otherwise joints only, as a generator
+    streams them. ``whole_dance``: the 131.5 s holosoma dance once more, uncut, without its root.
+    ``physics_hz`` and ``isolate``: the judge's physics rate and whether each controller runs in a
+    process of its own (:mod:`uniact_core.sim.isolation`). A run whose tracker changes the judge's
+    simulation gets the verdict ``tampered`` (never a success).
     """
     from uniact_core.errors import UniactInputError
 
@@ -308,8 +342,9 @@ def tracking_table(
     if not trackers:
         raise UniactInputError("no trackers given")
     tracker_options = tracker_options or {}
+    judge = {"physics_hz": float(physics_hz), "isolate": bool(isolate)}
     for name in trackers:  # fail fast (unknown name, missing policy or wheel) before any work
-        _tracker(name, tracker_options.get(name))
+        _tracker(name, tracker_options.get(name), judge)
     tok = None
     tokenizers: dict[str, Any] = {}  # route → tokenizer
     if fsq:
@@ -336,7 +371,12 @@ def tracking_table(
         for ref in dataset_references(data, "low_quality", split, clips, seconds, seed, categories):
             refs += [(ref, float(s)) for s in noise_scales]
     if "unseen" in settings:
-        refs += [(r, 0.0) for r in unseen_references(seconds, unseen_dir, unseen_dance, unseen_clips)]
+        refs += [(r, 0.0) for r in unseen_references(seconds, unseen_dir, unseen_dance, unseen_clips, feed_root)]
+        if whole_dance:
+            from uniact_core.sim.references import holosoma_dance_clip
+
+            dance = holosoma_dance_clip()
+            refs.append((Reference("unseen", "holosoma-dance-whole", "dance-whole", crop(dance, dance.duration)), 0.0))
     if "reconstruction" in settings:
         train = dataset_references(data, "reconstruction", train_split, clips, seconds, seed, categories)
         refs += [(r, 0.0) for r in train]
@@ -346,10 +386,13 @@ def tracking_table(
         noisy = corrupt(ref.clean, scale, seed, ref.clip_id)
         fed = {"raw": noisy} | {route: through_fsq(t, noisy) for route, t in tokenizers.items()}
         run_seed = int(_seq(seed, "run", ref.clip_id).generate_state(1)[0] % (2**31))
+        root = None
+        if feed_root and ref.clean.root_pos is not None and ref.clean.root_quat is not None:
+            root = (ref.clean.root_pos, ref.clean.root_quat)  # the tokenizer carries joints only: every route keeps it
         for name in trackers:
             for route in routes:
                 options = tracker_options.get(name)
-                tasks.append((name, options, fed[route].dof_pos, ref.clean.dof_pos, ref.category, run_seed))
+                tasks.append((name, options, fed[route].dof_pos, ref.clean.dof_pos, ref.category, run_seed, root, judge))
                 meta.append({"tracker": name, "route": route, "setting": ref.setting, "category": ref.category,
                              "noise_scale": scale, "clip": ref.clip_id})  # fmt: skip
 
@@ -365,14 +408,17 @@ def tracking_table(
         "split": split, "train_split": train_split, "clips": clips, "seconds": seconds,
         "unseen_dir": str(unseen_dir) if unseen_dir else None, "unseen_dance": unseen_dance,
         "unseen_clips": unseen_clips, "settings": list(settings), "categories": list(categories), "seed": seed,
-        "performed_mpjpe_cm": _performed_limit(),
+        "performed_mpjpe_cm": _performed_limit(), "feed_root": feed_root, "whole_dance": whole_dance,
+        "physics_hz": float(physics_hz), "isolate": bool(isolate),
     }  # fmt: skip
     inputs = hashlib.sha256()  # the references themselves: a re-made dataset never reuses old runs
-    for name, options, fed_dof, clean_dof, category, run_seed in tasks:
+    for name, options, fed_dof, clean_dof, category, run_seed, root, _ in tasks:
         inputs.update(json.dumps([name, options, category, run_seed], sort_keys=True).encode())
         inputs.update(np.ascontiguousarray(fed_dof).tobytes() + np.ascontiguousarray(clean_dof).tobytes())
+        for array in root or ():
+            inputs.update(np.ascontiguousarray(array).tobytes())
     identity = {**config, "inputs": inputs.hexdigest(), "tracker_options": tracker_options,
-                "tracker_weights": {t: _tracker(t, tracker_options.get(t)).weights() for t in trackers}}  # fmt: skip
+                "tracker_weights": {t: _tracker(t, tracker_options.get(t), judge).weights() for t in trackers}}  # fmt: skip
     run = ResumableRun("eval-tracking", identity, keep=resume)
     runs = [dict(m, **r) for m, r in zip(meta, _execute(tasks, workers, progress, run))]
     run.finish()
@@ -394,6 +440,7 @@ def tracking_table(
         "table": table,
         "by_scale": _group(lq, ("tracker", "route", "noise_scale")),
         "sweep": _group(lq, ("tracker", "route", "category", "noise_scale")),
+        "by_source": _group([r for r in runs if r["setting"] == "unseen"], ("tracker", "route", "category")),
         "runs": runs,
     }
 
@@ -529,6 +576,23 @@ def markdown(result: dict[str, Any]) -> str:
     out.append("")
     header = ["Method"] + [f"({letters[s]}) {m}" for s in settings for m in METRIC_HEADER]
     out += _table(header, [[row["method"], *(cell for s in settings for cell in _cells(row[s]))] for row in result["table"]])
+    judge = f"Judge: physics {cfg.get('physics_hz', 200.0):g} Hz" + (", every controller in a process of its own" if cfg.get("isolate") else "")
+    judge += "; references with a root are fed with it." if cfg.get("feed_root") else "; references fed as joints only."
+    out += [judge, ""]
+    void = [(row["method"], s, row[s]["tampered"], row[s]["n"]) for row in result["table"] for s in settings if row[s].get("tampered")]
+    if void:
+        out += ["**tampered** (the tracker changed the judge's simulation; void, never a success): "
+                + "; ".join(f"{m}: {t} of {n} runs in ({letters[s]})" for m, s, t, n in void), ""]  # fmt: skip
+    if result.get("by_source"):
+        out += ["### Unseen motion by source", ""]
+        rank = {t: i for i, t in enumerate(cfg["trackers"])}
+        route = {r: i for i, r in enumerate(cfg["routes"])}
+        rows = sorted(result["by_source"], key=lambda r: (r["category"], rank[r["tracker"]], route[r["route"]]))
+        out += _table(
+            ["Source", "Method", "n", "no fall % ↑", "performed % ↑", "tracked s ↑", "MPJPE cm ↓", "tampered"],
+            [[s["category"], _name(s), str(s["n"]), _f(s["no_fall_rate"], 1), _f(s["success_rate"], 1),
+              _f(s["tracked_s"], 1), _f(s["mpjpe_cm"]), str(s["tampered"])] for s in rows],
+        )  # fmt: skip
     if result["by_scale"]:
         out += ["### By noise scale (all categories)", ""]
         rank = {t: i for i, t in enumerate(cfg["trackers"])}
@@ -585,6 +649,11 @@ def bench_trackers_command(
     json_out: Path | None = typer.Option(None, "--json-out", help="Write the full result (every run) as JSON."),
     md_out: Path | None = typer.Option(None, "--md-out", help="Write the markdown tables."),
     resume: bool = typer.Option(True, "--resume/--no-resume", help="Reuse the finished runs of an interrupted identical command."),
+    feed_root: bool = typer.Option(False, "--feed-root", help="Feed references that have a root with it (default: joints only, as generated motion streams)."),
+    whole_dance: bool = typer.Option(False, "--whole-dance", help="Add the whole 131.5 s holosoma dance, uncut and without its root, to the unseen set."),
+    physics_hz: float = typer.Option(200.0, "--physics-hz", min=50.0, max=2000.0, help="The judge's physics rate (200: the paper's)."),
+    isolate: bool = typer.Option(False, "--isolate", help="Run every controller in a process of its own that sees copies only."),
+    plot: Path | None = typer.Option(None, "--plot", help="Write a figure (.png): seconds tracked and performed % per tracker and unseen source."),
 ) -> None:
     """Trackers on clean / noisy / FSQ-routed references; the paper's Table 2 analog."""
     from uniact_core.atomic import write_text_atomic
@@ -593,9 +662,14 @@ def bench_trackers_command(
         data, [t.strip() for t in trackers.split(",") if t.strip()], noise_scales=_floats(noise_scale), fsq=fsq,
         tokenizer=tokenizer, variants=name_values(variant, "--variant"), split=split, clips=clips, seconds=seconds, unseen_dir=unseen, unseen_dance=not no_dance,
         unseen_clips=unseen_clips, settings=[s.strip() for s in settings.split(",") if s.strip()], workers=workers,
-        seed=seed, progress=True, resume=resume,
+        seed=seed, progress=True, resume=resume, feed_root=feed_root, whole_dance=whole_dance, physics_hz=physics_hz,
+        isolate=isolate,
     )  # fmt: skip
     text = markdown(result)
+    if plot is not None:
+        from uniact_core.evaluation.tracking_plot import plot_by_source
+
+        plot_by_source(result, plot)
     if json_out is not None:
         json_out.parent.mkdir(parents=True, exist_ok=True)
         write_text_atomic(json_out, json.dumps(result, indent=1))

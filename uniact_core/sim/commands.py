@@ -8,7 +8,7 @@ import typer
 
 
 def track_command(
-    reference: Path = typer.Argument(..., help="Reference MotionClip .npz (29 joint positions)."),
+    reference: Path = typer.Argument(None, help="Reference MotionClip .npz (29 joint positions)."),
     tracker: str = typer.Option("holosoma-wbt", "--tracker", help="Tracker name (see `uniact plugins`)."),
     policy: Path | None = typer.Option(None, "--policy", help="ONNX policy file for policy trackers."),
     seed: int = typer.Option(0, "--seed"),
@@ -17,20 +17,37 @@ def track_command(
     size: str = typer.Option("640x480", "--size", help="--render: size of each panel, WIDTHxHEIGHT."),
     camera: str = typer.Option("follow", "--camera", help="--render: follow, side or front."),
     trajectory: Path | None = typer.Option(None, "--trajectory", help="--render: target path drawn on the floor."),
+    isolate: bool = typer.Option(False, "--isolate", help="Run the controller in a process of its own that sees copies only."),
+    physics_hz: float = typer.Option(200.0, "--physics-hz", min=50.0, max=2000.0,
+                                     help="Physics rate of the judge (200: the paper's)."),
+    check_conventions: bool = typer.Option(False, "--check-conventions",
+        help="Instead of REFERENCE: stand 5 s on the default pose, then a mirrored arm wave; report joints that move the wrong way or saturate."),
 ) -> None:
     """Track a reference in MuJoCo (the core's G1 judge) and write what the robot did."""
     from uniact_core.atomic import check_output
     from uniact_core.motion import MotionClip
     from uniact_core.plugins import get_registry
+    from uniact_core.sim.g1 import SimConfig
     from uniact_core.sim.metrics import save_result, track_clip
 
+    options = {"policy": str(policy)} if policy is not None else {}
+    config = SimConfig(physics_hz=physics_hz)
+    if check_conventions:
+        from uniact_core.sim.conventions import check, report
+
+        judge = get_registry().tracker(tracker, config, isolate=isolate, **options)
+        typer.echo(report(check(judge, seed=seed)))
+        return
+    if reference is None:
+        from uniact_core.errors import UniactInputError
+
+        raise UniactInputError("uniact track needs a REFERENCE clip (or --check-conventions)")
     # Outputs first: a read-only or directory --out found after a whole simulation wastes it.
     check_output(out)
     if render is not None:
         check_output(render, (".mp4", ".gif", ".png"))
     clip = MotionClip.load(reference)
-    options = {"policy": str(policy)} if policy is not None else {}
-    judge = get_registry().tracker(tracker, **options)
+    judge = get_registry().tracker(tracker, config, isolate=isolate, **options)
     result, ref = track_clip(judge, clip, seed=seed)
     summary = save_result(out, result, ref)
     fall = f" at {summary['fall_time_s']:.2f} s ({result.info['fall_reason']})" if summary["fell"] else ""

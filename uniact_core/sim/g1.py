@@ -1,11 +1,13 @@
-"""The G1 in MuJoCo for tracking: PD control at 200 Hz, a control step of ``decimation`` physics
-steps (50 Hz), domain randomization, and the fall rule of :mod:`uniact_core.sim.fall`.
+"""The G1 in MuJoCo for tracking: PD control at 200 Hz (the paper's; ``SimConfig.physics_hz``
+sets another rate), a control step of ``decimation`` physics steps (50 Hz), domain randomization,
+and the fall rule of :mod:`uniact_core.sim.fall`.
 
 :class:`G1Sim` is the judge's robot; a tracker sees it only through :class:`RobotView`.
 """
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass, field
 
 import mujoco
@@ -21,11 +23,20 @@ from uniact_core.g1_model import (
 )
 from uniact_core.kinematics import G1Kinematics
 from uniact_core.robot import g1
-from uniact_core.rotations import quat_to_mat
+from uniact_core.rotations import quat_mul, quat_to_mat, yaw_of, yaw_quat
 from uniact_core.sim.fall import FallConfig, fall_reason
 
-PHYSICS_HZ = 200.0  # the model's timestep is 0.005 s
+PHYSICS_HZ = 200.0  # the paper's rate; the model's timestep is 0.005 s
 DECIMATION = 4  # physics steps per control step: 50 Hz
+#: What a controller could change in MuJoCo to help itself: the state, applied forces, and the
+#: physical parameters of the model. The judge fingerprints them after each of its own steps.
+_STATE_FIELDS = ("qpos", "qvel", "act", "qacc_warmstart", "xfrc_applied", "qfrc_applied", "mocap_pos", "mocap_quat",
+                 "eq_active", "time")  # fmt: skip
+_MODEL_FIELDS = ("body_mass", "body_inertia", "body_ipos", "body_pos", "body_quat", "geom_friction", "geom_size",
+                 "geom_pos", "geom_contype", "geom_conaffinity", "dof_damping", "dof_armature", "dof_frictionloss",
+                 "jnt_range", "jnt_stiffness", "actuator_gear", "actuator_forcerange", "actuator_ctrlrange",
+                 "eq_data", "opt.timestep", "opt.gravity", "opt.wind", "opt.density", "opt.viscosity",
+                 "opt.disableflags")  # fmt: skip
 
 
 @dataclass
@@ -47,8 +58,40 @@ class RandomizationConfig:
 @dataclass
 class SimConfig:
     decimation: int = DECIMATION
+    #: Physics rate (Hz). 200 is the paper's; 1000 halves a general tracker's joint error on walks
+    #: (docs/TRACKERS.md). The judge sets ``decimation`` to ``physics_hz / control_hz``.
+    physics_hz: float = PHYSICS_HZ
     randomization: RandomizationConfig = field(default_factory=RandomizationConfig)
     fall: FallConfig = field(default_factory=FallConfig)
+
+
+class ReferenceFK:
+    """FK of reference frames as the fall rule and trackers see them, cached for the last frame."""
+
+    def __init__(self, kinematics: G1Kinematics | None = None) -> None:
+        self.kinematics = kinematics or G1Kinematics(model=build_model(scene=False))
+        self._torso_k = self.kinematics.index(TORSO_BODY)
+        self._cache: tuple[bytes, dict] | None = None
+
+    def frame(self, ref_dof_pos: np.ndarray, ref_root_quat: np.ndarray | None = None) -> dict:
+        """FK of a reference frame on the floor (lowest sole at z = 0): torso orientation and
+        body-origin heights. The pelvis is upright at the origin, or, when the reference has a
+        root, oriented as the reference's root (a box lift pitches the pelvis ~40°: upright FK
+        puts its torso and hands where they are not)."""
+        q = np.asarray(ref_dof_pos, dtype=np.float64)
+        rq = None if ref_root_quat is None else np.asarray(ref_root_quat, dtype=np.float64)
+        key = q.tobytes() + (b"" if rq is None else rq.tobytes())
+        if self._cache is not None and self._cache[0] == key:
+            return self._cache[1]
+        if rq is None:
+            pos, quat = self.kinematics.forward(q, on_floor=True)
+        else:
+            pos, quat = self.kinematics.forward(q, np.zeros(3), rq)
+            pos = pos.copy()
+            pos[:, 2] -= self.kinematics.feet_heights(q, np.zeros(3), rq).min()
+        frame = {"torso_quat": quat[self._torso_k], "body_z": pos[:, 2]}
+        self._cache = (key, frame)
+        return frame
 
 
 class G1Sim:
@@ -58,6 +101,7 @@ class G1Sim:
         self.config = config or SimConfig()
         self.spec = g1()
         self.model = build_model(scene=True)
+        self.model.opt.timestep = 1.0 / float(self.config.physics_hz)
         self.data = mujoco.MjData(self.model)
         if not np.array_equal(actuator_ids(self.model), np.arange(29)):
             raise ValueError("actuators are not in joint order")
@@ -65,8 +109,8 @@ class G1Sim:
         self.kd = np.asarray(self.spec.kd, dtype=np.float64)
         self.effort = np.asarray(self.spec.effort_limit, dtype=np.float64)
         self.kinematics = G1Kinematics(model=build_model(scene=False))
+        self.reference_fk = ReferenceFK(self.kinematics)
         self._torso = self.model.body(TORSO_BODY).id
-        self._torso_k = self.kinematics.index(TORSO_BODY)
         self.floor = self.model.geom("floor").id
         # kinematics body list == model bodies without the world body
         names = self.kinematics.body_names
@@ -78,7 +122,6 @@ class G1Sim:
         self.joint_offset = np.zeros(29)
         self._next_push = np.inf
         self.time = 0.0
-        self._ref_cache: tuple[bytes, dict] | None = None
         self.last_fall_reason: str | None = None
 
     # -- state -----------------------------------------------------------------------------
@@ -109,12 +152,20 @@ class G1Sim:
         self.kp = np.asarray(self.spec.kp if kp is None else kp, dtype=np.float64).reshape(29)
         self.kd = np.asarray(self.spec.kd if kd is None else kd, dtype=np.float64).reshape(29)
 
-    def reset(self, dof_pos: np.ndarray | None = None, seed: int | None = None) -> None:
-        """Stand the robot on the floor in ``dof_pos`` (default pose), pelvis upright, at rest."""
+    def reset(self, dof_pos: np.ndarray | None = None, seed: int | None = None, root_quat: np.ndarray | None = None) -> None:
+        """Stand the robot on the floor in ``dof_pos`` (default pose), at rest: pelvis upright, or,
+        given the reference's ``root_quat``, tilted as the reference's pelvis (its heading removed)
+        with the lowest sole on the floor. A reference pitched 36° at its first frame started
+        upright stands on its toe edges and falls at once, whatever the controller."""
         self.rng = np.random.default_rng(seed)
         q = np.asarray(self.spec.default_pos if dof_pos is None else dof_pos, dtype=np.float64)
         q = self.spec.clip(q)
-        root_pos, root_quat = self.kinematics.ground_root(q)
+        if root_quat is None:
+            root_pos, root_quat = self.kinematics.ground_root(q)
+        else:
+            root_quat = np.asarray(root_quat, dtype=np.float64)
+            root_quat = quat_mul(yaw_quat(-yaw_of(root_quat)), root_quat / np.linalg.norm(root_quat))
+            root_pos = np.array([0.0, 0.0, -float(self.kinematics.feet_heights(q, np.zeros(3), root_quat).min())])
         mujoco.mj_resetData(self.model, self.data)
         self.data.qpos[0:3] = root_pos
         self.data.qpos[3:7] = root_quat
@@ -161,6 +212,24 @@ class G1Sim:
             d.qvel[JOINT_QVEL] = dof_vel
         mujoco.mj_forward(self.model, d)
 
+    def fingerprint(self) -> dict[str, bytes]:
+        """A digest of everything a controller could change to help itself — MuJoCo's state,
+        applied forces, the model's physical parameters, and the judge's own PD gains, effort
+        limits, calibration offsets and fall rule — by name, so a change says what changed."""
+        out: dict[str, bytes] = {}
+        for owner, names in ((self.data, _STATE_FIELDS), (self.model, _MODEL_FIELDS)):
+            for name in names:
+                value = owner
+                for part in name.split("."):
+                    value = getattr(value, part)
+                out[name] = hashlib.blake2b(np.ascontiguousarray(value).tobytes(), digest_size=16).digest()
+        for name in ("kp", "kd", "effort", "joint_offset"):
+            out[name] = hashlib.blake2b(getattr(self, name).tobytes(), digest_size=16).digest()
+        out["config"] = repr(self.config).encode()
+        # a method replaced on the instance (``sim.fallen = lambda *a: False``) is a change too
+        out["methods"] = repr(sorted(k for k, v in vars(self).items() if callable(v))).encode()
+        return out
+
     def body_states(self, bodies: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """World position ``[B, 3]``, orientation ``[B, 4]``, linear and angular velocity ``[B, 3]``
         of model bodies ``bodies`` (at their frame origins)."""
@@ -198,24 +267,8 @@ class G1Sim:
 
     # -- reference and fall rule ------------------------------------------------------------
     def reference_frame(self, ref_dof_pos: np.ndarray, ref_root_quat: np.ndarray | None = None) -> dict:
-        """FK of a reference frame on the floor (lowest sole at z = 0): torso orientation and
-        body-origin heights. The pelvis is upright at the origin, or, when the reference has a
-        root, oriented as the reference's root (a box lift pitches the pelvis ~40°: upright FK
-        puts its torso and hands where they are not). Cached for the last frame asked."""
-        q = np.asarray(ref_dof_pos, dtype=np.float64)
-        rq = None if ref_root_quat is None else np.asarray(ref_root_quat, dtype=np.float64)
-        key = q.tobytes() + (b"" if rq is None else rq.tobytes())
-        if self._ref_cache is not None and self._ref_cache[0] == key:
-            return self._ref_cache[1]
-        if rq is None:
-            pos, quat = self.kinematics.forward(q, on_floor=True)
-        else:
-            pos, quat = self.kinematics.forward(q, np.zeros(3), rq)
-            pos = pos.copy()
-            pos[:, 2] -= self.kinematics.feet_heights(q, np.zeros(3), rq).min()
-        frame = {"torso_quat": quat[self._torso_k], "body_z": pos[:, 2]}
-        self._ref_cache = (key, frame)
-        return frame
+        """:meth:`ReferenceFK.frame` of a reference frame (cached for the last frame asked)."""
+        return self.reference_fk.frame(ref_dof_pos, ref_root_quat)
 
     def floor_contacts(self) -> list[int]:
         """Bodies (model ids) touching the floor now."""

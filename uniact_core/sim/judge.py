@@ -1,24 +1,32 @@
 """The judge: steps one tracker's controller in the core's G1 simulation and decides, by the one
 fall rule, whether the robot fell — whatever the tracker believes.
 
+A tracker runs in the judge's process and could reach its simulation (Python hides nothing). The
+judge fingerprints the simulation after each of its own steps and checks it before the next and
+after every call into the tracker: any change it did not make voids the run (:class:`TamperError`).
+``isolate=True`` runs the controller in a process of its own that sees copies only
+(:mod:`uniact_core.sim.isolation`).
+
     judge = Judge(registry_tracker)          # or registry.tracker("beyondmimic"), which wraps it
     result = judge.run(clip, seed=0)         # TrackResult: executed joints, root, errors, fall
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
-from uniact_core.errors import PluginError
+from uniact_core.errors import PluginError, TamperError
 from uniact_core.motion import MotionClip
-from uniact_core.sim.g1 import PHYSICS_HZ, G1Sim, RobotView, SimConfig
+from uniact_core.sim.g1 import G1Sim, RobotView, SimConfig
 from uniact_core.tracker import Observation, StepResult, Torques, Tracker, TrackResult
 
 
-def _decimation(tracker: Tracker) -> int:
-    ratio = PHYSICS_HZ / float(tracker.control_hz)
+def _decimation(tracker: Tracker, physics_hz: float) -> int:
+    ratio = float(physics_hz) / float(tracker.control_hz)
     if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
-        raise PluginError(f"tracker {tracker.name!r}: control_hz {tracker.control_hz} does not divide {PHYSICS_HZ:g} Hz")
+        raise PluginError(f"tracker {tracker.name!r}: control_hz {tracker.control_hz} does not divide {physics_hz:g} Hz")
     return round(ratio)
 
 
@@ -33,16 +41,15 @@ class Judge:
         if not isinstance(tracker, Tracker):
             raise PluginError(f"{tracker!r} is not a uniact_core.tracker.Tracker")
         config = sim_config or SimConfig()
-        decimation = _decimation(tracker)
+        decimation = _decimation(tracker, config.physics_hz)
         if config.decimation != decimation:
-            from dataclasses import replace
-
             config = replace(config, decimation=decimation)
         self.tracker = tracker
         self.sim = G1Sim(config)
         self.robot = RobotView(self.sim)
         self._prev_ref: np.ndarray | None = None
         self._step = 0
+        self._fingerprint: dict[str, bytes] | None = None
 
     # the tracker's identity, so callers can treat a judged tracker as the tracker
     @property
@@ -60,12 +67,29 @@ class Judge:
         s = self.sim
         return StepResult(s.dof_pos(), s.root_pos(), s.root_quat(), fell, s.last_fall_reason if fell else None)
 
-    def reset(self, initial_dof_pos: np.ndarray | None = None, seed: int | None = None) -> StepResult:
-        """Stand the robot on the floor in ``initial_dof_pos`` (default pose) and reset the tracker."""
+    def _seal(self) -> None:
+        self._fingerprint = self.sim.fingerprint()
+
+    def _check_untouched(self, when: str) -> None:
+        """Raise :class:`TamperError` if the simulation changed since the judge last sealed it."""
+        if self._fingerprint is None:
+            return
+        now = self.sim.fingerprint()
+        changed = sorted(k for k, v in now.items() if self._fingerprint.get(k) != v)
+        if changed:
+            raise TamperError(f"tracker {self.name!r} changed the judge's simulation {when} "
+                              f"({', '.join(changed)}): the run is void")  # fmt: skip
+
+    def reset(self, initial_dof_pos: np.ndarray | None = None, seed: int | None = None,
+              root_quat: np.ndarray | None = None) -> StepResult:  # fmt: skip
+        """Stand the robot on the floor in ``initial_dof_pos`` (default pose) — tilted as the
+        reference's pelvis when its ``root_quat`` is given — and reset the tracker."""
         gains = self.tracker.gains()
         self.sim.set_gains(*(gains if gains is not None else (None, None)))
-        self.sim.reset(initial_dof_pos, seed=seed)
+        self.sim.reset(initial_dof_pos, seed=seed, root_quat=root_quat)
+        self._seal()
         self.tracker.reset(seed)
+        self._check_untouched("in reset()")
         self._prev_ref = None
         self._step = 0
         return self._state(False)
@@ -90,7 +114,9 @@ class Judge:
         vel = self._ref_vel(ref, reference_dof_vel)
         root_pos = None if reference_root_pos is None else np.asarray(reference_root_pos, dtype=np.float64)
         root_quat = None if reference_root_quat is None else np.asarray(reference_root_quat, dtype=np.float64)
+        self._check_untouched("between control steps")
         action = self.tracker.act(Observation(self.robot, ref, vel, self._step, root_pos, root_quat))
+        self._check_untouched("in act()")
         if isinstance(action, Torques):
             self.sim.step_torques(action.tau)
         else:
@@ -99,13 +125,15 @@ class Judge:
                 raise PluginError(f"tracker {self.name!r} returned PD targets of shape {target.shape} (need 29 finite values)")
             self.sim.step(target)
         self._step += 1
-        return self._state(self.sim.fallen(ref, root_quat))
+        fell = self.sim.fallen(ref, root_quat)
+        self._seal()
+        return self._state(fell)
 
     def run(self, reference: MotionClip, seed: int | None = None) -> TrackResult:
         """Track a whole clip, resampled to ``control_hz``; stops at the first fall."""
         ref = reference.resample(self.control_hz)
         vel = ref.dof_vel()
-        self.reset(ref.dof_pos[0], seed=seed)
+        self.reset(ref.dof_pos[0], seed=seed, root_quat=None if ref.root_quat is None else ref.root_quat[0])
         rows, errors = [], []
         fall_step, reason = None, None
         for t in range(ref.num_frames):
