@@ -9,7 +9,7 @@ import typer
 
 def data_real_command(
     out: Path | None = typer.Option(None, "--out", help="Corpus directory to write (replaced atomically)."),
-    sources: str | None = typer.Option(None, "--sources", help="Comma-separated source names (default: all)."),
+    sources: str | None = typer.Option(None, "--sources", help="Comma-separated source names or groups (amp, twist2-walk, climb-seq; default: all)."),
     workers: int = typer.Option(2, "--workers", min=1, max=64, help="Retargeting processes at a time."),
     minutes: float | None = typer.Option(None, "--minutes", min=0.0,
                                             help="Start no new piece after this many minutes (resume later)."),
