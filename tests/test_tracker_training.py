@@ -336,3 +336,28 @@ def test_evaluation_judges_walks_by_where_the_pelvis_went():
     assert not runs["still"]["fell"] and not runs["walking"]["fell"]
     assert runs["still"]["root_path_rmse_m"] < 0.2 and runs["still"]["walked"]
     assert runs["walking"]["root_path_rmse_m"] > WALK_SUCCESS_M and not runs["walking"]["walked"]
+
+
+def test_dagger_with_a_generic_teacher_labels_its_targets_in_the_students_space(tmp_path):
+    """`--teacher twist2`: any registered tracker teaches through its PD targets; the exported
+    student carries the teacher's gains and the generic action scale, and its targets for the
+    states it saw are the teacher's."""
+    pytest.importorskip("uniact_twist2")
+    from uniact_beyondmimic.distill import STUDENT_ACTION_SCALE, DistillConfig, train
+    from uniact_beyondmimic.onnx_policy import OnnxPolicy
+
+    from uniact_core.plugins import get_registry
+
+    config = DistillConfig(iterations=1, references_per_iter=2, seconds=1.0, epochs=1, hidden=(16,), workers=0,
+                           teacher="twist2", randomize=False)  # fmt: skip
+    summary = train(tmp_path / "dagger", config, log=lambda *_: None)
+    assert summary["history"][0]["new_samples"] == 100
+    spec = OnnxPolicy(tmp_path / "dagger" / "policy.onnx").spec
+    kp, kd = get_registry().tracker("twist2").tracker.gains()
+    np.testing.assert_allclose(spec.kp, kp)
+    np.testing.assert_allclose(spec.kd, kd)
+    np.testing.assert_allclose(spec.action_scale, STUDENT_ACTION_SCALE)
+    data = np.load(tmp_path / "dagger" / "data_00.npz")
+    # β = 1 on the first iteration: every executed action is the teacher's, and the student's
+    # previous-action input is that label one step later
+    np.testing.assert_allclose(data["obs"][1:50, -29:], data["act"][:49], atol=1e-5)

@@ -23,8 +23,9 @@ def train_tracker_command(
     hidden: str = typer.Option("512,256,128", "--hidden", help="Actor widths; 'paper' = 2048,1024,512,256,128."),
     no_randomization: bool = typer.Option(False, "--no-randomization"),
     evaluate_n: int = typer.Option(20, "--evaluate", help="Fresh references to evaluate the student on (0: skip)."),
+    teacher: str = typer.Option("holosoma-wbt", "--teacher", help="Teacher: holosoma-wbt (privileged) or any registered tracker, e.g. twist2."),
 ) -> None:
-    """Distill the holosoma-wbt teacher into UniAct's 151-D tracker (DAgger); resumable."""
+    """Distill a teacher (holosoma-wbt, twist2, ...) into UniAct's 151-D tracker (DAgger); resumable."""
     import json
 
     from uniact_beyondmimic.distill import DistillConfig, evaluate, train
@@ -41,6 +42,7 @@ def train_tracker_command(
         iterations=iterations, seed=seed, data=str(data) if data else None, real=str(real) if real else None,
         composed=composed, skip_sources=tuple(skip_source), dataset_fraction=dataset_fraction,
         references_per_iter=references, seconds=seconds, hidden=widths, randomize=not no_randomization, workers=workers,
+        teacher=teacher,
     )
     train(out, config, log=typer.echo)
     if evaluate_n:

@@ -1,4 +1,6 @@
-"""DAgger distillation of the privileged ``holosoma-wbt`` teacher into UniAct's 151-D student.
+"""DAgger distillation of a teacher — the privileged ``holosoma-wbt`` or any registered tracker
+(``teacher="twist2"``: TWIST2's general tracker, which sees the reference's root) — into UniAct's
+151-D student.
 
 Per iteration ``i``: roll out ``references_per_iter`` episodes of ``seconds`` (domain
 randomization and pushes on), each a piece of a library reference (real corpus train sources,
@@ -10,6 +12,11 @@ student's; every visited state is labelled with the teacher action. Episodes run
 spawned processes (one teacher each). The data set is aggregated over iterations and the student
 is fitted for ``epochs`` epochs (MSE). Checkpoints (with the sampler's state) are written
 atomically after every iteration, so a killed run resumes where it stopped.
+
+With ``holosoma-wbt`` the student learns the teacher's raw actions in its action space. Any other
+teacher is used through the tracker interface alone: its PD targets are the labels, expressed in
+the student's own action space (``G1 default + STUDENT_ACTION_SCALE · a``) and the student is
+exported with the teacher's PD gains, so the same target means the same torque.
 """
 
 from __future__ import annotations
@@ -28,7 +35,7 @@ from uniact_beyondmimic.onnx_io import mlp_to_onnx
 from uniact_beyondmimic.references import random_reference
 from uniact_core.robot import g1
 from uniact_core.sim import Judge, RandomizationConfig, SimConfig
-from uniact_core.sim.observations import build_observation
+from uniact_core.sim.observations import ObsContext, build_observation
 from uniact_core.tracker import Observation, Tracker
 
 #: UniAct tracker observation (paper §3.4): no global orientation.
@@ -43,6 +50,10 @@ STUDENT_LAYOUT: list[tuple[str, int, float]] = [
 ]
 STUDENT_OBS_DIM = sum(d for _, d, _ in STUDENT_LAYOUT)  # 151
 PAPER_HIDDEN = (2048, 1024, 512, 256, 128)
+#: The teacher whose raw actions the student copies (its own action space); any other is generic.
+PRIVILEGED_TEACHER = "holosoma-wbt"
+#: Student action space for a generic teacher: PD target = G1 default + this · a (every joint).
+STUDENT_ACTION_SCALE = 0.5
 
 
 @dataclass
@@ -63,6 +74,7 @@ class DistillConfig:
     max_dataset_clips: int | None = None
     dataset_fraction: float = 0.5  # share of episodes from the library (--data/--real) when given
     workers: int = 2  # rollout processes (0: in this process)
+    teacher: str = PRIVILEGED_TEACHER  # any registered tracker
 
 
 class Student(nn.Module):
@@ -91,27 +103,35 @@ class Student(nn.Module):
         return [(m.weight.detach().numpy(), m.bias.detach().numpy()) for m in self.net if isinstance(m, nn.Linear)]
 
 
-def student_metadata(extra: dict | None = None) -> dict:
+def student_metadata(extra: dict | None = None, gains: tuple[np.ndarray, np.ndarray] | None = None) -> dict:
+    """The student's ONNX metadata; ``gains`` (a generic teacher's PD gains) switch to the generic
+    action space (:data:`STUDENT_ACTION_SCALE`)."""
     spec = g1()
     effort, kp = np.asarray(spec.effort_limit), np.asarray(spec.kp)
+    kd = np.asarray(spec.kd)
+    scale = 0.25 * effort / kp
+    if gains is not None:
+        kp, kd = (np.asarray(g, dtype=np.float64) for g in gains)
+        scale = np.full(29, STUDENT_ACTION_SCALE)
     return {
         "uniact_format": "uniact-policy-v1",
         "joint_names": list(spec.joint_names),
         "kp": kp.tolist(),
-        "kd": np.asarray(spec.kd).tolist(),
+        "kd": kd.tolist(),
         "default_joint_pos": np.asarray(spec.default_pos).tolist(),
-        "action_scale": (0.25 * effort / kp).tolist(),
+        "action_scale": scale.tolist(),
         "action_clip": 100.0,
         "observation_layout": [list(t) for t in STUDENT_LAYOUT],
         **(extra or {}),
     }
 
 
-def export_onnx(student: Student, path: str | os.PathLike, extra: dict | None = None) -> Path:
+def export_onnx(student: Student, path: str | os.PathLike, extra: dict | None = None,
+                gains: tuple[np.ndarray, np.ndarray] | None = None) -> Path:  # fmt: skip
     from uniact_core.atomic import atomic_path
 
     data = mlp_to_onnx(
-        student.linear_layers(), student.obs_mean.numpy(), student.obs_std.numpy(), student_metadata(extra)
+        student.linear_layers(), student.obs_mean.numpy(), student.obs_std.numpy(), student_metadata(extra, gains)
     )
     path = Path(path)
     with atomic_path(path) as tmp:
@@ -157,11 +177,40 @@ class DaggerMix(Tracker):
         return self.teacher.action_to_target(a)
 
 
+class GenericDaggerMix(DaggerMix):
+    """DAgger with any tracker as the teacher: its PD target is the label, in the student's action
+    space; the student's previous-action input is the executed action, as when it acts alone."""
+
+    def __init__(self, teacher: Tracker, student: Student | None, beta: float, rng: np.random.Generator) -> None:
+        super().__init__(teacher, student, beta, rng)
+        self.default = np.asarray(g1().default_pos, dtype=np.float64)
+        self.last_action = np.zeros(29)
+        self.perm = np.arange(29)
+
+    def reset(self, seed: int | None = None) -> None:
+        self.teacher.reset(seed)
+        self.last_action = np.zeros(29)
+
+    def act(self, obs: Observation) -> np.ndarray:
+        ctx = ObsContext.of(obs, self.default, self.last_action, self.perm)
+        o_s = build_observation(ctx, STUDENT_LAYOUT).astype(np.float32)
+        target = np.asarray(self.teacher.act(obs), dtype=np.float64)
+        a_t = (target - self.default) / STUDENT_ACTION_SCALE
+        a = a_t
+        if self.student is not None and self.rng.random() >= self.beta:
+            with torch.no_grad():
+                a = self.student(torch.from_numpy(o_s)[None])[0].numpy().astype(np.float64)
+        self.obs_s.append(o_s)
+        self.act_t.append(a_t.astype(np.float32))
+        self.last_action = a
+        return self.default + STUDENT_ACTION_SCALE * a
+
+
 def rollout(teacher, student: Student | None, reference, beta: float, rng: np.random.Generator, seed: int,
             sim_config: SimConfig | None = None):  # fmt: skip
     """One DAgger episode, judged by the core's simulation and fall rule. Returns (student obs
     [T,151], teacher actions [T,29], fell, mean joint error)."""
-    mix = DaggerMix(teacher, student, beta, rng)
+    mix = (DaggerMix if hasattr(teacher, "policy") else GenericDaggerMix)(teacher, student, beta, rng)
     result = Judge(mix, sim_config).run(reference, seed=seed)
     return np.stack(mix.obs_s), np.stack(mix.act_t), result.fell, float(result.joint_error.mean())
 
@@ -171,11 +220,20 @@ def rollout(teacher, student: Student | None, reference, beta: float, rng: np.ra
 _WORKER: dict = {}
 
 
-def _init_worker(hidden: tuple[int, ...], randomize: bool) -> None:
-    from uniact_beyondmimic.trackers import HolosomaWBTTracker
+def make_teacher(name: str) -> Tracker:
+    """The teacher controller: holosoma's WBT (privileged path) or any registered tracker."""
+    if name == PRIVILEGED_TEACHER:
+        from uniact_beyondmimic.trackers import HolosomaWBTTracker
 
+        return HolosomaWBTTracker()
+    from uniact_core.plugins import get_registry
+
+    return get_registry().tracker(name).tracker  # the controller; each rollout judges it anew
+
+
+def _init_worker(hidden: tuple[int, ...], randomize: bool, teacher: str = PRIVILEGED_TEACHER) -> None:
     torch.set_num_threads(1)
-    _WORKER["teacher"] = HolosomaWBTTracker()
+    _WORKER["teacher"] = make_teacher(teacher)
     _WORKER["student"] = Student(hidden=hidden)
     _WORKER["sim"] = SimConfig(randomization=RandomizationConfig.paper() if randomize else RandomizationConfig())
 
@@ -254,9 +312,10 @@ def train(out: str | os.PathLike, config: DistillConfig, log=print) -> dict:
         log(f"resumed from {ckpt_path} after iteration {state['iteration']}")
     pool = None
     if config.workers > 0 and start_iter < config.iterations:
-        pool = mp.get_context("spawn").Pool(config.workers, _init_worker, (tuple(config.hidden), config.randomize))
+        pool = mp.get_context("spawn").Pool(config.workers, _init_worker, (tuple(config.hidden), config.randomize, config.teacher))
     else:
-        _init_worker(tuple(config.hidden), config.randomize)
+        _init_worker(tuple(config.hidden), config.randomize, config.teacher)
+    gains = None if config.teacher == PRIVILEGED_TEACHER else (make_teacher(config.teacher).gains() or (g1().kp, g1().kd))
     try:
         for it in range(start_iter, config.iterations):
             t0 = time.time()
@@ -300,7 +359,7 @@ def train(out: str | os.PathLike, config: DistillConfig, log=print) -> dict:
                  "sampler": sampler.state() if sampler is not None else None},
                 ckpt_path,
             )  # fmt: skip
-            export_onnx(student, out / "policy.onnx", {"distill_config": asdict(config), "iteration": it})
+            export_onnx(student, out / "policy.onnx", {"distill_config": asdict(config), "iteration": it}, gains)
     finally:
         if pool is not None:
             pool.terminate()
