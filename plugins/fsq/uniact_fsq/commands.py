@@ -46,6 +46,9 @@ def train_tokenizer_command(
         help="Measure each window's error in its own --data's feature scale (a source that moves little counts as much)."),
     weigh_errors: bool = typer.Option(False, "--weigh-errors",
         help="Weigh each feature's error by what it costs in the modality's measure (motion: joint angle and body position)."),
+    recombine: float = typer.Option(0.0, "--recombine", min=0.0, max=1.0,
+        help="Share of the real corpus's training windows replaced by recombined ones (motion: legs and pelvis, "
+             "torso and each arm from different real clips, checked by the G1 kinematics)."),
 ) -> None:
     """Train an FSQ tokenizer on a dataset; resumable (run the same command again)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -78,6 +81,9 @@ def train_tokenizer_command(
     if stats_from is not None and stats_from > len(data):
         raise UniactInputError(f"--stats-from {stats_from}: there are {len(data)} --data")
     datasets = [Dataset(d) for d in data]
+    real = [d.info.get("scale") == "real" for d in datasets]
+    if recombine > 0 and not any(real):
+        raise UniactInputError("--recombine needs a real corpus (uniact data real) among --data")
     out = out or tokenizer_checkpoint(modality)
     sharing = tokenizer.scale_sharing if scale_sharing is None else scale_sharing
     level_list = tuple(int(x) for x in levels.split(",")) if levels else tuple(tokenizer.default_levels)
@@ -86,7 +92,7 @@ def train_tokenizer_command(
         seed=seed, batch_size=batch_size, window=window, lr=lr, causal_encoder=causal_encoder, denoise=denoise,
         denoise_max_scale=denoise_scale,
         eval_every=eval_every, snapshot_every=snapshot_every, scale_sharing=sharing, source_scales=source_scales,
-        stats_source=None if stats_from is None else stats_from - 1,
+        stats_source=None if stats_from is None else stats_from - 1, recombine=recombine,
         extra={"data": [str(d) for d in data], "datasets": [d.provenance() for d in datasets], "augment": augment, "augment_options": options, "share": share,
                "scale_sharing": sharing, "source_scales": source_scales, "stats_from": stats_from,
                "weigh_errors": weigh_errors},
@@ -118,7 +124,15 @@ def train_tokenizer_command(
             weights = np.array(share)[owner] / np.maximum(totals[owner], 1.0)
         augment_fn, span = augmentation or (None, 1.0)
         error_weights = tokenizer.error_weights(features["train"]) if weigh_errors else None
+        recombiner, pool = None, None
+        if recombine > 0:  # the real corpus's training clips, raw (motion: with their roots)
+            pool = np.array([real[i] for i in owner])
+            inputs = [tokenizer.dataset_inputs(d, r)[0] for (d, r), use in zip(records["train"], pool) if use]
+            recombiner = tokenizer.training_recombination(inputs)
+            if recombiner is None:
+                raise UniactInputError(f"modality {modality!r} has no training recombination")
         final = train_tokenizer(modality, features["train"], features["test"], tokenizer.feature_fps, config, out,
                                 progress, augment=augment_fn, augment_span=span, clip_weights=weights,
-                                error_weights=error_weights, clip_groups=owner)  # fmt: skip
+                                error_weights=error_weights, clip_groups=owner, recombine=recombiner,
+                                recombine_clips=pool)  # fmt: skip
     console.print(f"{modality} tokenizer → {out}: " + ", ".join(f"{k} {v:.4g}" for k, v in final.items()))

@@ -125,6 +125,12 @@ class FSQTokenizer(ModalityTokenizer):
         NAME=VALUE``; raise :class:`UniactInputError` for one the modality does not know."""
         return None
 
+    def training_recombination(self, inputs: list) -> Any | None:
+        """``recombine(frames, rng) -> [frames, D] | None`` for ``uniact train tokenizer
+        --recombine P``: new training windows made from the raw inputs of ``inputs`` (the
+        ``dataset_inputs`` of the clips it may use); ``None`` when the modality has none."""
+        return None
+
     def error_weights(self, features: list[np.ndarray]) -> np.ndarray | None:
         """How much an error in each feature costs, relative to the others, in the measure this
         modality is judged by, given the training features (``uniact train tokenizer

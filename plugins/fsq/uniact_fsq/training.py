@@ -61,6 +61,9 @@ class TokenizerTraining:
     # Normalise the inputs with the statistics of this source only (an index into ``clip_groups``;
     # None: of all training clips).
     stats_source: int | None = None
+    # Share of the windows drawn from ``recombine_clips`` replaced by a recombined window (the
+    # modality's ``training_recombination``: e.g. body parts from different real motion clips).
+    recombine: float = 0.0
     extra: dict = field(default_factory=dict)
 
 
@@ -151,6 +154,8 @@ def evaluate(model: FSQAutoencoder, features: list[np.ndarray]) -> dict[str, flo
 
 #: ``augment(windows [B, T_in, D], length, rng) -> [B, length, D]``: a modality's training augmentation.
 Augment = Callable[[np.ndarray, int, np.random.Generator], np.ndarray]
+#: ``recombine(length, rng) -> [length, D]`` or None (nothing acceptable found): a new training window.
+Recombine = Callable[[int, np.random.Generator], "np.ndarray | None"]
 
 
 def train_tokenizer(
@@ -166,6 +171,8 @@ def train_tokenizer(
     clip_weights: np.ndarray | None = None,
     error_weights: np.ndarray | None = None,
     clip_groups: np.ndarray | None = None,
+    recombine: Recombine | None = None,
+    recombine_clips: np.ndarray | None = None,
 ) -> dict:
     """Train and write a tokenizer checkpoint directory; returns the final metrics.
 
@@ -176,7 +183,10 @@ def train_tokenizer(
     a window (by default proportional to its length), e.g. to give a small real corpus its share.
     ``error_weights`` multiplies each feature's squared error (normalised features; the loss keeps
     mean weight 1): how much an error in it costs (:meth:`FSQTokenizer.error_weights`).
-    ``clip_groups`` (one integer per training clip) are the sources of ``config.source_scales``."""
+    ``clip_groups`` (one integer per training clip) are the sources of ``config.source_scales``.
+    With ``recombine`` and ``config.recombine`` > 0, each window drawn from a clip marked in
+    ``recombine_clips`` (bool per training clip; default all) is, with that probability, replaced
+    by ``recombine(frames, rng)`` before augmentation (its loss weights stay its clip's)."""
     if not train:
         raise UniactInputError(f"no training clips for the {modality} tokenizer")
     out = Path(out)
@@ -188,6 +198,7 @@ def train_tokenizer(
             raise UniactInputError("source scales and statistics need the source of each training clip")
         groups = np.asarray(clip_groups, dtype=np.int64)
     members = None if config.stats_source is None else np.flatnonzero(groups == config.stats_source)
+    may_recombine = np.ones(len(train), dtype=bool) if recombine_clips is None else np.asarray(recombine_clips, dtype=bool)
     if members is not None and not len(members):
         raise UniactInputError(f"no training clips in source {config.stats_source} for the statistics")
     mean, spread = _stats(train, clip_weights, members)
@@ -234,6 +245,8 @@ def train_tokenizer(
             "window": config.window, "denoise": config.denoise, "denoise_max_scale": config.denoise_max_scale,
             "train_clips": len(train), "val_clips": len(val_n),
             "seconds": round(time.perf_counter() - started, 1), "val": val, **config.extra,
+            **({"recombine": config.recombine, "recombination": dict(getattr(recombine, "counts", {}))}
+               if recombine is not None and config.recombine > 0 else {}),
         }  # fmt: skip
 
     def snapshot() -> None:
@@ -248,14 +261,15 @@ def train_tokenizer(
     metrics: dict = {}
     snapshot()  # a run resumed at a multiple of snapshot_every, started without the option
     model.train()
+    span = config.window if augment is None else math.ceil(config.window * augment_span)
     while step < config.steps:
-        if augment is None:
-            clean, picks = _windows(train_raw, config.window, config.batch_size, rng, clip_weights)
-        else:
-            span = math.ceil(config.window * augment_span)
-            windows, picks = _windows(train_raw, span, config.batch_size, rng, clip_weights)
-            clean = augment(windows, config.window, rng)
-            clean = clean.astype(np.float32)
+        windows, picks = _windows(train_raw, span, config.batch_size, rng, clip_weights)
+        if recombine is not None and config.recombine > 0:
+            for row in np.flatnonzero(may_recombine[picks] & (rng.random(len(picks)) < config.recombine)):
+                window = recombine(span, rng)
+                if window is not None:
+                    windows[row] = window
+        clean = windows if augment is None else augment(windows, config.window, rng).astype(np.float32)
         inputs = clean.copy()
         if config.denoise > 0:
             from uniact_core.dataset.noise import NoiseModel

@@ -72,5 +72,16 @@ class MotionTokenizer(FSQTokenizer):
         augmentation = MotionAugmentation(**options)
         return augmentation, augmentation.max_source_frames_per_frame
 
+    def training_recombination(self, inputs: list[MotionClip]):
+        """Windows whose legs and pelvis, torso and each arm come from different real clips,
+        checked by the G1 kinematics (:class:`uniact_motion.recombine.Recombiner`); the clips need
+        their roots (the real corpus has them)."""
+        from uniact_motion.recombine import Recombiner
+
+        try:
+            return Recombiner(inputs, fps=MOTION_FPS)
+        except ValueError as error:
+            raise UniactInputError(f"--recombine: {error}") from None
+
     def dataset_inputs(self, dataset, record) -> list[MotionClip]:
         return [dataset.motion(record)]
