@@ -16,7 +16,7 @@ def test_plugins_json_lists_everything():
     motion = by_name["motion"]["modalities"][0]
     assert motion["codebook_size"] == 15_360 and motion["global_ids"] == [130_079, 145_438]
     assert by_name["text"]["modalities"][0]["global_ids"] == [0, 130_076]
-    assert by_name["trajectory"]["hooks"] == ["register_commands", "register_modalities"]  # uniact data trajectory-pairs
+    assert by_name["trajectory"]["hooks"] == ["register_commands", "register_modalities", "register_verifiers"]  # uniact data trajectory-pairs
     assert data["failures"] == []
 
 

@@ -14,7 +14,7 @@ HOOKS = sorted(
 
 
 def test_there_are_hooks():
-    assert HOOKS == ["register_commands", "register_modalities", "register_trackers"]
+    assert HOOKS == ["register_commands", "register_modalities", "register_trackers", "register_verifiers"]
 
 
 @pytest.mark.parametrize("hook", HOOKS)

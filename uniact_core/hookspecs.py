@@ -48,6 +48,22 @@ def register_trackers(register):
 
 
 @hookspec
+def register_verifiers(register):
+    """Register verifiers: how well a decoded motion window honours a condition.
+
+    Call ``register(verifier)`` once per modality with an instance of
+    :class:`uniact_core.verifier.Verifier`; its ``modality`` names the condition modality it
+    scores (usually one your plugin registers). ``verifier.score(condition, motion, t0, t1)`` gets
+    the condition as the modality's ``encode`` takes it and the motion decoded so far (frame 0 at
+    the condition's time 0), and returns a float in ``[0, 1]``, higher is better, for the window
+    ``[t0, t1)`` s. The core looks verifiers up by modality (``registry.verifier(name)``), never by
+    name of a plugin; at most one verifier per modality across all plugins (on a clash the plugin
+    whose entry point sorts later is disabled, as for modalities). Construction must not load
+    weights: load them on first ``score``.
+    """
+
+
+@hookspec
 def register_commands(app):
     """Add commands to the ``uniact`` command line.
 

@@ -24,6 +24,7 @@ from uniact_core import hookspecs
 from uniact_core.errors import PluginConflictError, PluginError, UniactError, UniactInputError
 from uniact_core.tokenizer import ModalityTokenizer
 from uniact_core.tracker import Tracker
+from uniact_core.verifier import Verifier
 
 if TYPE_CHECKING:
     from uniact_core.sim.judge import Judge
@@ -53,6 +54,12 @@ class TrackerEntry:
 
 
 @dataclass(frozen=True)
+class VerifierEntry:
+    verifier: Verifier
+    plugin: PluginInfo
+
+
+@dataclass(frozen=True)
 class PluginFailure:
     name: str
     distribution: str | None
@@ -69,6 +76,7 @@ class Registry:
     plugins: dict[str, PluginInfo] = field(default_factory=dict)
     modalities: dict[str, ModalityEntry] = field(default_factory=dict)
     trackers: dict[str, TrackerEntry] = field(default_factory=dict)
+    verifiers: dict[str, VerifierEntry] = field(default_factory=dict)  # by the modality they score
     failures: list[PluginFailure] = field(default_factory=list)
     hooks_of: dict[str, list[str]] = field(default_factory=dict)
 
@@ -98,6 +106,7 @@ class Registry:
         self.hooks_of.pop(name, None)
         self.modalities = {k: v for k, v in self.modalities.items() if v.plugin.name != name}
         self.trackers = {k: v for k, v in self.trackers.items() if v.plugin.name != name}
+        self.verifiers = {k: v for k, v in self.verifiers.items() if v.plugin.name != name}
 
     def _impl_of(self, hook_name: str, plugin_name: str):
         for impl in getattr(self.manager.hook, hook_name).get_hookimpls():
@@ -125,7 +134,22 @@ class Registry:
                 raise PluginConflictError(f"tracker {name!r} is registered by both {_who(other)} and {_who(info)}", other)
             self.trackers[name] = TrackerEntry(name, factory, description, info)
 
-        for hook_name, register in (("register_modalities", register_modality), ("register_trackers", register_tracker)):
+        def register_verifier(verifier: Verifier) -> None:
+            if not isinstance(verifier, Verifier):
+                raise PluginError(f"plugin {_who(info)} registered {verifier!r}, which is not a uniact_core.verifier.Verifier")
+            modality = getattr(verifier, "modality", None)
+            if not isinstance(modality, str) or not modality:
+                raise PluginError(f"plugin {_who(info)}: verifier {verifier!r} names no modality (set its `modality`)")
+            if modality in self.verifiers:
+                other = self.verifiers[modality].plugin
+                raise PluginConflictError(
+                    f"a verifier of modality {modality!r} is registered by both {_who(other)} and {_who(info)}", other
+                )
+            self.verifiers[modality] = VerifierEntry(verifier, info)
+
+        hooks = (("register_modalities", register_modality), ("register_trackers", register_tracker),
+                 ("register_verifiers", register_verifier))  # fmt: skip
+        for hook_name, register in hooks:
             impl = self._impl_of(hook_name, info.name)
             if impl is not None:
                 impl.function(register=register)
@@ -136,6 +160,12 @@ class Registry:
             return self.modalities[name].tokenizer
         except KeyError:
             raise PluginError(f"unknown modality {name!r}; loaded: {', '.join(sorted(self.modalities)) or 'none'}") from None
+
+    def verifier(self, modality: str) -> Verifier | None:
+        """The verifier registered for conditions of ``modality``, or ``None`` when no plugin
+        ships one (a search scores only the modalities that have one)."""
+        entry = self.verifiers.get(modality)
+        return None if entry is None else entry.verifier
 
     def tracker(self, name: str, sim_config: Any = None, isolate: bool = False, **options: Any) -> Judge:
         """The tracker ``name`` (``factory(**options)``) inside the core's judge: a
@@ -180,7 +210,7 @@ class Registry:
                                                    f"its commands failed to load: {type(exc).__name__}: {exc}"))  # fmt: skip
 
 
-_HOOK_NAMES = ("register_modalities", "register_trackers", "register_commands")
+_HOOK_NAMES = ("register_modalities", "register_trackers", "register_verifiers", "register_commands")
 
 
 def _dist_of(info: PluginInfo | None) -> str | None:

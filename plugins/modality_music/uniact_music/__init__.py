@@ -14,6 +14,13 @@ def register_modalities(register):
 
 
 @hookimpl
+def register_verifiers(register):
+    from uniact_music.verifier import MusicVerifier
+
+    register(MusicVerifier())
+
+
+@hookimpl
 def register_commands(app):
     from uniact_core.cli import group
     from uniact_music.commands import data_music_command

@@ -13,6 +13,13 @@ def register_modalities(register):
 
 
 @hookimpl
+def register_verifiers(register):
+    from uniact_trajectory.verifier import TrajectoryVerifier
+
+    register(TrajectoryVerifier())
+
+
+@hookimpl
 def register_commands(app):
     from uniact_core.cli import group
     from uniact_trajectory.commands import data_trajectory_pairs_command
