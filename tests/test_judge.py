@@ -199,3 +199,34 @@ def test_an_option_a_tracker_does_not_take_is_one_input_error(registry, tmp_path
     standing(0.5).save(ref)
     proc = run_cli("track", str(ref), "--tracker", "liar", "--policy", "x.onnx", env=_liar_distribution(tmp_path))
     assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+
+
+def test_the_reset_stands_the_robot_in_the_references_tilt_when_its_feet_are_on_its_floor():
+    """A reference leaning 20° at its first frame starts leaning 20° (its heading dropped), lowest
+    sole on the floor; one whose first frame floats 1 m above its floor (a capture glitch) starts
+    upright. Without a root: upright, as before."""
+    from uniact_core.kinematics import G1Kinematics
+    from uniact_core.rotations import quat_mul, yaw_quat
+
+    class Hold(Tracker):
+        name = "hold"
+
+        def act(self, obs):
+            return obs.ref_dof_pos
+
+    q = np.tile(np.asarray(g1().default_pos, dtype=np.float64), (10, 1))
+    pitch = np.array([np.cos(0.175), 0.0, np.sin(0.175), 0.0])  # 20° about y
+    lean = quat_mul(yaw_quat(1.2), pitch)
+    kin = G1Kinematics()
+    z = -float(kin.feet_heights(q[0], np.zeros(3), lean).min())
+    on_floor = MotionClip(q, 50.0, root_pos=np.tile([3.0, 1.0, z], (10, 1)), root_quat=np.tile(lean, (10, 1)))
+    judge = Judge(Hold())
+    assert judge.start_tilt(on_floor) is not None
+    judge.reset(q[0], root_quat=judge.start_tilt(on_floor))
+    np.testing.assert_allclose(judge.sim.root_quat(), pitch, atol=1e-6)
+    assert abs(float(kin.feet_heights(q[0], judge.sim.root_pos(), judge.sim.root_quat()).min())) < 1e-6
+    floating = MotionClip(q, 50.0, root_pos=np.tile([3.0, 1.0, z + 1.0], (10, 1)), root_quat=np.tile(lean, (10, 1)))
+    assert judge.start_tilt(floating) is None
+    assert judge.start_tilt(MotionClip(q, 50.0)) is None
+    result = judge.run(floating)
+    np.testing.assert_allclose(result.root_quat[0][[1, 2]], 0.0, atol=0.05)  # started upright

@@ -22,6 +22,9 @@ from uniact_core.motion import MotionClip
 from uniact_core.sim.g1 import G1Sim, RobotView, SimConfig
 from uniact_core.tracker import Observation, StepResult, Torques, Tracker, TrackResult
 
+#: A reference's first frame stands on its floor when its lowest sole is this close to z = 0 (m).
+START_FLOOR_M = 0.1
+
 
 def _decimation(tracker: Tracker, physics_hz: float) -> int:
     ratio = float(physics_hz) / float(tracker.control_hz)
@@ -129,11 +132,21 @@ class Judge:
         self._seal()
         return self._state(fell)
 
+    def start_tilt(self, ref: MotionClip) -> np.ndarray | None:
+        """The root orientation to stand the robot in: the reference's first one when its feet are
+        on its floor there (lowest sole within :data:`START_FLOOR_M` of z = 0), else ``None``
+        (upright). Some captures open on a glitch — a pelvis 1.8 m up and rolled 49° — and
+        standing the robot in that is no more right than standing a 36° lean upright."""
+        if ref.root_pos is None or ref.root_quat is None:
+            return None
+        sole = float(self.sim.kinematics.feet_heights(ref.dof_pos[0], ref.root_pos[0], ref.root_quat[0]).min())
+        return np.asarray(ref.root_quat[0], dtype=np.float64) if abs(sole) <= START_FLOOR_M else None
+
     def run(self, reference: MotionClip, seed: int | None = None) -> TrackResult:
         """Track a whole clip, resampled to ``control_hz``; stops at the first fall."""
         ref = reference.resample(self.control_hz)
         vel = ref.dof_vel()
-        self.reset(ref.dof_pos[0], seed=seed, root_quat=None if ref.root_quat is None else ref.root_quat[0])
+        self.reset(ref.dof_pos[0], seed=seed, root_quat=self.start_tilt(ref))
         rows, errors = [], []
         fall_step, reason = None, None
         for t in range(ref.num_frames):
