@@ -1,5 +1,5 @@
-"""CLI command ``uniact train tracker`` (``uniact track`` and ``uniact bench trackers`` are the core's:
-the judge is not a contestant)."""
+"""CLI commands ``uniact train tracker``, ``tracker-ppo`` and ``tracker-mjlab`` (``uniact track`` and
+``uniact bench trackers`` are the core's: the judge is not a contestant)."""
 
 from __future__ import annotations
 
@@ -122,9 +122,67 @@ def train_tracker_ppo_command(
                f"{last.get('env_steps_per_s')} env steps/s)")
 
 
+def train_tracker_mjlab_command(
+    datasets: list[Path] = typer.Argument(..., help="UniAct dataset directories (e.g. the real corpus and UA-Net-mini)."),
+    out: Path = typer.Option(..., "--out", help="Corpus folder to write (replaced): corpus.npz, motions/, uniact_mjlab.py, train.sh."),
+    split: str = typer.Option("train", "--split", help="train, test, eval or all."),
+    rootless: str = typer.Option("ground", "--rootless", help="Clips without a root: ground (upright, in place) or odometry (the root their stance feet imply)."),
+    skip_source: list[str] = typer.Option([], "--skip-source", help="Leave out clips whose source starts with this prefix (repeatable), e.g. climb-."),
+    modality: list[str] = typer.Option([], "--modality", help="Only these modalities (repeatable; default all)."),
+    envs: int = typer.Option(4096, "--envs", help="Parallel environments of the training command (printed and in train.sh)."),
+    iterations: int = typer.Option(30000, "--iterations", help="PPO iterations of the training command (printed and in train.sh)."),
+    dry_run: bool = typer.Option(False, "--dry-run", help="Also build mjlab's env config for the corpus (in mjlab's environment), without training."),
+    build: bool = typer.Option(False, "--build", help="With --dry-run: also build and step the environment (CPU unless CUDA is there)."),
+    dry_iterations: int = typer.Option(0, "--dry-iterations", help="With --dry-run: train this many PPO iterations."),
+    mjlab_python: Path | None = typer.Option(None, "--mjlab-python", help="Python of mjlab's environment (default $UNIACT_CACHE/mjlab-venv/bin/python)."),
+) -> None:
+    """Export datasets as an mjlab motion corpus and print the command that trains mjlab's G1 tracking task on it with UniAct's observation."""
+    import shlex
+    import subprocess
+    import sys
+
+    from uniact_beyondmimic import mjlab_export as mx
+    from uniact_core.errors import UniactError, UniactInputError
+    from uniact_core.paths import cache_root
+
+    if rootless not in mx.ROOTLESS:
+        raise UniactInputError(f"--rootless {rootless!r}: one of {', '.join(mx.ROOTLESS)}")
+    if envs < 1 or iterations < 1 or dry_iterations < 0:
+        raise UniactInputError("need --envs ≥ 1, --iterations ≥ 1, --dry-iterations ≥ 0")
+    if (build or dry_iterations) and not dry_run:
+        raise UniactInputError("--build and --dry-iterations go with --dry-run")
+    for path in datasets:
+        if not (path / "index.json").is_file():
+            raise UniactInputError(f"{path}: not a UniAct dataset directory (no index.json)")
+    python = mjlab_python or cache_root() / "mjlab-venv" / "bin" / "python"
+    if dry_run and not python.is_file():
+        raise UniactInputError(
+            f"no mjlab environment at {python}: python3 -m venv {python.parent.parent} && "
+            f"{python.parent / 'pip'} install torch==2.13.0 torchvision==0.28.0 mjlab=={mx.MJLAB_VERSION} (CPU wheels), "
+            "or pass --mjlab-python"
+        )
+    summary = mx.export_corpus(datasets, out, split=split, rootless=rootless, skip_sources=tuple(skip_source),
+                               modalities=tuple(modality), envs=envs, iterations=iterations)  # fmt: skip
+    kinds = sorted({c["modality"] for c in summary.clips})
+    typer.echo(f"exported {len(summary.clips)} clip(s) ({', '.join(kinds)}), {summary.frames} frames = "
+               f"{summary.seconds:.1f} s at 50 fps -> {out}/corpus.npz")  # fmt: skip
+    typer.echo("train on a CUDA machine, in mjlab's environment (or run train.sh there):")
+    typer.echo("  " + shlex.join(mx.train_command(out, envs=envs, iterations=iterations)))
+    typer.echo(f"it writes logs/rsl_rl/{mx.EXPERIMENT}/RUN/RUN.onnx where it runs; then: "
+               "uniact track REF.npz --tracker beyondmimic --policy RUN.onnx")
+    if dry_run:
+        command = mx.dry_run_command(out, python=str(python), build=build, iterations=dry_iterations)
+        typer.echo("dry run: " + shlex.join(command))
+        sys.stdout.flush()  # before the child's output
+        result = subprocess.run(command, check=False)
+        if result.returncode:
+            raise UniactError(f"mjlab dry run failed (exit {result.returncode})")
+
+
 def register(app: typer.Typer) -> None:
     from uniact_core.cli import group
 
     train = group(app, "train")
     train.command("tracker")(train_tracker_command)
     train.command("tracker-ppo")(train_tracker_ppo_command)
+    train.command("tracker-mjlab")(train_tracker_mjlab_command)

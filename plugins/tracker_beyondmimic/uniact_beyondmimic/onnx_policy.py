@@ -16,7 +16,10 @@ Recognised formats:
   holosoma concatenates them) with their scales; action scale 0.25·effort/kp.
 * **mjlab / BeyondMimic** (``observation_names`` key): ``joint_names``, ``joint_stiffness``,
   ``joint_damping``, ``default_joint_pos``, ``action_scale``, observation names in order
-  (comma-separated or JSON).
+  (comma-separated or JSON) and, as mjlab 1.6 writes them, ``observation_terms_scale`` (one
+  scale per term; a term with history, clipping or per-element scales is refused). mjlab's
+  tracking export has a second input ``time_step`` (fed 0) and the reference motion as extra
+  outputs (ignored).
 
 Any other file: pass ``layout=`` and the joint data explicitly.
 """
@@ -53,6 +56,43 @@ def _value(raw: str) -> Any:
             except ValueError:
                 return parts
         return raw
+
+
+def _listed(value: Any) -> list:
+    """A metadata value that is a list (mjlab writes a one-element list as a bare value)."""
+    return value if isinstance(value, list) else [value]
+
+
+def _entries(value: Any) -> list[list[float]]:
+    """mjlab's per-term metadata (``observation_terms_*``): comma between terms, ``;`` between the
+    values of one term (a per-element scale, a ``[min, max]`` clip)."""
+    return [[float(v) for v in str(e).split(";")] for e in _listed(value)]
+
+
+def _mjlab_term_scales(meta: dict[str, Any], obs_names: list[str]) -> list[float]:
+    """Scale of each observation term from mjlab's ``observation_terms_scale`` (1 when absent),
+    after refusing what the layout cannot express: history, clipping, per-element scales."""
+
+    def per_term(key: str) -> list[list[float]] | None:
+        if key not in meta:
+            return None
+        entries = _entries(meta[key])
+        if len(entries) != len(obs_names):
+            raise PolicyFormatError(f"metadata {key} has {len(entries)} entries for {len(obs_names)} observation terms")
+        return entries
+
+    for n, h in zip(obs_names, per_term("observation_terms_history_length") or []):
+        if h[0] > 0:
+            raise PolicyFormatError(f"observation term {n!r} has a history of {h[0]:g} steps; UniAct's layout has none")
+    for n, c in zip(obs_names, per_term("observation_terms_clip") or []):
+        if np.isfinite(c).any():
+            raise PolicyFormatError(f"observation term {n!r} is clipped to {c}; UniAct's layout does not clip")
+    scales = []
+    for n, s in zip(obs_names, per_term("observation_terms_scale") or [[1.0]] * len(obs_names)):
+        if not np.allclose(s, s[0]):
+            raise PolicyFormatError(f"observation term {n!r} has per-element scales; UniAct's layout has one per term")
+        scales.append(s[0])
+    return scales
 
 
 def _dim_of(term_name: str, num_joints: int) -> int:
@@ -113,9 +153,8 @@ def spec_from_metadata(meta: dict[str, Any]) -> PolicySpec:
             format="holosoma",
         )
     if "observation_names" in meta:
-        names = tuple(meta["joint_names"])
-        obs_names = meta["observation_names"]
-        obs_names = obs_names if isinstance(obs_names, list) else [obs_names]
+        names = tuple(_listed(meta["joint_names"]))
+        obs_names = [str(n) for n in _listed(meta["observation_names"])]
         scale = np.broadcast_to(np.asarray(meta.get("action_scale", 0.25), float), (len(names),)).copy()
         return PolicySpec(
             joint_names=names,
@@ -123,7 +162,7 @@ def spec_from_metadata(meta: dict[str, Any]) -> PolicySpec:
             kd=np.asarray(meta["joint_damping"], float),
             default_pos=np.asarray(meta["default_joint_pos"], float),
             action_scale=scale,
-            layout=[(n, _dim_of(n, len(names)), 1.0) for n in obs_names],
+            layout=[(n, _dim_of(n, len(names)), s) for n, s in zip(obs_names, _mjlab_term_scales(meta, obs_names))],
             format="mjlab",
         )
     raise PolicyFormatError(
