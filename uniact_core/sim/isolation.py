@@ -11,10 +11,10 @@ the child), so any registered tracker can be isolated. The child is a fresh inte
 
 from __future__ import annotations
 
-import contextlib
 import os
 import subprocess
 import sys
+import weakref
 from collections.abc import Callable
 from multiprocessing.connection import Connection
 from typing import Any
@@ -111,6 +111,17 @@ def _serve(conn, factory: Callable[..., Tracker], options: dict[str, Any]) -> No
             conn.send(("error", f"{type(exc).__name__}: {exc}"))
 
 
+def _stop(process: subprocess.Popen, conn: _Duplex) -> None:
+    if process.poll() is None:
+        try:
+            conn.send(("close",))
+            process.wait(2.0)
+        except (BrokenPipeError, OSError, subprocess.TimeoutExpired):
+            process.kill()
+            process.wait()
+    conn.close()
+
+
 class IsolatedTracker(Tracker):
     """A proxy for a tracker running in a child process (a fresh interpreter: nothing inherited)."""
 
@@ -127,6 +138,8 @@ class IsolatedTracker(Tracker):
         os.close(to_child)
         os.close(from_child)
         self._conn = _Duplex(Connection(to_parent, writable=False), Connection(from_parent, readable=False))
+        # a finalizer, not __del__: it also runs at interpreter exit, before modules are torn down
+        self._finalizer = weakref.finalize(self, _stop, self._process, self._conn)
         self._conn.send((factory, dict(options or {})))
         info = self._call(None, START_TIMEOUT_S)
         self.name = name or info["name"]
@@ -165,18 +178,8 @@ class IsolatedTracker(Tracker):
         return self._call(("act", state, reference), CALL_TIMEOUT_S)
 
     def close(self) -> None:
-        if self._process.poll() is None:
-            try:
-                self._conn.send(("close",))
-                self._process.wait(2.0)
-            except (BrokenPipeError, OSError, subprocess.TimeoutExpired):
-                self._process.kill()
-                self._process.wait()
-        self._conn.close()
-
-    def __del__(self) -> None:
-        with contextlib.suppress(Exception):  # at interpreter shutdown the pipes may be gone
-            self.close()
+        """Stop the child (also done when the proxy is collected, or at exit)."""
+        self._finalizer()
 
 
 class _Duplex:
