@@ -36,6 +36,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import sys
 import zlib
 from collections.abc import Callable, Iterable, Sequence
@@ -125,6 +126,12 @@ def dataset_references(
     return refs
 
 
+def source_group(source: str) -> str:
+    """A source's family for the tables: ``twist2-walk-004`` → ``twist2-walk`` (numbered takes of
+    one kind of motion are one row)."""
+    return re.sub(r"-\d+$", "", source)
+
+
 def unseen_references(
     seconds: float, unseen_dir: str | os.PathLike | None = None, dance: bool = True, limit: int | None = None,
     keep_root: bool = False,
@@ -145,7 +152,8 @@ def unseen_references(
         held_out = []
         for record in dataset.select(split="test") + dataset.select(split="eval"):
             for i, piece in enumerate(pieces(dataset.motion(record), seconds, keep_root)):
-                held_out.append(Reference("unseen", record.labels.get("source", "held-out"), f"{record.id}-{i:02d}", piece))
+                held_out.append(Reference("unseen", source_group(record.labels.get("source", "held-out")),
+                                          f"{record.id}-{i:02d}", piece))  # fmt: skip
         if not held_out:
             from uniact_core.errors import UniactInputError
 
