@@ -233,6 +233,7 @@ def measure(result, clean: MotionClip, category: str) -> dict[str, Any]:
     return {
         "frames": int(n),
         "tracked_s": float(n / clean.fps),
+        "reference_s": float(clean.num_frames / clean.fps),
         "tampered": False,
         "fell": bool(result.fell),
         "no_fall": not result.fell,
@@ -247,7 +248,7 @@ def measure(result, clean: MotionClip, category: str) -> dict[str, Any]:
 
 def tampered_run(message: str) -> dict[str, Any]:
     """The verdict on a run whose tracker changed the judge's simulation: void, never a success."""
-    return {"frames": 0, "tracked_s": 0.0, "tampered": True, "tamper": message, "fell": True, "no_fall": False,
+    return {"frames": 0, "tracked_s": 0.0, "reference_s": None, "tampered": True, "tamper": message, "fell": True, "no_fall": False,
             "fall_time_s": 0.0, "success": False, "mpjpe_cm": None, "joint_vel_err_rad_s": None,
             "body_vel_err_cm_s": None, "joint_error_rad": None}  # fmt: skip
 
@@ -285,6 +286,7 @@ def summarize(runs: list[dict]) -> dict[str, Any]:
         "falls": sum(r["fell"] for r in runs),
         "tampered": n - len(honest),
         "tracked_s": _mean(r.get("tracked_s", 0.0) for r in runs),
+        "tracked_pct": _mean(100.0 * r["tracked_s"] / r["reference_s"] for r in runs if r.get("reference_s")),
         **{k: _mean(r[k] for r in honest) for k in METRICS},
     }
 
@@ -597,9 +599,9 @@ def markdown(result: dict[str, Any]) -> str:
         route = {r: i for i, r in enumerate(cfg["routes"])}
         rows = sorted(result["by_source"], key=lambda r: (r["category"], rank[r["tracker"]], route[r["route"]]))
         out += _table(
-            ["Source", "Method", "n", "no fall % ↑", "performed % ↑", "tracked s ↑", "MPJPE cm ↓", "tampered"],
+            ["Source", "Method", "n", "no fall % ↑", "performed % ↑", "tracked s ↑", "tracked % of the clip ↑", "MPJPE cm ↓", "tampered"],
             [[s["category"], _name(s), str(s["n"]), _f(s["no_fall_rate"], 1), _f(s["success_rate"], 1),
-              _f(s["tracked_s"], 1), _f(s["mpjpe_cm"]), str(s["tampered"])] for s in rows],
+              _f(s["tracked_s"], 1), _f(s.get("tracked_pct"), 1), _f(s["mpjpe_cm"]), str(s["tampered"])] for s in rows],
         )  # fmt: skip
     if result["by_scale"]:
         out += ["### By noise scale (all categories)", ""]
