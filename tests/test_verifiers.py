@@ -1,6 +1,6 @@
 """Verifiers: the register_verifiers hook, the lookup by modality, a third-party modality's own
-verifier, and the built-ins separating windows that honour their condition from windows that
-do not — on real foot kinematics and librosa's real beat tracker."""
+verifier, and the three built-ins separating windows that honour their condition from windows that
+do not — on real foot kinematics, librosa's real beat tracker and the shipped text matcher."""
 
 import math
 
@@ -120,9 +120,9 @@ def test_one_verifier_per_modality_and_only_verifiers(fresh_registry):
 
 def test_the_built_ins_ship_a_verifier_for_each_condition(loaded_registry):
     assert {m: e.plugin.distribution for m, e in loaded_registry.verifiers.items()} == {
-        "music": "uniact-modality-music", "trajectory": "uniact-modality-trajectory",
+        "music": "uniact-modality-music", "text": "uniact-modality-text", "trajectory": "uniact-modality-trajectory",
     }  # fmt: skip
-    for modality in ("music", "trajectory"):
+    for modality in ("music", "text", "trajectory"):
         assert loaded_registry.verifier(modality).modality == modality
     assert loaded_registry.verifier("motion") is None  # the target modality is no condition
 
@@ -246,3 +246,52 @@ def test_music_verifier_on_a_ua_net_mini_dance_and_its_music():
     shifted = np.array([verifier.score(condition, late, *w) for w in windows])
     assert own.mean() > shifted.mean() + 0.1, (own, shifted)
     assert (own > shifted).mean() >= 0.6
+
+
+# -- text: the shipped matcher, not the evaluator -------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def text_clips():
+    """Fresh UA-Net-mini text clips (a seed no dataset uses), single verbs, one each."""
+    from uniact_ua_net_mini.text_motions import generate_text_samples
+
+    samples = [s for s in generate_text_samples(np.random.default_rng(2024), 80) if len(s.verbs) == 1]
+    seen, out = set(), []
+    for sample in samples:
+        if sample.verbs[0] not in seen:
+            seen.add(sample.verbs[0])
+            out.append(sample)
+    return out[:16]
+
+
+def test_text_verifier_prefers_the_motion_of_its_sentence(text_clips):
+    from uniact_text.verifier import TextVerifier, default_checkpoint
+
+    from uniact_core.evaluation.evaluator import Evaluator
+
+    verifier = TextVerifier()
+    assert verifier.checkpoint == default_checkpoint() and verifier.checkpoint.parts[-2:] == ("verifiers", "text")
+    shipped = Evaluator.load(default_checkpoint().parent.parent / "evaluator")
+    assert verifier.matcher.config.seed != shipped.config.seed  # not the evaluator behind R@1
+    motions = [s.motion for s in text_clips]
+    t1 = min(m.duration for m in motions)
+    matrix = np.array([verifier.scores(s.texts[0], motions, t1 / 2, t1) for s in text_clips])
+    assert ((matrix >= 0) & (matrix <= 1)).all()
+    matched, mismatched = np.diag(matrix), matrix[~np.eye(len(matrix), dtype=bool)]
+    assert matched.mean() > mismatched.mean() + 0.2, (matched.mean(), mismatched.mean())
+    assert (matrix.argmax(axis=1) == np.arange(len(matrix))).mean() >= 0.5  # top-1 among 16 verbs (chance 6 %)
+    # one call and a batch agree; the window reads the motion up to t1
+    assert verifier.score(text_clips[0].texts[0], motions[0], t1 / 2, t1) == pytest.approx(matrix[0, 0], abs=1e-5)
+    with pytest.raises(UniactInputError, match="non-empty string"):
+        verifier.score("  ", motions[0], 0.0, 1.0)
+
+
+def test_text_verifier_without_its_matcher_names_the_command(tmp_path):
+    from uniact_text.verifier import TextVerifier
+
+    from uniact_core.errors import MissingCheckpointError
+
+    verifier = TextVerifier(tmp_path)  # construction loads nothing
+    with pytest.raises(MissingCheckpointError, match="uniact train evaluator .* --out models/verifiers/text"):
+        verifier.score("wave", knee_motion(0.0), 0.0, 1.0)

@@ -10,3 +10,10 @@ __all__ = ["QWEN25_SPECIAL_TOKENS", "QwenTextTokenizer"]
 @hookimpl
 def register_modalities(register):
     register(QwenTextTokenizer.from_environment())
+
+
+@hookimpl
+def register_verifiers(register):
+    from uniact_text.verifier import TextVerifier
+
+    register(TextVerifier())
