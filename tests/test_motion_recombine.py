@@ -89,14 +89,24 @@ def test_train_tokenizer_recombine_replaces_only_real_windows_and_records_it(tmp
                   splits={f"motion:r{k}": "train" for k in range(5)})  # fmt: skip
     args = ["train", "tokenizer", "motion", "--data", str(tmp_path / "real"), "--steps", "3", "--hidden", "16",
             "--batch-size", "4", "--window", "32", "--levels", "4,4,3", "--eval-every", "3", "--augment"]  # fmt: skip
-    result = run_cli(*args, "--recombine", "0.5", "--out", str(tmp_path / "tok"))
+    result = run_cli(*args, "--recombine", "0.5", "--recombine-bank", "8", "--out", str(tmp_path / "tok"))
     assert result.returncode == 0, result.stderr
     trained = json.loads((tmp_path / "tok" / "config.json").read_text())["trained"]
-    assert trained["recombine"] == 0.5 and trained["recombination"]["asked"] > 0
+    assert trained["recombine"] == 0.5 and trained["recombine_bank"] == 8
+    assert trained["recombination"]["asked"] == 8 and trained["recombination"]["drawn"] > 0
     synthetic = [Sample("motion", "m0", _clip(0, frames=90))]
     write_dataset(tmp_path / "mini", synthetic, {"name": "mini", "scale": "demo"}, seed=0, splits={"motion:m0": "train"})
     refused = run_cli(*args[:4], str(tmp_path / "mini"), *args[5:], "--recombine", "0.5", "--out", str(tmp_path / "x"))
     assert refused.returncode == 2 and "needs a real corpus" in refused.stderr
+
+
+def test_a_bank_is_made_once_with_its_own_seed_and_drawn_from():
+    clips = [_clip(k) for k in range(4)]
+    first, again = Recombiner(clips, bank=5, seed=3), Recombiner(clips, bank=5, seed=3)
+    a = [first(30, np.random.default_rng(0)) for _ in range(4)]
+    b = [again(30, np.random.default_rng(0)) for _ in range(4)]
+    assert all(np.array_equal(x, y) for x, y in zip(a, b))  # whatever the training's generator did before
+    assert first.counts["asked"] == 5 and first.counts["drawn"] == 4
 
 
 def test_recombination_needs_clips_with_roots():

@@ -47,7 +47,9 @@ __all__ = [
     "ConvCache",
     "FSQAutoencoder",
     "FSQConfig",
+    "PartFSQAutoencoder",
     "StreamingEncoder",
+    "build_autoencoder",
 ]
 
 #: Per-layer streaming state: each causal convolution keeps its last ``left_pad`` input steps,
@@ -81,9 +83,23 @@ class FSQConfig:
     expansion: int = 4
     causal_encoder: bool = False
     norm_groups: int = 8
+    #: Part-structured code (:class:`PartFSQAutoencoder`): the input features of each part (e.g.
+    #: the joints of a body group) and how many of ``levels`` (consecutive, in part order) its
+    #: sub-code takes. Empty: one code of the whole frame.
+    groups: tuple[tuple[int, ...], ...] = ()
+    group_dims: tuple[int, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "levels", tuple(int(level) for level in self.levels))
+        object.__setattr__(self, "groups", tuple(tuple(int(i) for i in g) for g in self.groups))
+        object.__setattr__(self, "group_dims", tuple(int(n) for n in self.group_dims))
+        if self.groups or self.group_dims:
+            features = sorted(i for g in self.groups for i in g)
+            if features != list(range(self.input_dim)):
+                raise ValueError(f"groups must split the {self.input_dim} features into parts, each feature once")
+            if len(self.group_dims) != len(self.groups) or min(self.group_dims) < 1 or sum(self.group_dims) != len(self.levels):
+                raise ValueError(f"group_dims {list(self.group_dims)} must give each of the {len(self.groups)} parts "
+                                 f"at least one of the {len(self.levels)} levels, all of them in all")  # fmt: skip
         if self.input_dim < 1:
             raise ValueError(f"input_dim must be >= 1, got {self.input_dim}")
         if self.downsample not in (1, 2, 4):
@@ -101,10 +117,22 @@ class FSQConfig:
         return int(math.log2(self.downsample))
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain JSON/YAML-serialisable dict (levels as a list)."""
+        """Plain JSON/YAML-serialisable dict (levels as a list; the part fields only when set, so
+        a single code's dict is what it always was)."""
         d = dataclasses.asdict(self)
         d["levels"] = list(self.levels)
+        if self.groups:
+            d["groups"], d["group_dims"] = [list(g) for g in self.groups], list(self.group_dims)
+        else:
+            del d["groups"], d["group_dims"]
         return d
+
+    def part_configs(self) -> list[FSQConfig]:
+        """One single-code configuration per part (its features, its levels, the same layers)."""
+        bounds = np.concatenate([[0], np.cumsum(self.group_dims)]).astype(int)
+        common = {"hidden": self.hidden, "downsample": self.downsample, "kernel": self.kernel,
+                  "expansion": self.expansion, "causal_encoder": self.causal_encoder, "norm_groups": self.norm_groups}  # fmt: skip
+        return [FSQConfig(len(g), self.levels[bounds[k] : bounds[k + 1]], **common) for k, g in enumerate(self.groups)]
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> FSQConfig:
@@ -326,11 +354,12 @@ class FSQAutoencoder(nn.Module):
 
     def decode(self, indices: Tensor, cache: ConvCache | None = None) -> Tensor:
         """``int64`` indices ``[B, N]`` → frames ``[B, N * downsample, D]`` (causal in tokens)."""
-        indices = torch.as_tensor(indices, device=self.dec_in.weight.device)
+        weight = _weight(self)
+        indices = torch.as_tensor(indices, device=weight.device)
         if indices.ndim != 2:
             raise ValueError(f"expected indices [B, N], got shape {tuple(indices.shape)}")
         _check_index_range(indices, self.codebook_size)
-        codes = self.fsq.indices_to_codes(indices).to(self.dec_in.weight.dtype)
+        codes = self.fsq.indices_to_codes(indices).to(weight.dtype)
         return self.decode_codes(codes, cache)
 
     # -- training ----------------------------------------------------------------------------
@@ -358,6 +387,51 @@ class FSQAutoencoder(nn.Module):
         state = {k: v.to(map_location) for k, v in ckpt["state_dict"].items()}
         model.load_state_dict(state)
         return model.to(map_location)
+
+
+class PartFSQAutoencoder(FSQAutoencoder):
+    """A part-structured code: one FSQ sub-code per part of the frame (``config.groups``, e.g. the
+    body groups of a humanoid), each from an encoder that sees only that part's features and
+    decoded by a decoder that writes only them. The sub-codes together are one FSQ code over
+    ``config.levels`` (the parts' levels in part order), so a token is still one index in
+    ``0 .. prod(levels) - 1``: the same codebook size, token rate and vocabulary range as a single
+    code, while a combination of parts no training frame had is a combination of known codes.
+
+    Every part network has the single code's layers at width ``config.hidden`` (pick a smaller
+    hidden for the same compute: ``n`` parts of width ``h / √n`` cost about one of width ``h``)."""
+
+    def __init__(self, config: FSQConfig) -> None:
+        nn.Module.__init__(self)
+        if not config.groups:
+            raise ValueError("a part-structured code needs config.groups")
+        self.config = config
+        self.parts = nn.ModuleList(FSQAutoencoder(part) for part in config.part_configs())
+        self.fsq = FSQ(config.levels)
+        self._columns = [list(g) for g in config.groups]
+        bounds = np.concatenate([[0], np.cumsum(config.group_dims)]).astype(int)
+        self._dims = [slice(int(bounds[k]), int(bounds[k + 1])) for k in range(len(config.groups))]
+
+    def encode_latents(self, x: Tensor, cache: ConvCache | None = None) -> Tensor:
+        if cache is None:
+            x = self.pad_frames(x)
+        return torch.cat([part.encode_latents(x[..., cols], cache) for part, cols in zip(self.parts, self._columns)], dim=-1)
+
+    def decode_codes(self, codes: Tensor, cache: ConvCache | None = None) -> Tensor:
+        pieces = [part.decode_codes(codes[..., dims], cache) for part, dims in zip(self.parts, self._dims)]
+        out = pieces[0].new_empty(*pieces[0].shape[:-1], self.config.input_dim)
+        for piece, cols in zip(pieces, self._columns):
+            out[..., cols] = piece
+        return out
+
+
+def build_autoencoder(config: FSQConfig) -> FSQAutoencoder:
+    """The autoencoder a configuration describes: a part-structured code when it has groups."""
+    return PartFSQAutoencoder(config) if config.groups else FSQAutoencoder(config)
+
+
+def _weight(model: nn.Module) -> Tensor:
+    """A parameter of ``model``: the device and dtype its inputs go to."""
+    return next(model.parameters())
 
 
 def _check_index_range(indices: Tensor, codebook_size: int) -> None:
@@ -417,7 +491,7 @@ class ChunkedDecoder:
 
     def push(self, indices: Tensor | np.ndarray | Sequence[int]) -> Tensor:
         """Append ``n >= 1`` tokens; returns their frames ``[n * downsample, D]`` (``float32``)."""
-        device = self.model.dec_in.weight.device
+        device = _weight(self.model).device
         idx = _as_index_tensor(indices, device)
         if idx.numel() == 0:
             raise ValueError("push needs at least one token")
@@ -452,7 +526,8 @@ class StreamingEncoder:
 
     def push(self, frames: Tensor | np.ndarray) -> Tensor:
         """Append frames ``[n, D]`` (``n >= 0``); returns ``int64`` indices of completed tokens."""
-        x = torch.as_tensor(frames, dtype=self.model.enc_in.weight.dtype, device=self.model.enc_in.weight.device)
+        weight = _weight(self.model)
+        x = torch.as_tensor(frames, dtype=weight.dtype, device=weight.device)
         if x.ndim != 2 or x.shape[1] != self.model.config.input_dim:
             raise ValueError(f"expected frames [n, {self.model.config.input_dim}], got {tuple(x.shape)}")
         self.frames_seen += x.shape[0]
@@ -465,7 +540,7 @@ class StreamingEncoder:
     def flush(self) -> Tensor:
         """Emit the partial last token (padded by repeating its last frame), if any."""
         if self._pending is None:
-            return self._encode(self.model.enc_in.weight.new_zeros(0, self.model.config.input_dim))
+            return self._encode(_weight(self.model).new_zeros(0, self.model.config.input_dim))
         pending, self._pending = self._pending, None
         rem = (-pending.shape[0]) % self.model.downsample
         return self._encode(torch.cat([pending, pending[-1:].expand(rem, -1)], dim=0))

@@ -46,9 +46,15 @@ def train_tokenizer_command(
         help="Measure each window's error in its own --data's feature scale (a source that moves little counts as much)."),
     weigh_errors: bool = typer.Option(False, "--weigh-errors",
         help="Weigh each feature's error by what it costs in the modality's measure (motion: joint angle and body position)."),
+    parts: bool = typer.Option(False, "--parts",
+        help="A part-structured code: one FSQ sub-code per part (motion: legs, torso, each arm), the same codes per token."),
+    part_levels: str | None = typer.Option(None, "--part-levels",
+        help="Levels of each part's sub-code with --parts, parts separated by '/', e.g. 8,6/5/8/8 (default: the modality's)."),
     recombine: float = typer.Option(0.0, "--recombine", min=0.0, max=1.0,
         help="Share of the real corpus's training windows replaced by recombined ones (motion: legs and pelvis, "
              "torso and each arm from different real clips, checked by the G1 kinematics)."),
+    recombine_bank: int = typer.Option(4096, "--recombine-bank", min=0,
+        help="Recombined windows made once (seeded) and drawn from with --recombine; 0: a new one each time (slow)."),
 ) -> None:
     """Train an FSQ tokenizer on a dataset; resumable (run the same command again)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -80,6 +86,25 @@ def train_tokenizer_command(
         raise UniactInputError(f"modality {modality!r} has no error weights")
     if stats_from is not None and stats_from > len(data):
         raise UniactInputError(f"--stats-from {stats_from}: there are {len(data)} --data")
+    groups, group_dims = (), ()
+    if part_levels and not parts:
+        raise UniactInputError("--part-levels needs --parts")
+    if parts:
+        named = tokenizer.part_groups()
+        if not named:
+            raise UniactInputError(f"modality {modality!r} has no parts for a part-structured code")
+        if levels:
+            raise UniactInputError("--parts takes its levels from --part-levels (one list per part), not --levels")
+        try:
+            per_part = ([tuple(int(x) for x in p.split(",")) for p in part_levels.split("/")] if part_levels
+                        else [tuple(p) for p in tokenizer.default_part_levels])  # fmt: skip
+        except ValueError:
+            raise UniactInputError(f"--part-levels {part_levels!r}: expected e.g. 8,6/5/8/8") from None
+        if len(per_part) != len(named):
+            raise UniactInputError(f"--part-levels gives {len(per_part)} parts; {modality} has {len(named)}: {', '.join(named)}")
+        groups, group_dims = tuple(named.values()), tuple(len(p) for p in per_part)
+        part_record = {name: list(p) for name, p in zip(named, per_part)}
+        levels = ",".join(str(x) for p in per_part for x in p)
     datasets = [Dataset(d) for d in data]
     real = [d.info.get("scale") == "real" for d in datasets]
     if recombine > 0 and not any(real):
@@ -93,9 +118,11 @@ def train_tokenizer_command(
         denoise_max_scale=denoise_scale,
         eval_every=eval_every, snapshot_every=snapshot_every, scale_sharing=sharing, source_scales=source_scales,
         stats_source=None if stats_from is None else stats_from - 1, recombine=recombine,
+        groups=groups, group_dims=group_dims,
         extra={"data": [str(d) for d in data], "datasets": [d.provenance() for d in datasets], "augment": augment, "augment_options": options, "share": share,
                "scale_sharing": sharing, "source_scales": source_scales, "stats_from": stats_from,
-               "weigh_errors": weigh_errors},
+               "weigh_errors": weigh_errors, **({"parts": part_record} if parts else {}),
+               **({"recombine_bank": recombine_bank} if recombine > 0 else {})},
     )  # fmt: skip
     with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                   TimeRemainingColumn(), console=console) as bar:  # fmt: skip
@@ -128,7 +155,7 @@ def train_tokenizer_command(
         if recombine > 0:  # the real corpus's training clips, raw (motion: with their roots)
             pool = np.array([real[i] for i in owner])
             inputs = [tokenizer.dataset_inputs(d, r)[0] for (d, r), use in zip(records["train"], pool) if use]
-            recombiner = tokenizer.training_recombination(inputs)
+            recombiner = tokenizer.training_recombination(inputs, seed=seed, bank=recombine_bank)
             if recombiner is None:
                 raise UniactInputError(f"modality {modality!r} has no training recombination")
         final = train_tokenizer(modality, features["train"], features["test"], tokenizer.feature_fps, config, out,

@@ -95,7 +95,7 @@ class FSQTokenizer(ModalityTokenizer):
         """``(model, mean, std)`` from the checkpoint; the error names the training command."""
         import torch
 
-        from uniact_fsq.autoencoder import FSQAutoencoder, FSQConfig
+        from uniact_fsq.autoencoder import FSQConfig, build_autoencoder
 
         if self.saved_config is None:
             raise MissingCheckpointError(
@@ -103,7 +103,7 @@ class FSQTokenizer(ModalityTokenizer):
                 f"`uniact train tokenizer {self.name} --data DIR --out {self.checkpoint}` "
                 f"(or point UNIACT_MODELS at a folder that has tokenizers/{self.name})"
             )
-        model = FSQAutoencoder(FSQConfig(**self.saved_config["fsq"]))
+        model = build_autoencoder(FSQConfig(**self.saved_config["fsq"]))
         model.load_state_dict(torch.load(self.checkpoint / "model.pt", map_location="cpu", weights_only=True))
         with np.load(self.checkpoint / "stats.npz") as data:
             mean, std = data["mean"].astype(np.float32), data["std"].astype(np.float32)
@@ -125,10 +125,20 @@ class FSQTokenizer(ModalityTokenizer):
         NAME=VALUE``; raise :class:`UniactInputError` for one the modality does not know."""
         return None
 
-    def training_recombination(self, inputs: list) -> Any | None:
+    def part_groups(self) -> dict[str, tuple[int, ...]] | None:
+        """Feature indices of each part of a part-structured code (``uniact train tokenizer
+        --parts``), in part order; ``None`` when the modality has no parts."""
+        return None
+
+    #: Levels of each part's sub-code for ``--parts`` (their product: the single code's size).
+    default_part_levels: ClassVar[tuple[tuple[int, ...], ...]] = ()
+
+    def training_recombination(self, inputs: list, seed: int = 0, bank: int = 4096) -> Any | None:
         """``recombine(frames, rng) -> [frames, D] | None`` for ``uniact train tokenizer
         --recombine P``: new training windows made from the raw inputs of ``inputs`` (the
-        ``dataset_inputs`` of the clips it may use); ``None`` when the modality has none."""
+        ``dataset_inputs`` of the clips it may use; ``seed`` the training's; ``bank``: how many
+        it may make once and draw from, 0 for a new one each time); ``None`` when the modality
+        has none."""
         return None
 
     def error_weights(self, features: list[np.ndarray]) -> np.ndarray | None:

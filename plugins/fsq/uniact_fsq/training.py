@@ -27,7 +27,7 @@ import torch
 
 from uniact_core.atomic import atomic_path
 from uniact_core.errors import UniactInputError
-from uniact_fsq.autoencoder import FSQAutoencoder, FSQConfig
+from uniact_fsq.autoencoder import FSQAutoencoder, FSQConfig, build_autoencoder
 
 
 @dataclass
@@ -64,6 +64,9 @@ class TokenizerTraining:
     # Share of the windows drawn from ``recombine_clips`` replaced by a recombined window (the
     # modality's ``training_recombination``: e.g. body parts from different real motion clips).
     recombine: float = 0.0
+    # A part-structured code (FSQConfig.groups / group_dims): one sub-code per part of the features.
+    groups: tuple[tuple[int, ...], ...] = ()
+    group_dims: tuple[int, ...] = ()
     extra: dict = field(default_factory=dict)
 
 
@@ -210,8 +213,9 @@ def train_tokenizer(
     fsq = FSQConfig(
         input_dim=train[0].shape[1], levels=tuple(config.levels), hidden=config.hidden,
         downsample=config.downsample, causal_encoder=config.causal_encoder,
+        groups=config.groups, group_dims=config.group_dims,
     )  # fmt: skip
-    model = FSQAutoencoder(fsq)
+    model = build_autoencoder(fsq)
     optimiser = torch.optim.AdamW(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     schedule = torch.optim.lr_scheduler.LambdaLR(
         optimiser, lambda s: min(1.0, (s + 1) / 100) * 0.5 * (1 + math.cos(math.pi * min(s, config.steps) / config.steps))

@@ -124,8 +124,11 @@ class BodyChecks:
     def penetration(self, dof_pos: np.ndarray, root_pos: np.ndarray, root_quat: np.ndarray) -> np.ndarray:
         """Per frame, the deepest overlap (m) of the :data:`PAIRS` capsules (negative: apart)."""
         caps = self.capsules(dof_pos, root_pos, root_quat)
-        depth = [caps[a][2] + caps[b][2] - segment_distance(caps[a][0], caps[a][1], caps[b][0], caps[b][1]) for a, b in PAIRS]
-        return np.max(depth, axis=0)
+        first, second = ([caps[pair[k]] for pair in PAIRS] for k in (0, 1))
+        stack = lambda caps, k: np.stack([c[k] for c in caps])  # [pairs, frames, 3]: one vectorised call
+        radii = np.array([a[2] + b[2] for a, b in zip(first, second)])[:, None]
+        distance = segment_distance(stack(first, 0), stack(first, 1), stack(second, 0), stack(second, 1))
+        return (radii - distance).max(axis=0)
 
     def stance_ok(self, dof_pos: np.ndarray, root_pos: np.ndarray, root_quat: np.ndarray, fps: float) -> bool:
         lower = self._kinematics.feet_heights(dof_pos, root_pos, root_quat).min(axis=1)
@@ -143,13 +146,22 @@ class Recombiner:
     """Draws recombined windows from real clips (each with its root, at the training frame rate).
 
     ``counts`` records what happened: windows asked for, accepted, and candidates rejected by each
-    rule (a window whose ``tries`` candidates are all rejected is not recombined)."""
+    rule (a window whose ``tries`` candidates are all rejected is not recombined).
+
+    With ``bank`` > 0, the first call for a window length makes that many checked windows (with
+    its own generator, seeded by ``seed``: the same bank on every run and after a resume) and
+    every call draws one of them: the kinematic checks cost ≈ 10–40 ms a window, too much for
+    every training step, and the training's own augmentation (speed, amplitude, mirroring) makes
+    each draw a different window."""
 
     clips: Sequence[MotionClip]
     fps: float = 30.0
     tries: int = 8
     mirror_probability: float = 0.5
+    bank: int = 0
+    seed: int = 0
     counts: dict[str, int] = field(default_factory=lambda: {"asked": 0, "accepted": 0, "self_intersection": 0, "stance": 0})
+    _banks: dict[int, np.ndarray] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         self.clips = [c.resample(self.fps) for c in self.clips]
@@ -193,6 +205,18 @@ class Recombiner:
 
     def __call__(self, length: int, rng: np.random.Generator) -> np.ndarray | None:
         """A checked recombined window ``[length, 29]`` (float32), or None after ``tries`` rejections."""
+        if self.bank:
+            if length not in self._banks:
+                own = np.random.default_rng([self.seed, length])
+                made = [w for w in (self.make(length, own) for _ in range(self.bank)) if w is not None]
+                self._banks[length] = np.stack(made) if made else np.zeros((0, length, g1().num_dof), np.float32)
+            windows = self._banks[length]
+            self.counts["drawn"] = self.counts.get("drawn", 0) + 1
+            return windows[int(rng.integers(len(windows)))] if len(windows) else None
+        return self.make(length, rng)
+
+    def make(self, length: int, rng: np.random.Generator) -> np.ndarray | None:
+        """A new checked window (see :meth:`__call__`)."""
         self.counts["asked"] += 1
         for _ in range(self.tries):
             joints, root_pos, root_quat = self.candidate(length, rng)

@@ -72,14 +72,24 @@ class MotionTokenizer(FSQTokenizer):
         augmentation = MotionAugmentation(**options)
         return augmentation, augmentation.max_source_frames_per_frame
 
-    def training_recombination(self, inputs: list[MotionClip]):
+    #: ``--parts``: legs 8×6, torso 5, each arm 8: 48 · 5 · 8 · 8 = 15,360 codes, as [8,8,8,6,5]
+    default_part_levels = ((8, 6), (5,), (8,), (8,))
+
+    def part_groups(self) -> dict[str, tuple[int, ...]]:
+        """Legs (and so the pelvis they carry), torso (waist), left arm, right arm: the body groups
+        recombination swaps (:data:`uniact_motion.recombine.GROUPS`)."""
+        from uniact_motion.recombine import group_columns
+
+        return {name: tuple(int(j) for j in cols) for name, cols in group_columns().items()}
+
+    def training_recombination(self, inputs: list[MotionClip], seed: int = 0, bank: int = 4096):
         """Windows whose legs and pelvis, torso and each arm come from different real clips,
-        checked by the G1 kinematics (:class:`uniact_motion.recombine.Recombiner`); the clips need
-        their roots (the real corpus has them)."""
+        checked by the G1 kinematics (:class:`uniact_motion.recombine.Recombiner`, a bank of
+        ``bank`` windows made once); the clips need their roots (the real corpus has them)."""
         from uniact_motion.recombine import Recombiner
 
         try:
-            return Recombiner(inputs, fps=MOTION_FPS)
+            return Recombiner(inputs, fps=MOTION_FPS, bank=bank, seed=seed)
         except ValueError as error:
             raise UniactInputError(f"--recombine: {error}") from None
 
