@@ -1,5 +1,7 @@
 """Time per 50 Hz control step (sim + observation + policy) for the trackers, one core, and
-steps/s with 2 processes. Prints a markdown table.
+steps/s with 2 processes. Prints a markdown table. Beside wall time, the process's CPU time per
+step (what a busy machine inflates least) and the policy's share: the step minus `pd`'s, whose
+step is the sim and the fall rule alone.
 
     .venv/bin/python bench/bench_trackers.py [--steps 1000] [--policy models/trackers/beyondmimic/policy.onnx]
 """
@@ -37,15 +39,15 @@ def _run(name: str, policy: str | None, steps: int) -> float:
     for t in range(20):  # warm-up
         tracker.step(ref.dof_pos[t], vel[t])
     tracker.reset(ref.dof_pos[0])
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     for t in range(steps):
         if tracker.step(ref.dof_pos[t], vel[t]).fell:
             tracker.reset(ref.dof_pos[t])
-    return (time.perf_counter() - start) / steps
+    return (time.perf_counter() - start) / steps, (time.process_time() - cpu) / steps
 
 
 def _worker(args):
-    return _run(*args)
+    return _run(*args)[0]
 
 
 def main() -> None:
@@ -55,19 +57,24 @@ def main() -> None:
     args = parser.parse_args()
     from uniact_beyondmimic.trackers import default_student_path
 
-    names = ["pd", "holosoma-wbt", "holosoma-loco"]
+    from uniact_core.plugins import get_registry
+
+    names = ["pd", "holosoma-wbt", "holosoma-loco"] + [n for n in ("twist2",) if n in get_registry().trackers]
     policy = args.policy or (str(default_student_path()) if default_student_path().is_file() else None)
     if policy:
         names.append("beyondmimic")
-    print("| tracker | ms / control step (1 process) | × real time | steps/s, 2 processes (total) |")
-    print("|---|---|---|---|")
+    print("| tracker | ms / control step (1 process) | CPU ms / step | policy share, CPU ms | × real time | steps/s, 2 processes (total) |")
+    print("|---|---|---|---|---|---|")
     ctx = mp.get_context("spawn")
+    base = None
     for name in names:
-        one = _run(name, policy, args.steps)
+        one, cpu = _run(name, policy, args.steps)
+        base = cpu if name == "pd" else base
         with ctx.Pool(2) as pool:
             per_step = pool.map(_worker, [(name, policy, args.steps)] * 2)
         total = sum(1.0 / t for t in per_step)  # timed loops only, start-up excluded
-        print(f"| {name} | {one * 1e3:.3f} | {0.02 / one:.0f}× | {total:.0f} |")
+        share = "–" if base is None or name == "pd" else f"{(cpu - base) * 1e3:.3f}"
+        print(f"| {name} | {one * 1e3:.3f} | {cpu * 1e3:.3f} | {share} | {0.02 / one:.0f}× | {total:.0f} |")
 
 
 if __name__ == "__main__":
