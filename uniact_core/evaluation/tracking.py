@@ -53,7 +53,6 @@ from uniact_core.options import name_values
 from uniact_core.provenance import provenance
 from uniact_core.resume import ResumableRun
 
-CATEGORIES = ("text", "music", "trajectory")
 SETTINGS = ("low_quality", "unseen", "reconstruction")
 SETTING_TITLES = {
     "low_quality": "Low-quality reference motions",
@@ -62,8 +61,20 @@ SETTING_TITLES = {
 }
 REF_FPS = DATASET_FPS  # dataset and tokenizer rate; noise bursts are counted in these frames
 METRICS = ("mpjpe_cm", "joint_vel_err_rad_s", "body_vel_err_cm_s")
-#: The modality whose tokenizer the "+FSQ" route goes through (found in the plugin registry).
-FSQ_MODALITY = "motion"
+
+
+def categories_of_plugins() -> tuple[str, ...]:
+    """The reference categories: the clip kinds the installed modalities declare as their
+    evaluation categories (``ModalityTokenizer.evaluation_category``), text first."""
+    from uniact_core.plugins import get_registry
+
+    return get_registry().categories()
+
+
+def __getattr__(name: str):
+    if name == "CATEGORIES":  # the categories of the installed plugins, read when asked for
+        return categories_of_plugins()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 @dataclass
@@ -114,13 +125,14 @@ def select_clips(dataset, modality: str, split: str, n: int, seed: int = 0) -> l
 
 def dataset_references(
     data: str | os.PathLike, setting: str, split: str, clips: int, seconds: float, seed: int = 0,
-    categories: Sequence[str] = CATEGORIES,
+    categories: Sequence[str] | None = None,
 ) -> list[Reference]:
+    """``clips`` references of each category (default: the plugins' evaluation categories)."""
     from uniact_core.dataset.format import Dataset
 
     dataset = Dataset(data)
     refs = []
-    for category in categories:
+    for category in categories_of_plugins() if categories is None else categories:
         for record in select_clips(dataset, category, split, clips, seed):
             refs.append(Reference(setting, category, record.id, crop(dataset.motion(record), seconds)))
     return refs
@@ -256,11 +268,11 @@ def tampered_run(message: str) -> dict[str, Any]:
 def _run_task(task: tuple) -> dict[str, Any]:
     from uniact_core.errors import TamperError
 
-    name, options, fed, clean, category, seed, root, judge = task
+    name, options, (fed, fed_fps), (clean, clean_fps), category, seed, root, judge = task
     tracker = _tracker(name, options, judge)
     hz = tracker.control_hz
-    fed_clip = MotionClip(fed, REF_FPS, *(root or (None, None))).resample(hz)
-    clean_clip = MotionClip(clean, REF_FPS).resample(hz)
+    fed_clip = MotionClip(fed, fed_fps, *(root or (None, None))).resample(hz)
+    clean_clip = MotionClip(clean, clean_fps).resample(hz)
     try:
         result = tracker.run(fed_clip, seed=seed)
     except TamperError as exc:
@@ -314,7 +326,7 @@ def tracking_table(
     unseen_dance: bool = True,
     unseen_clips: int | None = None,
     settings: Sequence[str] = SETTINGS,
-    categories: Sequence[str] = CATEGORIES,
+    categories: Sequence[str] | None = None,
     workers: int = 2,
     seed: int = 0,
     tracker_options: dict[str, dict] | None = None,
@@ -329,8 +341,9 @@ def tracking_table(
     through the motion tokenizer; returns ``{"config", "units", "table", "by_scale", "sweep",
     "runs"}`` (JSON-serialisable; render with :func:`markdown`).
 
-    ``tokenizer``: a motion tokenizer, a checkpoint folder, or None for the registered ``motion``
-    modality's default checkpoint.
+    ``tokenizer``: a motion tokenizer, a checkpoint folder, or None for the registered motion
+    target's default checkpoint (:meth:`~uniact_core.plugins.Registry.target`).
+    ``categories``: the dataset clip kinds of the references (default: the plugins' evaluation categories).
     ``variants``: more motion tokenizers (name → checkpoint folder, e.g. the Table 2 ablations), each
     one more route ``fsq:NAME``, shown as ``TRACKER + FSQ (NAME)``.
     ``progress``: True for a rich progress bar, or a callback ``(done, total)``.
@@ -348,6 +361,7 @@ def tracking_table(
     unknown = set(settings) - set(SETTINGS)
     if unknown:
         raise UniactInputError(f"unknown settings {sorted(unknown)}; choose from {', '.join(SETTINGS)}")
+    categories = categories_of_plugins() if categories is None else tuple(categories)
     trackers = list(trackers)
     if not trackers:
         raise UniactInputError("no trackers given")
@@ -361,8 +375,8 @@ def tracking_table(
         from uniact_core.plugins import get_registry
         from uniact_core.tokenizer import ModalityTokenizer
 
-        # the motion modality's tokenizer from the registry (the core imports no plugin)
-        default = get_registry().modality(FSQ_MODALITY)
+        # the motion target's tokenizer from the registry (the core imports no plugin)
+        default = get_registry().target()
         if isinstance(tokenizer, ModalityTokenizer):
             tok = tokenizer
         else:
@@ -385,8 +399,9 @@ def tracking_table(
         if whole_dance:
             from uniact_core.sim.references import holosoma_dance_clip
 
-            dance = holosoma_dance_clip()
-            refs.append((Reference("unseen", "holosoma-dance-whole", "dance-whole", crop(dance, dance.duration)), 0.0))
+            # at its own 50 fps: a 30 fps round trip blurs its fastest moves (TWIST2 fell at 29.5 s on
+            # the round trip and stayed up on the original)
+            refs.append((Reference("unseen", "holosoma-dance-whole", "dance-whole", holosoma_dance_clip()), 0.0))
     if "reconstruction" in settings:
         train = dataset_references(data, "reconstruction", train_split, clips, seconds, seed, categories)
         refs += [(r, 0.0) for r in train]
@@ -402,7 +417,9 @@ def tracking_table(
         for name in trackers:
             for route in routes:
                 options = tracker_options.get(name)
-                tasks.append((name, options, fed[route].dof_pos, ref.clean.dof_pos, ref.category, run_seed, root, judge))
+                clip = fed[route]
+                tasks.append((name, options, (clip.dof_pos, clip.fps), (ref.clean.dof_pos, ref.clean.fps), ref.category,
+                              run_seed, root if clip.fps == ref.clean.fps else None, judge))  # fmt: skip
                 meta.append({"tracker": name, "route": route, "setting": ref.setting, "category": ref.category,
                              "noise_scale": scale, "clip": ref.clip_id})  # fmt: skip
 
@@ -422,7 +439,7 @@ def tracking_table(
         "physics_hz": float(physics_hz), "isolate": bool(isolate),
     }  # fmt: skip
     inputs = hashlib.sha256()  # the references themselves: a re-made dataset never reuses old runs
-    for name, options, fed_dof, clean_dof, category, run_seed, root, _ in tasks:
+    for name, options, (fed_dof, _), (clean_dof, _), category, run_seed, root, _ in tasks:
         inputs.update(json.dumps([name, options, category, run_seed], sort_keys=True).encode())
         inputs.update(np.ascontiguousarray(fed_dof).tobytes() + np.ascontiguousarray(clean_dof).tobytes())
         for array in root or ():
@@ -613,7 +630,7 @@ def markdown(result: dict[str, Any]) -> str:
             [[_name(s), f"×{s['noise_scale']:g}", str(s["n"]), *_cells(s), str(s["falls"])] for s in rows],
         )
         out += ["### Sweep: tracker × category × noise × route", ""]
-        order = {c: i for i, c in enumerate(CATEGORIES)}
+        order = {c: i for i, c in enumerate(categories_of_plugins())}
         rows = sorted(
             result["sweep"],
             key=lambda r: (rank[r["tracker"]], order.get(r["category"], 9), r["noise_scale"], route[r["route"]]),
@@ -636,7 +653,7 @@ def _floats(text: str) -> list[float]:
 def bench_trackers_command(
     data: Path = typer.Option(..., "--data", help="UniAct dataset folder (e.g. data/ua-net-mini-demo)."),
     split: str = typer.Option("test", "--split", help="Split of the low-quality (noise sweep) references."),
-    trackers: str = typer.Option("pd,holosoma-wbt,holosoma-loco,beyondmimic", "--trackers", help="Comma-separated tracker names."),
+    trackers: str = typer.Option("", "--trackers", help="Comma-separated tracker names (default: every tracker registered for the benchmark, role 'bench')."),
     noise_scale: str = typer.Option("0,1,2,4,8", "--noise-scale", help="Noise-model scales; 0 = clean."),
     fsq: bool = typer.Option(False, "--fsq", help="Also route every reference through the motion tokenizer."),
     tokenizer: Path | None = typer.Option(
@@ -667,9 +684,11 @@ def bench_trackers_command(
 ) -> None:
     """Trackers on clean / noisy / FSQ-routed references; the paper's Table 2 analog."""
     from uniact_core.atomic import write_text_atomic
+    from uniact_core.plugins import get_registry
 
+    names = [t.strip() for t in trackers.split(",") if t.strip()] or get_registry().trackers_with("bench")
     result = tracking_table(
-        data, [t.strip() for t in trackers.split(",") if t.strip()], noise_scales=_floats(noise_scale), fsq=fsq,
+        data, names, noise_scales=_floats(noise_scale), fsq=fsq,
         tokenizer=tokenizer, variants=name_values(variant, "--variant"), split=split, clips=clips, seconds=seconds, unseen_dir=unseen, unseen_dance=not no_dance,
         unseen_clips=unseen_clips, settings=[s.strip() for s in settings.split(",") if s.strip()], workers=workers,
         seed=seed, progress=True, resume=resume, feed_root=feed_root, whole_dance=whole_dance, physics_hz=physics_hz,
