@@ -209,7 +209,8 @@ _TRACKERS: dict[str, Any] = {}
 
 def _tracker(name: str, options: dict | None, judge: dict | None = None):
     """The judged tracker, one per (name, options, judge settings) and process. ``judge``:
-    ``{"physics_hz": Hz, "isolate": bool}``."""
+    ``{"physics_hz": Hz, "isolate": bool}``. ``NAME@LABEL`` is tracker ``NAME`` shown as its own
+    row (e.g. ``beyondmimic@v3`` with another ``policy`` option)."""
     judge = judge or {}
     key = json.dumps([name, options or {}, judge], sort_keys=True)
     if key not in _TRACKERS:
@@ -217,7 +218,8 @@ def _tracker(name: str, options: dict | None, judge: dict | None = None):
         from uniact_core.sim.g1 import PHYSICS_HZ, SimConfig
 
         config = SimConfig(physics_hz=float(judge.get("physics_hz", PHYSICS_HZ)))
-        _TRACKERS[key] = get_registry().tracker(name, config, isolate=bool(judge.get("isolate")), **(options or {}))
+        registered = name.partition("@")[0]
+        _TRACKERS[key] = get_registry().tracker(registered, config, isolate=bool(judge.get("isolate")), **(options or {}))
     return _TRACKERS[key]
 
 
@@ -681,6 +683,7 @@ def bench_trackers_command(
     physics_hz: float = typer.Option(200.0, "--physics-hz", min=50.0, max=2000.0, help="The judge's physics rate (200: the paper's)."),
     isolate: bool = typer.Option(False, "--isolate", help="Run every controller in a process of its own that sees copies only."),
     plot: Path | None = typer.Option(None, "--plot", help="Write a figure (.png): seconds tracked and performed % per tracker and unseen source."),
+    policy: list[str] = typer.Option([], "--policy", help="TRACKER=FILE.onnx: that tracker's policy (repeatable); name a row NAME@LABEL in --trackers to compare policies of one tracker."),
 ) -> None:
     """Trackers on clean / noisy / FSQ-routed references; the paper's Table 2 analog."""
     from uniact_core.atomic import write_text_atomic
@@ -692,7 +695,7 @@ def bench_trackers_command(
         tokenizer=tokenizer, variants=name_values(variant, "--variant"), split=split, clips=clips, seconds=seconds, unseen_dir=unseen, unseen_dance=not no_dance,
         unseen_clips=unseen_clips, settings=[s.strip() for s in settings.split(",") if s.strip()], workers=workers,
         seed=seed, progress=True, resume=resume, feed_root=feed_root, whole_dance=whole_dance, physics_hz=physics_hz,
-        isolate=isolate,
+        isolate=isolate, tracker_options={name: {"policy": str(path)} for name, path in name_values(policy, "--policy").items()},
     )  # fmt: skip
     text = markdown(result)
     if plot is not None:
