@@ -690,12 +690,18 @@ def bench_trackers_command(
     from uniact_core.plugins import get_registry
 
     names = [t.strip() for t in trackers.split(",") if t.strip()] or get_registry().trackers_with("bench")
+    policies = name_values(policy, "--policy")
+    stray = sorted(set(policies) - set(names))
+    if stray:
+        from uniact_core.errors import UniactInputError
+
+        raise UniactInputError(f"--policy names {', '.join(stray)}, not among the trackers ({', '.join(names)})")
     result = tracking_table(
         data, names, noise_scales=_floats(noise_scale), fsq=fsq,
         tokenizer=tokenizer, variants=name_values(variant, "--variant"), split=split, clips=clips, seconds=seconds, unseen_dir=unseen, unseen_dance=not no_dance,
         unseen_clips=unseen_clips, settings=[s.strip() for s in settings.split(",") if s.strip()], workers=workers,
         seed=seed, progress=True, resume=resume, feed_root=feed_root, whole_dance=whole_dance, physics_hz=physics_hz,
-        isolate=isolate, tracker_options={name: {"policy": str(path)} for name, path in name_values(policy, "--policy").items()},
+        isolate=isolate, tracker_options={name: {"policy": path} for name, path in policies.items()},
     )  # fmt: skip
     text = markdown(result)
     if plot is not None:
