@@ -523,3 +523,60 @@ def test_boosts_must_be_whole_numbers_of_at_least_one(cli, tmp_path):
     one_line_error(cli(*args, "--data-boost", f"{tmp_path}=two"), "--data-boost", "whole number N >= 1")
     one_line_error(cli(*args, "--boost", "music"), "--boost takes NAME=VALUE, got 'music'")
     assert not out.exists()
+
+
+# -- issue 33: the adversarial pass ------------------------------------------------------------------
+
+
+def _closed(ws, timeout: float = 10.0) -> list[dict]:
+    """Events up to the server closing the connection."""
+    events = []
+    deadline = time.monotonic() + timeout
+    with pytest.raises(ConnectionClosed):
+        while True:
+            message = ws.recv(timeout=max(0.01, deadline - time.monotonic()))
+            if isinstance(message, str):
+                events.append(json.loads(message))
+    return events
+
+
+def test_issue33_row1_paths_the_os_refuses_are_errors_and_the_session_goes_on(make_server, tmp_path):
+    root = tmp_path / "root"
+    root.mkdir()
+    (root / "loop_a").symlink_to(root / "loop_b")
+    (root / "loop_b").symlink_to(root / "loop_a")
+    server = make_server(allowed_root=root, max_sessions=1)
+    long_name, long_path = "a" * 300 + ".json", "/".join(["d" * 200] * 25)  # a name over 255, a path over 4,096
+    with connect(server.url, open_timeout=10) as ws:
+        for field in ("trajectory", "motion"):
+            for path, needle in ((long_name, "name too long"), (long_path, "name too long"), ("loop_a", "symlink loop")):
+                ws.send(json.dumps({"type": "instruct", field: {"path": path}}))
+                _, events = until_answer(ws)  # was: no answer, the session's worker dead
+                assert events[-1]["type"] == "error" and needle in events[-1]["message"], events
+                assert len(events[-1]["message"]) < 300 and str(tmp_path) not in events[-1]["message"], events
+        ws.send(json.dumps({"type": "instruct", "text": "wave the left hand", "seconds": 0.5}))
+        frames, events = until_answer(ws)  # the same session still answers
+        assert events[-1]["type"] == "done" and frames
+    deadline = time.monotonic() + 5
+    while server.sessions and time.monotonic() < deadline:
+        time.sleep(0.05)
+    with connect(server.url, open_timeout=10) as again:  # and its slot (capacity 1) is free once it left
+        again.send(json.dumps({"type": "ping", "t": 1}))
+        assert json.loads(again.recv(timeout=10))["type"] == "pong"
+
+
+def test_issue33_row5_cli_paths_the_os_refuses_are_one_line_exit_2(cli, tmp_path):
+    good = tmp_path / "good.npz"
+    WAVE.save(good)
+    long_name = tmp_path / ("a" * 300)
+    long_path = tmp_path.joinpath(*["d" * 200] * 25)  # over 4,096
+    out = tmp_path / "o.npz"
+    for path in (long_name, long_path):
+        for args in (("generate", "--music", path.with_suffix(".wav"), "--out", out),
+                     ("generate", "--trajectory", path.with_suffix(".json"), "--out", out),
+                     ("render", path.with_suffix(".npz"), "--out", tmp_path / "r.png"),
+                     ("render", good, "--out", path.with_suffix(".png")),
+                     ("client", "--music", path.with_suffix(".wav"), "--url", "ws://127.0.0.1:9")):  # fmt: skip
+            line = one_line_error(cli(*args), "name too long")  # was a traceback, exit 1
+            assert len(line) < 200, line
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["good.npz"]

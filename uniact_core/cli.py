@@ -166,7 +166,7 @@ def vocab_command(
 def substitute_note(vocab) -> str:
     """Why substitute mode shows more ids than the text model has ranks: only the *ranks* are kept
     in size; the text model's own special tokens and the delimiters come after them."""
-    text = vocab.range_of("text")
+    text = vocab.range_of(vocab.text_modality)
     specials = [r for r in vocab.ranges if r.kind == "text_special"]
     ranks = specials[0].start if specials else None
     delimiters = sum(r.size for r in vocab.ranges if r.kind == "delimiter")
@@ -362,6 +362,7 @@ def _usage_line(exc: Exception) -> str:
 def main(argv: list[str] | None = None) -> None:
     """Entry point of the ``uniact`` script: every failure a user can act on is one line on stderr
     and exit code 2 (``--debug`` or ``UNIACT_DEBUG=1`` re-raises for the traceback); Ctrl-C is 130."""
+    from uniact_core.paths import path_problem, shown
     from uniact_core.plugins import get_registry
 
     args = argv if argv is not None else sys.argv[1:]
@@ -386,6 +387,15 @@ def main(argv: list[str] | None = None) -> None:
         if _debug["on"]:
             raise
         typer.echo(f"error: {' '.join(str(exc).split())}", err=True)
+        raise SystemExit(2) from None
+    except (OSError, RuntimeError) as exc:
+        # A path the system cannot take (a name over 255 bytes, a path over 4,096, a symlink loop),
+        # whichever command or option it came through: the user's input, not a failure of ours.
+        problem = path_problem(exc)
+        if problem is None or _debug["on"]:
+            raise
+        name = getattr(exc, "filename", None)
+        typer.echo(f"error: {shown(name)}: {problem}" if name else f"error: a path: {problem}", err=True)
         raise SystemExit(2) from None
     except exits as exc:
         raise SystemExit(exc.exit_code) from None

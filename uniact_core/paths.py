@@ -47,3 +47,31 @@ def cache_root() -> Path:
     """Derived data that can be recomputed: music features, unfinished evaluations, downloaded wheels."""
     env = os.environ.get("UNIACT_CACHE")
     return Path(env) if env else Path.home() / ".cache" / "uniact"
+
+
+#: What Linux allows: one name in a path (``NAME_MAX``) and a whole path (``PATH_MAX``), in bytes.
+NAME_MAX = 255
+PATH_MAX = 4096
+
+
+def path_problem(exc: BaseException) -> str | None:
+    """What is wrong with the path of an OS call that failed because of the path itself (a name
+    over 255 bytes, a path over 4,096, a symlink loop), in words; None for any other failure.
+    ``Path.resolve`` reports a loop as a ``RuntimeError``."""
+    import errno
+
+    if isinstance(exc, RuntimeError) and str(exc).startswith("Symlink loop"):
+        return "symlink loop"
+    if not isinstance(exc, OSError):
+        return None
+    if exc.errno == errno.ENAMETOOLONG:
+        return f"name too long (the system takes {NAME_MAX} bytes a name, {PATH_MAX:,} a path)"
+    if exc.errno == errno.ELOOP:
+        return "symlink loop"
+    return None
+
+
+def shown(path: str | os.PathLike, limit: int = 60) -> str:
+    """A path short enough for a one-line message (the middle of a long one elided)."""
+    text = os.fspath(path)
+    return text if len(text) <= limit else f"{text[: limit // 2]}…{text[-(limit // 2):]}"

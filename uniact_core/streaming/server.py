@@ -40,6 +40,7 @@ import numpy as np
 from uniact_core import limits
 from uniact_core.errors import UniactError, UniactInputError
 from uniact_core.generator.sequences import HISTORY_TOKENS
+from uniact_core.paths import path_problem, shown
 from uniact_core.streaming.pacing import FLOOR, MARGIN, AdaptiveLead
 from uniact_core.streaming.protocol import (
     DEFAULT_HOST,
@@ -571,8 +572,19 @@ class Session:
                 self._execute(item, picked=time.monotonic())
         except Exception:  # never let a worker die silently
             log.exception("session %s: worker failed", self.id)
+            # ... nor leave its client waiting: it is told, and the connection (its admission slot) closes
+            with contextlib.suppress(RuntimeError):  # the loop is gone: so is the connection
+                asyncio.run_coroutine_threadsafe(self._fail(), self.loop)
         finally:
             self.closed.set()
+
+    async def _fail(self) -> None:
+        """The worker died (a bug): an error event, then close the connection (event-loop side)."""
+        message = json.dumps({"type": "error", "message": "the session failed on the server; reconnect to go on"})
+        with contextlib.suppress(Exception):  # the peer may be gone, or not reading
+            await asyncio.wait_for(self.ws.send(message), 1.0)
+        with contextlib.suppress(Exception):
+            await self.ws.close(1011, "session failed")
 
     def _execute(self, instr: Instruction, picked: float) -> None:
         server = self.server
@@ -581,9 +593,11 @@ class Session:
         timing.mark("boundary", picked)
         try:
             conditions, seconds, min_seconds, seed = server.prepare(instr.fields, timing)
-        except (UniactError, ValueError, TypeError, KeyError, OverflowError, MemoryError, RecursionError) as exc:
+        except (UniactError, ValueError, TypeError, KeyError, OverflowError, MemoryError, OSError, RuntimeError) as exc:
             # MemoryError too: an input that slips past the size checks ends its instruction with
-            # an error, never the session's worker (which would leave the client unanswered).
+            # an error, never the session's worker (which would leave the client unanswered); so
+            # does an OS call a field's file fails (OSError) and RuntimeError (RecursionError, a
+            # decoder's own errors).
             log.warning("session %s (%s): instruction %s refused: %s", self.id, self.peer, instr.id, exc)
             self.event("error", id=instr.id, message=server.public(str(exc) or type(exc).__name__))
             return
@@ -799,11 +813,14 @@ class StreamServer:
             raise Violation(f"{what}.path must be a non-empty string")
         if self._root is None:
             raise Violation(f"{what}: file paths are disabled on this server (start it with --allowed-root DIR)")
-        path = (self._root / value).resolve()
-        if not path.is_relative_to(self._root):
-            raise Violation(f"{what}: path {value!r} is outside the allowed root")
-        if not path.is_file():
-            raise Violation(f"{what}: no file {value!r} under the allowed root")
+        try:
+            path = (self._root / value).resolve()
+            if not path.is_relative_to(self._root):
+                raise Violation(f"{what}: path {shown(value)!r} is outside the allowed root")
+            if not path.is_file():
+                raise Violation(f"{what}: no file {shown(value)!r} under the allowed root")
+        except (OSError, RuntimeError) as exc:  # a name too long, a symlink loop (resolve: RuntimeError)
+            raise Violation(f"{what}: cannot open {shown(value)!r}: {path_problem(exc) or type(exc).__name__}") from None
         return path
 
     def prepare(self, fields: dict[str, Any], timing: InstructionTiming | None = None) -> tuple[dict[str, np.ndarray], float, float, int]:
