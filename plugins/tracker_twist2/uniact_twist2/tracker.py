@@ -15,8 +15,11 @@ sim2sim controller (``deploy_real/server_low_level_g1_sim.py``) and motion serve
 * PD target ``default + 0.5 · clip(a, ±10)`` with TWIST2's sim gains.
 
 The reference root comes from the clip when it has one (the real corpus, UA-Net-mini walks, the
-odometry root ``uniact generate`` writes for walks). A clip without a root gets the pelvis where its
-own joints put it: the lower sole on the floor, upright, standing still.
+odometry root ``uniact generate`` writes for walks). A clip without a root gets an idle root, as
+TWIST2's deploy code sends when it has no motion (``DEFAULT_MIMIC_OBS``): upright, still, at the
+height the clip's *first* frame puts the pelvis (FK, lower sole on the floor), so the policy follows
+the joints alone. Following the height every frame implies is worse: on the 131.5 s holosoma
+dance without its root the robot fell at 20–30 s that way, and at 86 s with the idle root.
 """
 
 from __future__ import annotations
@@ -46,6 +49,7 @@ DOF_VEL_SCALE = 0.05
 #: ankle pitch/roll of both legs: TWIST2 hides their velocities from the policy
 ANKLES = (4, 5, 10, 11)
 
+
 # G1 29-DoF order (legs, waist, arms), as TWIST2's deploy code writes them.
 DEFAULT_POS = np.array(
     [-0.2, 0.0, 0.0, 0.4, -0.2, 0.0] * 2
@@ -72,17 +76,19 @@ def roll_pitch(quat: np.ndarray) -> np.ndarray:
 
 
 class ReferenceRoot:
-    """The reference root one control step at a time: the clip's own when it has one, else where
-    the joints put the pelvis (lower sole on the floor, upright). Velocities by backward
-    differences at the control rate, as the judge gives joint velocities."""
+    """The reference root one control step at a time: the clip's own when it has one, else
+    TWIST2's idle root. Velocities by backward differences at the control rate, as the judge gives
+    joint velocities."""
 
     def __init__(self, control_hz: float) -> None:
         self.dt = 1.0 / control_hz
         self.kinematics = G1Kinematics()
         self._prev: tuple[np.ndarray, np.ndarray] | None = None
+        self._idle: np.ndarray | None = None
 
     def reset(self) -> None:
         self._prev = None
+        self._idle = None
 
     def block(self, obs: Observation) -> np.ndarray:
         """The 35-D reference block of ``obs``."""
@@ -91,8 +97,9 @@ class ReferenceRoot:
             quat = np.asarray(obs.ref_root_quat, dtype=np.float64)
             quat = quat / np.linalg.norm(quat)
         else:
-            pos, quat = self.kinematics.ground_root(obs.ref_dof_pos)
-            pos, quat = np.asarray(pos, dtype=np.float64), np.asarray(quat, dtype=np.float64)
+            if self._idle is None:
+                self._idle = np.asarray(self.kinematics.ground_root(obs.ref_dof_pos)[0], dtype=np.float64)
+            pos, quat = self._idle, np.array([1.0, 0.0, 0.0, 0.0])
         if self._prev is None:
             lin_w, ang_local = np.zeros(3), np.zeros(3)
         else:
