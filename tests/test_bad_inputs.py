@@ -565,6 +565,49 @@ def test_issue33_row1_paths_the_os_refuses_are_errors_and_the_session_goes_on(ma
         assert json.loads(again.recv(timeout=10))["type"] == "pong"
 
 
+def test_issue33_row2_a_silent_connection_is_closed_and_frees_its_slot(make_server, cli, monkeypatch):
+    import uniact_core.streaming.client as client_module
+    from uniact_core.streaming.client import StreamClient
+
+    server = make_server(max_sessions=1, idle_timeout=1.0)
+    started = time.monotonic()
+    with connect(server.url, open_timeout=10) as silent:  # sends nothing: held the only slot forever
+        events = _closed(silent)
+        assert 0.9 < time.monotonic() - started < 8
+        assert silent.close_code == 1008 and "idle timeout" in silent.close_reason, (silent.close_code, silent.close_reason)
+        assert events and events[-1]["type"] == "error" and "idle timeout" in events[-1]["message"], events
+    deadline = time.monotonic() + 5
+    while server.sessions and time.monotonic() < deadline:
+        time.sleep(0.05)
+    with connect(server.url, open_timeout=10) as ws:  # the slot is free; a stream longer than the timeout is not idle
+        ws.send(json.dumps({"type": "instruct", "text": "wave the left hand", "seconds": 2.5, "min_seconds": 2.5}))
+        frames, events = until_answer(ws)
+        assert events[-1]["type"] == "done" and len(frames) >= 75, events
+    deadline = time.monotonic() + 5
+    while server.sessions and time.monotonic() < deadline:
+        time.sleep(0.05)
+    monkeypatch.setattr(client_module, "KEEPALIVE_PERIOD", 0.3)
+    with StreamClient(server.url, reconnect=False) as client:  # the library client pings while it waits
+        time.sleep(2.5)
+        assert not client.finished.is_set() and client.reconnects == 0
+        client.instruct(text="wave the left hand", seconds=0.5)
+        client.wait_event(lambda e: e["type"] == "done", 20)
+        assert not [e for e in client.events if e["type"] in ("error", "pong")], list(client.events)
+    deadline = time.monotonic() + 5
+    while server.sessions and time.monotonic() < deadline:
+        time.sleep(0.05)
+    with connect(server.url + "/track?tracker=pd", open_timeout=30) as page:  # a viewer page gone silent
+        events = _closed(page)
+        assert page.close_code == 1008 and events[-1]["type"] == "error" and "idle timeout" in events[-1]["message"], events
+    deadline = time.monotonic() + 5
+    while server.sessions and time.monotonic() < deadline:  # its loopback stream's slot too
+        time.sleep(0.05)
+    assert not server.sessions
+    for bad in ("0", "-1", "nan"):
+        one_line_error(cli("serve", "--idle-timeout", bad), "--idle-timeout")
+    assert ServerConfig(idle_timeout=float("inf")).check() is None  # never
+
+
 def test_issue33_row5_cli_paths_the_os_refuses_are_one_line_exit_2(cli, tmp_path):
     good = tmp_path / "good.npz"
     WAVE.save(good)
@@ -580,3 +623,16 @@ def test_issue33_row5_cli_paths_the_os_refuses_are_one_line_exit_2(cli, tmp_path
             line = one_line_error(cli(*args), "name too long")  # was a traceback, exit 1
             assert len(line) < 200, line
     assert sorted(p.name for p in tmp_path.iterdir()) == ["good.npz"]
+
+
+def test_issue33_row6_a_token_with_a_lone_surrogate_is_refused_1008(make_server):
+    server = make_server(token="sekret", max_sessions=4)
+    for token in ("\ud800", "sekret\udcff"):
+        with connect(server.url, open_timeout=10) as ws:
+            ws.send(json.dumps({"type": "auth", "token": token}))  # json.dumps escapes it: "\ud800" on the wire
+            events = _closed(ws)
+            assert ws.close_code == 1008, (ws.close_code, ws.close_reason)  # was 1011 (UnicodeEncodeError)
+            assert events[-1]["type"] == "error" and "wrong token" in events[-1]["message"], events
+    with connect(server.url, open_timeout=10) as ws:  # the server still authenticates
+        ws.send(json.dumps({"type": "auth", "token": "sekret"}))
+        assert json.loads(ws.recv(timeout=10))["ok"] is True

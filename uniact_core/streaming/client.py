@@ -53,6 +53,9 @@ def check_url(url: str) -> str:
     del port
     return url
 PLAYHEAD_PERIOD = 0.1  # s between playhead reports: the server paces its lead on them
+# A ping after this long with nothing sent: the server closes connections idle for its
+# --idle-timeout (30 s by default), and a client waiting for its next instruction is not idle.
+KEEPALIVE_PERIOD = 10.0
 
 
 @dataclass
@@ -289,6 +292,7 @@ class StreamClient:
         self._ws = None
         self._closing = False
         self._thread: threading.Thread | None = None
+        self._sent_at = time.monotonic()  # the last message sent (keepalive)
 
     # -- lifecycle --------------------------------------------------------------------------------
     def start(self, wait: bool = True) -> StreamClient:
@@ -338,10 +342,12 @@ class StreamClient:
                                 await ws.send(json.dumps(self._last_instruction))  # resume after a reconnect
                         self.connected.set()
                         reporter = asyncio.create_task(self._report_playhead(ws)) if self.report_playhead else None
+                        keepalive = asyncio.create_task(self._keepalive(ws))
                         try:
                             async for message in ws:
                                 self._receive(message)
                         finally:
+                            keepalive.cancel()
                             if reporter is not None:
                                 reporter.cancel()
                     if self._closing or not self.reconnect:
@@ -378,6 +384,22 @@ class StreamClient:
             last = played
             try:
                 await ws.send(json.dumps({"type": "playhead", "t": played}))
+                self._sent_at = time.monotonic()
+            except websockets.ConnectionClosed:
+                return
+
+    async def _keepalive(self, ws) -> None:
+        """A ping (no ``t``: its pong is dropped) whenever nothing was sent for KEEPALIVE_PERIOD."""
+        import websockets
+
+        self._sent_at = time.monotonic()
+        while True:
+            await asyncio.sleep(max(0.1, self._sent_at + KEEPALIVE_PERIOD - time.monotonic()))
+            if time.monotonic() - self._sent_at < KEEPALIVE_PERIOD:
+                continue
+            try:
+                await ws.send(json.dumps({"type": "ping"}))
+                self._sent_at = time.monotonic()
             except websockets.ConnectionClosed:
                 return
 
@@ -394,6 +416,8 @@ class StreamClient:
         try:
             event = json.loads(message)
         except ValueError:
+            return
+        if event.get("type") == "pong" and event.get("t") is None:  # the answer to a keepalive ping
             return
         event["_recv"] = now
         if event.get("type") == "done" and self._last_instruction is not None:
@@ -416,7 +440,7 @@ class StreamClient:
             raise UniactError(self.error or f"not connected to {self.url}")
         import websockets
 
-        sent = time.monotonic()
+        sent = self._sent_at = time.monotonic()
         try:
             asyncio.run_coroutine_threadsafe(ws.send(json.dumps(message)), loop).result(timeout)
         except (websockets.ConnectionClosed, OSError, RuntimeError) as exc:  # closed by the server (wrong token, full)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from uniact_core.streaming.protocol import DEFAULT_HOST, DEFAULT_LEAD, DEFAULT_PORT, DEFAULT_URL
+from uniact_core.streaming.protocol import DEFAULT_HOST, DEFAULT_IDLE_TIMEOUT, DEFAULT_LEAD, DEFAULT_PORT, DEFAULT_URL
 
 
 def serve_command(
@@ -18,12 +18,13 @@ def serve_command(
     chunk: int = typer.Option(2, "--chunk", help="Motion tokens per decoder push."),
     lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Seconds of motion the server may run ahead of the client (inf: no pacing)."),
     max_sessions: int | None = typer.Option(None, "--max-sessions", help="Sessions served at once (default: measured, as many as stream in real time)."),
+    idle_timeout: float = typer.Option(DEFAULT_IDLE_TIMEOUT, "--idle-timeout", help="Close a connection after this many seconds with nothing received or sent, freeing its slot (inf: never)."),
 ) -> None:
     """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md);
     the same port serves the live viewer page at http://HOST:PORT/ (docs/VIEWER.md)."""
     from uniact_core.streaming.server import serve_command as run
 
-    run(host, port, model, token, allowed_root, chunk, lead, max_sessions)
+    run(host, port, model, token, allowed_root, chunk, lead, max_sessions, idle_timeout=idle_timeout)
 
 
 def client_command(

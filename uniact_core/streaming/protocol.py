@@ -37,6 +37,9 @@ FPS = 30.0
 #: underrun on the 2-core machine even with a CPU hog beside it (0.1 s did); every new instruction
 #: waits behind it, so it is most of the total delay (docs/STREAMING.md).
 DEFAULT_LEAD = 0.15
+#: Seconds a connection may stay silent (nothing received from it or sent to it) before the server
+#: closes it (1008) and frees its admission slot; ``uniact client`` pings while it has nothing to say.
+DEFAULT_IDLE_TIMEOUT = 30.0
 #: Where `uniact serve` listens and `uniact client` connects by default (loopback: no token needed).
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8765

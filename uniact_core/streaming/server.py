@@ -44,6 +44,7 @@ from uniact_core.paths import path_problem, shown
 from uniact_core.streaming.pacing import FLOOR, MARGIN, AdaptiveLead
 from uniact_core.streaming.protocol import (
     DEFAULT_HOST,
+    DEFAULT_IDLE_TIMEOUT,
     DEFAULT_LEAD,
     DEFAULT_PORT,
     FLAG_CUT,
@@ -103,6 +104,9 @@ class ServerConfig:
     max_seconds: float = 60.0  # longest motion one instruction may ask for
     default_seconds: float = 8.0
     auth_timeout: float = 5.0
+    # A connection with nothing received or sent for this long is closed and its admission slot
+    # freed: one client that connects and stays silent held its slot forever (inf: never).
+    idle_timeout: float = DEFAULT_IDLE_TIMEOUT
     temperature: float = 0.8
 
     @property
@@ -122,6 +126,7 @@ class ServerConfig:
         # the stream after its first frame; inf is the documented "no pacing".
         self.lead = limits.number(self.lead, "--lead", 0.0, None, allow_inf=True)
         self.temperature = limits.number(self.temperature, "--temperature", 0.0, 10.0)
+        self.idle_timeout = limits.number(self.idle_timeout, "--idle-timeout", 0.0, None, low_open=True, allow_inf=True)
         if self.max_sessions is not None and (isinstance(self.max_sessions, bool) or not isinstance(self.max_sessions, int)
                                               or not 1 <= self.max_sessions <= MAX_SESSIONS_CEILING):  # fmt: skip
             raise UniactInputError(f"--max-sessions must be an integer in [1, {MAX_SESSIONS_CEILING}], got {self.max_sessions!r}")
@@ -252,6 +257,7 @@ class Session:
         self.queue: asyncio.Queue = asyncio.Queue(self.config.queue_size)
         self.max_queue = 0
         self.paused = 0  # times the worker waited on a full queue
+        self.active_at = time.monotonic()  # the last message received or sent (idle timeout)
         self.closed = threading.Event()
         # Set by submit/close: a pacing sleep ends at once when an instruction arrives (it waited up
         # to 50 ms on `closed` alone, most of the 34 ms first-token time measured for issue 16).
@@ -303,6 +309,7 @@ class Session:
         while True:
             item = await self.queue.get()
             await self.ws.send(item)
+            self.active_at = time.monotonic()
 
     # -- worker side -------------------------------------------------------------------------------
     def _preempted(self) -> bool:
@@ -881,7 +888,7 @@ class StreamServer:
         if header is None:
             return None
         scheme, _, value = header.partition(" ")
-        return scheme.lower() == "bearer" and hmac.compare_digest(value.strip().encode(), self.config.token.encode())
+        return scheme.lower() == "bearer" and hmac.compare_digest(_secret(value.strip()), _secret(self.config.token))
 
     async def _refuse(self, websocket, message: str, code: int = 1008) -> None:
         self.stats["errors"] += 1
@@ -912,7 +919,7 @@ class StreamServer:
         if not isinstance(token, str):
             await self._refuse(websocket, "authentication required: first message must be {\"type\": \"auth\", \"token\": ...} or an Authorization: Bearer header")
             return False
-        if not hmac.compare_digest(token.encode(), self.config.token.encode()):
+        if not hmac.compare_digest(_secret(token), _secret(self.config.token)):
             await self._refuse(websocket, "authentication failed: wrong token")
             return False
         await websocket.send(json.dumps({"type": "auth", "ok": True}))
@@ -953,7 +960,7 @@ class StreamServer:
         try:
             # A client that disconnects (cleanly or not) just ends its session.
             with contextlib.suppress(websockets.ConnectionClosed):
-                async for message in websocket:
+                while (message := await self._receive(session)) is not None:
                     reply = self._handle(session, message)
                     if reply is not None:
                         await session.queue.put(json.dumps(reply))
@@ -967,6 +974,26 @@ class StreamServer:
             log.info("session %s closed (%s)", session.id, session.peer)
             if not self.sessions:
                 asyncio.get_running_loop().run_in_executor(None, _release_memory, session)
+
+    async def _receive(self, session: Session) -> str | bytes | None:
+        """The session's next message; None when nothing was received or sent for ``idle_timeout``
+        seconds, after an error event and a close (1008) that say so."""
+        timeout = self.config.idle_timeout
+        while True:
+            left = session.active_at + timeout - time.monotonic()
+            if left <= 0:
+                self.stats["idle_closed"] = self.stats.get("idle_closed", 0) + 1
+                # bounded: a peer that reads nothing must not hold the slot in a send either (on
+                # return, websockets closes the connection within its close timeout)
+                with contextlib.suppress(asyncio.TimeoutError):
+                    await asyncio.wait_for(self._refuse(session.ws, idle_message(timeout)), 2.0)
+                return None
+            try:  # cancelling recv loses no message (websockets)
+                message = await asyncio.wait_for(session.ws.recv(), left if math.isfinite(left) else None)
+            except asyncio.TimeoutError:
+                continue  # frames may have gone out meanwhile: look again
+            session.active_at = time.monotonic()
+            return message
 
     def _error(self, session: Session, message: str, **extra: Any) -> dict[str, Any]:
         self.stats["errors"] += 1
@@ -1069,6 +1096,17 @@ class StreamServer:
         return f"ws://{self.config.host}:{self.port}"
 
 
+def idle_message(timeout: float) -> str:
+    return f"idle timeout: nothing received or sent for {timeout:g} s; send a message (a ping) at least every {timeout:g} s"
+
+
+def _secret(token: str) -> bytes:
+    """A token's bytes for comparison. ``surrogatepass``: JSON may carry a lone surrogate
+    (``"\\ud800"``), which plain UTF-8 cannot encode (that raised, and the connection closed 1011
+    instead of refusing the token)."""
+    return token.encode("utf-8", "surrogatepass")
+
+
 def _release_memory(session: Session) -> None:
     """After the last session leaves: wait for its worker, then hand freed heap back to the OS.
 
@@ -1105,6 +1143,7 @@ def serve_command(
     chunk: int = 2,
     lead: float = DEFAULT_LEAD,
     max_sessions: int | None = None,
+    idle_timeout: float = DEFAULT_IDLE_TIMEOUT,
 ) -> None:
     import torch
     import typer
@@ -1112,7 +1151,8 @@ def serve_command(
     torch.set_num_threads(1)  # inference is serialized under one lock: one thread avoids oversubscription
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     config = ServerConfig(host=host, port=port, token=token or os.environ.get("UNIACT_SERVE_TOKEN") or None,
-                          allowed_root=allowed_root, chunk=chunk, lead=lead, max_sessions=max_sessions)  # fmt: skip
+                          allowed_root=allowed_root, chunk=chunk, lead=lead, max_sessions=max_sessions,
+                          idle_timeout=idle_timeout)  # fmt: skip
     server = load_server(model, config)
     if max_sessions is None:
         capacity = server.measure_capacity()

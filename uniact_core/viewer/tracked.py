@@ -62,6 +62,7 @@ class TrackedSession:
         from uniact_core.streaming.client import MotionCache, StreamClient
 
         self.ws, self.loop = websocket, loop
+        self.idle_timeout = server.config.idle_timeout
         self.tracker_name = tracker_name
         self.tracker = get_registry().tracker(tracker_name)
         host = server.config.host if server.config.host not in ("0.0.0.0", "::", "") else "127.0.0.1"
@@ -134,7 +135,7 @@ class TrackedSession:
         log.info("tracked viewer session (%s) on %s", self.tracker_name, self.client.url)
         try:
             with contextlib.suppress(websockets.ConnectionClosed):
-                async for message in self.ws:
+                while (message := await self._receive()) is not None:
                     reply = await asyncio.to_thread(self._handle, message)
                     if reply is not None:
                         await self.ws.send(json.dumps(reply))
@@ -142,6 +143,23 @@ class TrackedSession:
             self.player.stop()
             await asyncio.to_thread(thread.join, 2.0)
             await asyncio.to_thread(self.client.close)
+
+    async def _receive(self) -> str | bytes | None:
+        """The page's next message; None when it sent nothing for the server's idle timeout (the
+        page pings every 2 s), after an error event and a close (1008): the poses this mode sends
+        on every tick do not keep a page that is gone in its slot (its loopback stream's)."""
+        import math
+
+        timeout = self.idle_timeout
+        try:
+            return await asyncio.wait_for(self.ws.recv(), timeout if math.isfinite(timeout) else None)
+        except asyncio.TimeoutError:
+            message = f"idle timeout: no message for {timeout:g} s; send one (a ping) at least every {timeout:g} s"
+            log.warning("tracked viewer: %s", message)
+            with contextlib.suppress(Exception):  # the page may be gone, or not reading
+                await asyncio.wait_for(self.ws.send(json.dumps({"type": "error", "message": message})), 2.0)
+                await asyncio.wait_for(self.ws.close(1008, "idle timeout"), 2.0)
+            return None
 
     def _handle(self, message: str | bytes) -> dict[str, Any] | None:
         try:
