@@ -54,6 +54,8 @@ REAL ?= data/real-g1
 REAL_TRAJ ?= data/real-traj
 TOK_MOTION_ARGS := --data $(REAL) --data $(DATA) --share 0.5 --share 0.5 --augment --weigh-errors --hidden 256 --steps 6000 --lr 1e-3 --eval-every 500 --seed 0
 # Generator v5: 6x more procedural walks and trajectory codes with speed (docs/MODELS.md, "Generator v5").
+#: every tracker the benchmark tables compare
+TRACKERS := pd,holosoma-wbt,holosoma-loco,twist2,beyondmimic
 GEN_DATA := --data $(DATA) --data data/ua-net-mini-walks-s1 --data data/ua-net-mini-walks-full-s2
 GEN_ARGS := --tokenizer trajectory=models/tokenizers/trajectory-speed --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 \
 	--layers 4 --window-seconds 8 --boost trajectory=1 --seed 0
@@ -115,10 +117,16 @@ results: install
 		--json-out runs/results/generation_real.json --md-out runs/results/generation_real.md
 	$(PY) bench/bench_real_song_bas.py --data data/real-music --model ours=models/generator --clips 40 \
 		--json-out runs/results/bas_real.json
-	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers pd,holosoma-wbt,holosoma-loco,beyondmimic --noise-scale 0,1,8 --clips 10 \
+	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers $(TRACKERS) --noise-scale 0,1,8 --clips 10 \
 		--fsq --variant "0.25x codes=runs/tok_motion_c3840" --variant "downsample 4=runs/tok_motion_ds4" \
 		--unseen $(REAL) --no-dance \
 		--json-out runs/results/tracking.json --md-out runs/results/tracking.md
+	@# Every tracker on the corpus's held-out sources (10 s windows, with their roots), the box lift and the
+	@# whole dance without its root, at the paper's 200 Hz and at 1 kHz; the figure goes to docs/img.
+	for hz in 200 1000; do $(VENV)/bin/uniact bench trackers --data $(DATA) --trackers $(TRACKERS) \
+		--settings unseen --unseen $(REAL) --no-dance --whole-dance --feed-root --seconds 10 --physics-hz $$hz \
+		--json-out runs/results/trackers_heldout_$$hz.json --md-out runs/results/trackers_heldout_$$hz.md \
+		--plot docs/img/trackers_heldout_$$hz.png || exit 1; done
 	@# Issue 13's tracker targets: held-out real windows, UA-Net-mini walks (root path), the whole dance.
 	$(PY) -m uniact_beyondmimic.evaluate --real $(REAL) --data $(DATA) --clips 10 --dance \
 		--json-out runs/results/tracker_targets.json
