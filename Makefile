@@ -53,9 +53,9 @@ DATA ?= data/ua-net-mini-demo
 REAL ?= data/real-g1
 REAL_TRAJ ?= data/real-traj
 TOK_MOTION_ARGS := --data $(REAL) --data $(DATA) --share 0.5 --share 0.5 --augment --weigh-errors --hidden 256 --steps 6000 --lr 1e-3 --eval-every 500 --seed 0
-# Generator v5: 6x more procedural walks and trajectory codes with speed (docs/MODELS.md, "Generator v5").
-#: every tracker the benchmark tables compare
+# Every tracker the benchmark tables compare.
 TRACKERS := pd,holosoma-wbt,holosoma-loco,twist2,beyondmimic
+# Generator v5: 6x more procedural walks and trajectory codes with speed (docs/MODELS.md, "Generator v5").
 GEN_DATA := --data $(DATA) --data data/ua-net-mini-walks-s1 --data data/ua-net-mini-walks-full-s2
 GEN_ARGS := --tokenizer trajectory=models/tokenizers/trajectory-speed --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 \
 	--layers 4 --window-seconds 8 --boost trajectory=1 --seed 0
