@@ -608,6 +608,32 @@ def test_issue33_row2_a_silent_connection_is_closed_and_frees_its_slot(make_serv
     assert ServerConfig(idle_timeout=float("inf")).check() is None  # never
 
 
+def test_issue33_row3_render_strip_is_bounded(cli, tmp_path):
+    good = tmp_path / "good.npz"
+    WAVE.save(good)
+    out = tmp_path / "s.png"
+    exe = Path(sys.executable).parent / "uniact"  # a process of its own: 1000000 grew without bound
+    result = subprocess.run([str(exe), "render", str(good), "--out", str(out), "--strip", "1000000"], capture_output=True,
+                            text=True, timeout=120, check=False, env={**os.environ, "COLUMNS": "160"})  # fmt: skip
+    one_line_error((result.returncode, result.stdout, result.stderr), "--strip")
+    for strip in ("0", "-3"):  # 0 was taken for 1
+        one_line_error(cli("render", good, "--out", out, "--strip", strip), "--strip")
+    one_line_error(cli("render", good, "--out", out, "--strip", "64", "--size", "4096x4096"), "GiB")
+    assert not out.exists()
+
+
+def test_issue33_row4_track_refuses_deep_nesting_like_the_main_endpoint(make_server):
+    server = make_server(max_sessions=4)
+    deep = "[" * 100_000 + "]" * 100_000
+    with connect(server.url + "/track?tracker=pd", open_timeout=30, max_size=2**24) as ws:
+        ws.send('{"type": "ping", "t": ' + deep + "}")  # was RecursionError, close 1011
+        _, events = until_answer(ws)
+        assert events[-1]["type"] == "error" and "nests" in events[-1]["message"], events
+        ws.send(json.dumps({"type": "ping", "t": 7}))
+        _, events = until_answer(ws)
+        assert events[-1] == {"type": "pong", "t": 7}, events
+
+
 def test_issue33_row5_cli_paths_the_os_refuses_are_one_line_exit_2(cli, tmp_path):
     good = tmp_path / "good.npz"
     WAVE.save(good)

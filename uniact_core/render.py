@@ -262,6 +262,21 @@ def _check_rate(clip: MotionClip, fps: float, size: tuple[int, int], panels: int
     return fps
 
 
+MAX_STRIP = 64  # frames side by side in one .png strip (64 of 640 px: 40,960 px wide)
+
+
+def _check_strip(strip: int, size: tuple[int, int]) -> int:
+    """A whole number of frames in [1, MAX_STRIP] whose strip fits the memory budget: the strip is
+    one picture held in memory (``--strip 1000000`` grew without bound, ``--strip 0`` was taken for 1)."""
+    if isinstance(strip, bool) or not isinstance(strip, int) or not 1 <= strip <= MAX_STRIP:
+        raise UniactInputError(f"--strip must be a whole number of frames in [1, {MAX_STRIP}], got {strip!r}")
+    need = strip * size[0] * size[1] * 3
+    if need > MAX_RENDER_BYTES:
+        raise UniactInputError(f"--strip {strip} of {size[0]}x{size[1]} needs {need / 2**30:.1f} GiB; the limit is "
+                               f"{MAX_RENDER_BYTES / 2**30:.0f} GiB: fewer frames or a smaller --size")  # fmt: skip
+    return strip
+
+
 def render_clip(
     clip: MotionClip,
     out: str | os.PathLike,
@@ -274,6 +289,7 @@ def render_clip(
     """Write ``.mp4``, ``.gif`` or ``.png`` (a strip of ``strip`` frames spread over the clip; 1: one
     frame from the middle)."""
     out = _check_out(out)
+    strip = _check_strip(strip, size)
     fps = _check_rate(clip, fps, size if out.suffix.lower() != ".png" else (1, 1))  # a .png renders a few frames only
     picks = None
     if out.suffix.lower() == ".png":

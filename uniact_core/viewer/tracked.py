@@ -162,10 +162,15 @@ class TrackedSession:
             return None
 
     def _handle(self, message: str | bytes) -> dict[str, Any] | None:
+        from uniact_core import limits
+        from uniact_core.errors import UniactInputError
+
+        if isinstance(message, bytes):
+            return {"type": "error", "message": "binary messages are not accepted; send JSON text"}
         try:
-            data = json.loads(message) if isinstance(message, str) else None
-        except ValueError:
-            data = None
+            data = limits.loads_json(message, "message")  # the main endpoint's nesting bound, on the raw text
+        except UniactInputError as exc:  # was RecursionError on deep nesting: close 1011
+            return {"type": "error", "message": str(exc)}
         if not isinstance(data, dict) or not isinstance(data.get("type"), str):
             return {"type": "error", "message": 'a message must be a JSON object with a "type"'}
         kind = data["type"]
