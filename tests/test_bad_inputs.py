@@ -662,3 +662,31 @@ def test_issue33_row6_a_token_with_a_lone_surrogate_is_refused_1008(make_server)
     with connect(server.url, open_timeout=10) as ws:  # the server still authenticates
         ws.send(json.dumps({"type": "auth", "token": "sekret"}))
         assert json.loads(ws.recv(timeout=10))["ok"] is True
+
+
+def test_issue33_row7_playhead_reports_cannot_push_motion_past_real_time(make_server):
+    """A client reporting ``playhead 1e308`` every 5 ms got motion at 2.9x real time: a report
+    may hold the server back, never move it past what real time allows (plus the lead)."""
+    lead = 0.15
+    server = make_server(lead=lead, max_sessions=4)
+    frames, ahead = [], []
+    first = None
+    with connect(server.url, open_timeout=10) as ws:
+        ws.send(json.dumps({"type": "instruct", "text": "wave the left hand", "seconds": 8, "min_seconds": 8}))
+        stop = time.monotonic() + 3.0
+        while time.monotonic() < stop:
+            ws.send(json.dumps({"type": "playhead", "t": 1e308}))
+            try:
+                message = ws.recv(timeout=0.005)
+            except TimeoutError:
+                continue
+            if isinstance(message, bytes):
+                frame = unpack_frame(message)
+                now = time.monotonic()
+                first = now if first is None else first
+                ahead.append(frame.time - (now - first))
+                frames.append(frame)
+            else:
+                assert json.loads(message)["type"] != "error", message
+    assert len(frames) > 30
+    assert max(ahead) <= lead + server.chunk_seconds + 0.1, max(ahead)

@@ -271,6 +271,9 @@ class Session:
         self.seq = 0
         self._est: float | None = None  # estimated client playhead (stream seconds)
         self._est_at = 0.0
+        # Where a client playing in real time can be at most (stream seconds, at _est_at): the
+        # estimate without the client's reports. A report may hold the estimate back, never past it.
+        self._ceiling = 0.0
         self._reported: tuple[float, float] | None = None  # (client playhead, monotonic time received)
         self._last_two: tuple[np.ndarray, np.ndarray] | None = None  # the two newest frames sent (seam)
         self._seam: _Seam | None = None
@@ -359,14 +362,20 @@ class Session:
         if self._est is None:
             return -math.inf
         last_emitted = (self.seq - 1) / self.server.fps
+        ceiling = self._ceiling + (now - self._est_at)  # played in real time since the last estimate
         reported, self._reported = self._reported, None
-        if reported is not None:  # the client's word replaces the real-time estimate
+        if reported is not None:  # the client's word replaces the real-time estimate ...
             played, at = reported
-            self._est, self._est_at = played, at
-        advanced = self._est + (now - self._est_at)
+            advanced = played + (now - at)
+        else:
+            advanced = self._est + (now - self._est_at)
+        # ... but it cannot have played faster than real time: a report beyond that (playhead 1e308
+        # every 5 ms got motion at 2.9x real time) is held at what real time allows
+        advanced = min(advanced, ceiling)
         if advanced > last_emitted and count_starving:  # the client ran out of motion mid-instruction
             self._starved.append((now, advanced - last_emitted))
         self._est = min(advanced, last_emitted)
+        self._ceiling = min(ceiling, last_emitted)
         self._est_at = now
         return self._est
 
@@ -388,7 +397,7 @@ class Session:
         while not self.closed.is_set():
             now = time.monotonic()
             if self._est is None:
-                self._est, self._est_at = frame_time, now
+                self._est, self._ceiling, self._est_at = frame_time, frame_time, now
                 return
             allowed = lead + (self.server.chunk_seconds if self._preempted() else 0.0)
             gap = frame_time - (self._playhead(now, count_starving) + allowed)
