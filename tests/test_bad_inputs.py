@@ -690,3 +690,29 @@ def test_issue33_row7_playhead_reports_cannot_push_motion_past_real_time(make_se
                 assert json.loads(message)["type"] != "error", message
     assert len(frames) > 30
     assert max(ahead) <= lead + server.chunk_seconds + 0.1, max(ahead)
+
+
+def test_issue33_row8_undecodable_music_is_one_line_without_warnings(tmp_path):
+    from conftest import run_cli
+
+    bad = tmp_path / "notaudio.wav"
+    bad.write_text("this is not audio\n")
+    result = run_cli("generate", "--music", str(bad), "--out", str(tmp_path / "o.npz"))
+    one_line_error((result.returncode, result.stdout, result.stderr), "cannot decode audio")  # was 5 warning lines first
+    assert "Warning" not in result.stderr and not (tmp_path / "o.npz").exists(), result.stderr
+
+
+def test_issue33_row9_audio_decode_errors_carry_no_object_reprs(make_server, tmp_path):
+    import base64
+
+    root = tmp_path / "root"
+    root.mkdir()
+    (root / "bad.wav").write_bytes(b"RIFF....WAVEgarbage" * 50)
+    server = make_server(allowed_root=root, max_sessions=4)
+    with connect(server.url, open_timeout=10) as ws:
+        for music in ({"base64": base64.b64encode(b"RIFF....WAVEgarbage" * 50).decode()}, {"path": "bad.wav"}):
+            ws.send(json.dumps({"type": "instruct", "music": music}))
+            _, events = until_answer(ws)
+            message = events[-1]["message"]
+            assert events[-1]["type"] == "error" and "decode" in message, events
+            assert " at 0x" not in message and "<_io" not in message and "Error:" not in message, message  # was <_io.BytesIO object at 0x7f...>

@@ -7,6 +7,8 @@ onset-strength envelope (1), MFCC (20), chroma CENS (12), onset-peak one-hot (1)
 from __future__ import annotations
 
 import os
+import re
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -21,6 +23,22 @@ MIN_SECONDS = 1.0
 MAX_SECONDS = 600.0
 SILENCE_RMS = 1e-4
 
+# librosa warns on its way from libsndfile to audioread, and that audioread is deprecated: a file
+# neither decodes is reported once, in load_audio's error, not after those warnings. Filters, not
+# warnings.catch_warnings, which is not thread-safe (server sessions load audio in their threads).
+warnings.filterwarnings("ignore", message="PySoundFile failed. Trying audioread instead", category=UserWarning)
+warnings.filterwarnings("ignore", message=r"librosa\.core\.audio\.__audioread_load", category=FutureWarning)
+
+
+def decode_error(exc: BaseException) -> str:
+    """Why a decoder refused some audio, in words: libsndfile's own reason without the object it
+    was handed (``<_io.BytesIO object at 0x7f...>``, a heap address), or the exception's name."""
+    reason = getattr(exc, "error_string", None) or str(exc)
+    reason = re.sub(r"<[^<>]* at 0x[0-9a-fA-F]+>", "the audio", reason).strip()
+    if type(exc).__name__ == "NoBackendError":  # audioread's: no decoder it knows takes these bytes
+        return "no installed decoder reads it (libsndfile takes WAV, FLAC, OGG)"
+    return reason or type(exc).__name__
+
 
 def load_audio(path: str | os.PathLike, max_seconds: float = MAX_SECONDS) -> np.ndarray:
     """Read any format libsndfile or audioread can, as mono float32 at 15,360 Hz."""
@@ -32,7 +50,7 @@ def load_audio(path: str | os.PathLike, max_seconds: float = MAX_SECONDS) -> np.
     try:
         audio, _ = librosa.load(path, sr=SAMPLE_RATE, mono=True, duration=max_seconds + 1.0)
     except Exception as exc:  # soundfile and audioread raise a zoo of types for broken files
-        raise UniactInputError(f"{path}: cannot decode audio ({type(exc).__name__}: {exc})") from exc
+        raise UniactInputError(f"{path}: cannot decode audio: {decode_error(exc)}") from exc
     return audio
 
 

@@ -16,6 +16,8 @@ from uniact_core.tokenizer import MessageContext
 def from_message(tokenizer, spec: Any, context: MessageContext) -> tuple[Any, int]:
     import soundfile as sf
 
+    from uniact_music.features import decode_error
+
     field = context.field
     max_seconds = getattr(context.limits, "max_audio_seconds", 120.0)
     if isinstance(spec, dict) and "path" in spec:
@@ -44,7 +46,7 @@ def from_message(tokenizer, spec: Any, context: MessageContext) -> tuple[Any, in
         except UniactInputError:
             raise
         except Exception as exc:  # noqa: BLE001 - libsndfile raises several types for garbage
-            raise UniactInputError(f"{field}: cannot decode the audio bytes (WAV/FLAC/OGG expected): {exc}") from None
+            raise UniactInputError(f"{field}: cannot decode the audio bytes (WAV/FLAC/OGG expected): {decode_error(exc)}") from None
         audio = audio.mean(axis=1)
     if len(audio) / sr > max_seconds:
         raise UniactInputError(f"{field} lasts {len(audio) / sr:.0f} s; the limit is {max_seconds:.0f} s")
