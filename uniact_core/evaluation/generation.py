@@ -98,22 +98,19 @@ def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed
 
 def generate_for(generator, modality: str, case: Case, dataset: Dataset, seed: int, seconds: float,
                  temperature: float | None = None) -> MotionClip:  # fmt: skip
-    from uniact_core.generator.sampling import Sampling, generate_conditioned, stream_frames
+    from uniact_core.generator.pipeline import EmptyMotionError, generate
+    from uniact_core.generator.sampling import Sampling
 
-    vocab = generator.vocab
-    target = vocab.tokenizer(generator.spec.target_modality)
-    rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
-    tokenizer = vocab.tokenizer(modality)
+    tokenizer = generator.vocab.tokenizer(modality)
     raw = case.text if tokenizer.is_text else case.raw if case.raw is not None else tokenizer.dataset_inputs(dataset, case.record)[0]
-    conditions = {modality: tokenizer.encode(raw)}
     sampling = Sampling(seed=seed) if temperature is None else Sampling(temperature=temperature, seed=seed)
-    tokens = generate_conditioned(generator, conditions, rates, float(target.token_rate), None, seconds, sampling)
-    frames = list(stream_frames(tokens, target.stream_decoder(), chunk=4))
-    if not frames:  # the model ended at once: an empty motion is scored as the default stance
+    try:
+        return generate(generator, {modality: tokenizer.encode(raw)}, chunk=4, seconds=seconds, sampling=sampling)
+    except EmptyMotionError:  # the model ended at once: an empty motion is scored as the default stance
         from uniact_core.robot import g1
 
+        target = generator.vocab.tokenizer(generator.spec.target_modality)
         return MotionClip(np.tile(g1().default_pos, (target.downsample, 1)), target.feature_fps)
-    return MotionClip(np.concatenate(frames), target.feature_fps)
 
 
 def retrieval_baseline(dataset: Dataset, modality: str, cases: list[Case], evaluator, vocab) -> list[MotionClip]:

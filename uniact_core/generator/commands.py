@@ -107,7 +107,8 @@ def generate_command(
     from uniact_core.atomic import check_output
     from uniact_core.dataset.compose import compose_body_parts
     from uniact_core.generator.model import MotionGenerator
-    from uniact_core.generator.sampling import Sampling, Timing, generate_conditioned, stream_frames
+    from uniact_core.generator.pipeline import Pipeline
+    from uniact_core.generator.sampling import Sampling, Timing
     from uniact_core.motion import MotionClip
 
     # Every argument is checked before the model loads: a bad --render or --out found after
@@ -120,8 +121,7 @@ def generate_command(
         check_output(render, RENDER_SUFFIXES)
     generator = MotionGenerator.load(model or default_generator_dir())
     vocab = generator.vocab
-    target = vocab.tokenizer(generator.spec.target_modality)
-    rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
+    pipeline = Pipeline(generator, chunk=2)
     sampling = Sampling(temperature=temperature, seed=seed)
     raws = read_instructions(generator, instructions)
     text = next((raw for m, raw in raws.items() if vocab.tokenizer(m).is_text), None)
@@ -130,13 +130,7 @@ def generate_command(
 
     def run(conditions: dict[str, np.ndarray]) -> tuple[MotionClip, Timing, int]:
         timing = Timing()
-        decoder = target.stream_decoder()
-        tokens = generate_conditioned(generator, conditions, rates, float(target.token_rate), None, seconds, sampling, timing)
-        frames = list(stream_frames(tokens, decoder, chunk=2))
-        if not frames:
-            raise UniactInputError("the model ended the motion before producing any frame; try another --seed")
-        dof = np.concatenate(frames)
-        return MotionClip(dof, target.feature_fps, meta={"conditions": sorted(conditions)}), timing, timing.tokens
+        return pipeline.generate(conditions, seconds=seconds, sampling=sampling, timing=timing), timing, timing.tokens
 
     started = time.perf_counter()
     conditions = encode_instructions(generator, raws)

@@ -1,9 +1,19 @@
-"""Constrained, streaming generation.
+"""Constrained, streaming generation: the token loop and the logits processors it applies.
 
 After ``<SOM>`` only target-modality ids and ``<EOM>`` can be produced: the head is evaluated
 for those rows only (one matrix slice, computed once), which both enforces the grammar and
 saves work. Tokens are yielded as they are sampled; ``stream_frames`` decodes them through the
-causal :class:`~uniact_fsq.autoencoder.ChunkedDecoder` every ``chunk`` tokens.
+causal :class:`~uniact_fsq.autoencoder.ChunkedDecoder` every ``chunk`` tokens. The pipeline a
+caller uses (a clip, frames, a token stream, whatever the condition) is
+:mod:`uniact_core.generator.pipeline`.
+
+Each step's logits go through a chain of small **logits processors**
+(:meth:`Sampling.processors`), in order: the minimum length, any ``constraints`` a caller adds,
+then temperature, top-k and top-p;
+:func:`draw` samples the token. A processor is a callable ``(step, candidates) -> candidates``
+(:class:`Step`, :class:`Candidates`): a new constraint is a new processor in
+``Sampling(constraints=...)``, not an edit of the loop. The chain of the defaults is the fused
+sampler it replaced, draw for draw (tests/test_pipeline.py).
 """
 
 from __future__ import annotations
@@ -11,7 +21,8 @@ from __future__ import annotations
 import dataclasses
 import time
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Protocol
 
 import numpy as np
 import torch
@@ -23,11 +34,129 @@ from uniact_core.vocabulary import SOM
 
 
 @dataclass
+class Step:
+    """Where the loop is when a processor runs."""
+
+    index: int  # tokens sampled before this one from the current prompt
+    min_tokens: int  # ``<EOM>`` is not allowed before this many
+    eom: int  # position of ``<EOM>`` among the allowed rows (after the target codebook)
+
+
+@dataclass
+class Candidates:
+    """The rows still in the draw.
+
+    ``scores``: their logits; ``index``: their positions among the allowed rows (None: every
+    allowed row, in order); ``ordered``: ``scores`` sorted descending; ``probs``: the draw's weights
+    once a processor has computed them (zeros excluded), None otherwise — a processor that changes
+    ``scores`` returns None there."""
+
+    scores: torch.Tensor
+    index: torch.Tensor | None = None
+    ordered: bool = False
+    probs: torch.Tensor | None = None
+
+
+class LogitsProcessor(Protocol):
+    """One constraint on a step's logits."""
+
+    def __call__(self, step: Step, candidates: Candidates) -> Candidates: ...
+
+
+@dataclass(frozen=True)
+class MinLength:
+    """``<EOM>`` is impossible before ``step.min_tokens`` tokens (a timed condition fixes the length)."""
+
+    def __call__(self, step: Step, c: Candidates) -> Candidates:
+        if step.index < step.min_tokens:
+            if c.index is None:
+                c.scores[step.eom] = -torch.inf
+            else:
+                c.scores[c.index == step.eom] = -torch.inf
+            c.probs = None
+        return c
+
+
+@dataclass(frozen=True)
+class Temperature:
+    value: float
+
+    def __call__(self, step: Step, c: Candidates) -> Candidates:
+        return Candidates(c.scores / self.value, c.index, c.ordered)
+
+
+@dataclass(frozen=True)
+class Greedy:
+    """Only the highest score stays (temperature 0)."""
+
+    def __call__(self, step: Step, c: Candidates) -> Candidates:
+        best = torch.argmax(c.scores).view(1)
+        return Candidates(c.scores[best], best if c.index is None else c.index[best], True)
+
+
+@dataclass(frozen=True)
+class TopK:
+    """The ``k`` highest scores, sorted (``k`` 0 or beyond the rows: all of them, sorted).
+
+    Sorting only the top-k is what keeps the draw cheap: sorting all 15k motion rows per token
+    cost 0.8 ms, a quarter of a decode step on the 2-core machine (issue 16)."""
+
+    k: int
+
+    def __call__(self, step: Step, c: Candidates) -> Candidates:
+        if self.k and self.k < c.scores.numel():
+            values, order = torch.topk(c.scores, self.k)
+        else:
+            values, order = torch.sort(c.scores, descending=True)
+        return Candidates(values, order if c.index is None else c.index[order], True)
+
+
+@dataclass(frozen=True)
+class TopP:
+    """Nucleus: the smallest set of the best rows whose probability reaches ``p`` (as
+    ``transformers`` does; after :class:`TopK`, among the top-k only)."""
+
+    p: float
+
+    def __call__(self, step: Step, c: Candidates) -> Candidates:
+        if self.p >= 1.0:
+            return c
+        if not c.ordered:
+            c = TopK(0)(step, c)
+        probs = torch.softmax(c.scores, dim=-1)
+        probs[torch.cumsum(probs, 0) - probs > self.p] = 0.0
+        c.probs = probs
+        return c
+
+
+def draw(c: Candidates, rng: torch.Generator) -> int:
+    """The sampled row (its position among the allowed rows): one candidate is taken as it is,
+    otherwise one draw from ``c.probs`` (or the softmax of the scores)."""
+    if c.scores.numel() == 1:
+        return int(c.index[0]) if c.index is not None else 0
+    probs = c.probs if c.probs is not None else torch.softmax(c.scores, dim=-1)
+    pick = torch.multinomial(probs / probs.sum(), 1, generator=rng)
+    return int(pick) if c.index is None else int(c.index[pick])
+
+
+@dataclass
 class Sampling:
     temperature: float = 0.8
     top_k: int = 50
     top_p: float = 0.95
     seed: int = 0
+    #: extra processors, applied after the minimum length and before the temperature
+    constraints: tuple[LogitsProcessor, ...] = field(default_factory=tuple)
+
+    def processors(self) -> list[LogitsProcessor]:
+        """The chain one step's logits go through, in order."""
+        chain: list[LogitsProcessor] = [MinLength()]
+        chain.extend(self.constraints)
+        if self.temperature <= 0:
+            chain.append(Greedy())
+        else:
+            chain += [Temperature(self.temperature), TopK(self.top_k), TopP(self.top_p)]
+        return chain
 
 
 @dataclass
@@ -59,26 +188,6 @@ def _cache_argument(lm) -> str:
     import inspect
 
     return "cache" if "cache" in inspect.signature(lm.model.forward).parameters else "past_key_values"
-
-
-def _sample(logits: torch.Tensor, cfg: Sampling, rng: torch.Generator) -> int:
-    """Top-k, then top-p (nucleus) sampling at ``cfg.temperature``, as ``transformers`` does.
-
-    The nucleus is taken among the top-k values only (``topk`` returns them sorted): the rows
-    outside them have probability 0 anyway, and sorting all 15k motion rows per token cost
-    0.8 ms, a quarter of a decode step on the 2-core machine (issue 16)."""
-    if cfg.temperature <= 0:
-        return int(torch.argmax(logits))
-    logits = logits / cfg.temperature
-    if cfg.top_k and cfg.top_k < logits.numel():
-        values, index = torch.topk(logits, cfg.top_k)
-    else:
-        values, index = torch.sort(logits, descending=True)
-    probs = torch.softmax(values, dim=-1)
-    if cfg.top_p < 1.0:
-        cut = torch.cumsum(probs, 0) - probs > cfg.top_p
-        probs[cut] = 0.0
-    return int(index[torch.multinomial(probs / probs.sum(), 1, generator=rng)])
 
 
 def _constrained_head(generator: MotionGenerator, lm) -> tuple[torch.Tensor, torch.Tensor, int]:
@@ -148,12 +257,15 @@ def generate_tokens(
     uses ``"static"``: on the demo model its prefill and decode step take about half the time of
     either ``transformers`` cache (docs/STREAMING.md, deliverable 4).
     ``feeds`` (the aligned layout, :func:`~uniact_core.generator.sequences.aligned_feeds`): global
-    condition ids fed right before target token ``j``; ``feeds[0]`` ends the prompt."""
+    condition ids fed right before target token ``j``; ``feeds[0]`` ends the prompt.
+
+    Each step's logits go through ``sampling.processors()``."""
     from uniact_core.generator.kv_decode import static_model
 
     if backend not in BACKENDS:
         raise ValueError(f"backend must be one of {', '.join(BACKENDS)}, got {backend!r}")
     sampling = sampling or Sampling()
+    processors = sampling.processors()
     lm = generator.base_lm().eval()
     rng = torch.Generator().manual_seed(sampling.seed)
     allowed, head, eom_index = _constrained_head(generator, lm)  # head: [n_allowed, hidden]
@@ -162,19 +274,22 @@ def generate_tokens(
     ids = torch.from_numpy(np.concatenate([generator.id_map.to_rows(prompt), *feeds[:1]]).astype(np.int64))
     started = time.perf_counter()
     add = prompt_additions(generator, prompt, len(ids))
+    extra = max_tokens + sum(len(f) for f in feeds[1 : max_tokens + 1])
     fast = static_model(generator, lm) if backend == "static" else None
     if fast is not None:
-        cache = fast.new_cache(len(ids) + max_tokens + sum(len(f) for f in feeds[1 : max_tokens + 1]))
+        cache = fast.new_cache(len(ids) + extra)
         forward = lambda step_ids, add=None: fast.forward(step_ids, cache, add)
     elif backend == "hf-static":  # transformers' StaticCache, sized as the static backend's cache
-        forward = _hf_step(lm, len(ids) + max_tokens + sum(len(f) for f in feeds[1 : max_tokens + 1]))
+        forward = _hf_step(lm, len(ids) + extra)
     else:
         forward = _hf_step(lm)
+    here = Step(0, min_tokens, eom_index)
     for step in range(max_tokens):
-        logits = torch.mv(head, forward(ids, add) if step == 0 else forward(ids))
-        if step < min_tokens:
-            logits[eom_index] = -torch.inf
-        choice = _sample(logits, sampling, rng)
+        candidates = Candidates(torch.mv(head, forward(ids, add) if step == 0 else forward(ids)))
+        here.index = step
+        for process in processors:
+            candidates = process(here, candidates)
+        choice = draw(candidates, rng)
         if timing is not None:
             if timing.first_token_s is None:
                 timing.first_token_s = time.perf_counter() - started

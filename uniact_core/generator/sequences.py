@@ -53,6 +53,12 @@ class ClipTokens:
     texts: list[np.ndarray] = field(default_factory=list)  # several descriptions, local text ids
 
 
+def token_rates(vocab: UnifiedVocabulary) -> dict[str, float | None]:
+    """Every modality's tokens per second of its input (None: untimed, such as text): the one
+    table training, generation and the server read (a timed condition fixes the motion's length)."""
+    return {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
+
+
 def build_example(
     vocab: UnifiedVocabulary,
     target_modality: str,

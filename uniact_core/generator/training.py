@@ -20,7 +20,7 @@ from uniact_core.dataset.noise import NoiseModel
 from uniact_core.errors import UniactInputError
 from uniact_core.generator.condition_vectors import ATTRIBUTE, VectorTable, add_to_embeddings, collate_vectors
 from uniact_core.generator.model import GeneratorSpec, MotionGenerator
-from uniact_core.generator.sequences import IGNORE, ClipTokens, Example, window_examples
+from uniact_core.generator.sequences import IGNORE, ClipTokens, Example, token_rates, window_examples
 from uniact_core.vocabulary import UnifiedVocabulary
 
 
@@ -46,7 +46,7 @@ class GeneratorTraining:
 def tokenize_dataset(vocab: UnifiedVocabulary, dataset: Dataset, split: str, target: str, log=print) -> list[ClipTokens]:
     """Every clip of ``split`` as local codes of every modality it has."""
     target_tok = vocab.tokenizer(target)
-    rates = {m: vocab.tokenizer(m).token_rate for m in vocab.modalities}
+    rates = token_rates(vocab)
     clips = []
     records = dataset.select(split=split)
     started = time.perf_counter()

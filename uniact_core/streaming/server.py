@@ -726,7 +726,7 @@ class StreamServer:
     """The motion server. ``generator`` is shared by every session (inference under ``model_lock``)."""
 
     def __init__(self, generator, config: ServerConfig | None = None):
-        from uniact_core.generator.sampling import Sampling  # noqa: F401  (fail early if missing)
+        from uniact_core.generator.pipeline import Pipeline
 
         self.generator = generator
         self.config = config or ServerConfig()
@@ -736,7 +736,7 @@ class StreamServer:
         self.fps = float(self.target.feature_fps)
         self.token_rate = float(self.target.token_rate)
         self.chunk_seconds = self.config.chunk / self.token_rate  # motion in one decoder push
-        self.rates = {m: self.vocab.tokenizer(m).token_rate for m in self.vocab.modalities}
+        self.pipeline = Pipeline(generator)  # the one generation pipeline (uniact_core/generator/pipeline.py)
         # Message field → modality, as each condition's plugin declares it (the core names none).
         self.instruction_fields = {i.field: m for m in self.vocab.conditions if (i := self.vocab.tokenizer(m).instruction())}
         self.model_lock = threading.Lock()
@@ -758,7 +758,7 @@ class StreamServer:
     def measure_capacity(self, seconds: float = 1.0) -> Capacity:
         """Generation rate of this machine for this model: one session's work (prompt, tokens,
         decoder pushes, frame packing) run for ``seconds``; see :class:`Capacity`."""
-        from uniact_core.generator.sampling import Sampling, generate_tokens
+        from uniact_core.generator.sampling import Sampling
 
         text = self.vocab.tokenizer("text").encode("walk forward and wave") if "text" in self.vocab.modalities else None
         conditions = {"text": text} if text is not None else {}
@@ -768,7 +768,7 @@ class StreamServer:
             self._seed_lead(self.capacity)
             return self.capacity
         decoder = self.target.stream_decoder()
-        warm = generate_tokens(self.generator, conditions, None, 4, 4, Sampling(self.config.temperature))
+        warm = self.pipeline.tokens(conditions, None, 4 / self.token_rate, 4 / self.token_rate, Sampling(self.config.temperature))
         decoder.push(list(warm))  # first calls are slow (allocations, kernel selection): not the rate
         tokens = 0
         started = time.perf_counter()
@@ -777,7 +777,8 @@ class StreamServer:
         chunk_start = started
         while time.perf_counter() - started < seconds:
             n = max(self.config.chunk, int(4 * self.token_rate))  # ~4 s of motion per prompt
-            stream = generate_tokens(self.generator, conditions, None, n, n, Sampling(self.config.temperature, seed=seed))
+            stream = self.pipeline.tokens(conditions, None, n / self.token_rate, n / self.token_rate,
+                                          Sampling(self.config.temperature, seed=seed))  # fmt: skip
             pending: list[int] = []
             for token in stream:
                 tokens += 1
@@ -880,15 +881,11 @@ class StreamServer:
         return float(value)
 
     def token_stream(self, conditions, history: list[int], seconds: float, min_seconds: float, seed: int):
-        from uniact_core.generator.sampling import Sampling, generate_conditioned, generate_tokens
+        from uniact_core.generator.sampling import Sampling
 
         sampling = Sampling(temperature=self.config.temperature, seed=seed)
         hist = np.asarray(history, dtype=np.int64) if history else None
-        timed = [m for m, r in self.rates.items() if r is not None and m in conditions]
-        if timed:
-            return generate_conditioned(self.generator, conditions, self.rates, self.token_rate, hist, seconds, sampling)
-        n = max(1, round(seconds * self.token_rate))
-        return generate_tokens(self.generator, conditions, hist, n, round(min_seconds * self.token_rate), sampling)
+        return self.pipeline.tokens(conditions, hist, seconds, min_seconds, sampling)
 
     # -- connections ------------------------------------------------------------------------------
     def _authorized_header(self, websocket) -> bool | None:
