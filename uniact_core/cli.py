@@ -166,7 +166,7 @@ def vocab_command(
 def substitute_note(vocab) -> str:
     """Why substitute mode shows more ids than the text model has ranks: only the *ranks* are kept
     in size; the text model's own special tokens and the delimiters come after them."""
-    text = vocab.range_of("text")
+    text = vocab.range_of(vocab.text_modality)
     specials = [r for r in vocab.ranges if r.kind == "text_special"]
     ranks = specials[0].start if specials else None
     delimiters = sum(r.size for r in vocab.ranges if r.kind == "delimiter")

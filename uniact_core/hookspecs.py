@@ -39,11 +39,14 @@ def register_modalities(register):
 def register_trackers(register):
     """Register motion trackers.
 
-    Call ``register(name, factory, description="")`` once per tracker: ``factory(**options)``
-    returns a :class:`uniact_core.tracker.Tracker`, a controller (observation → PD targets or
-    torques); the core's judge (:class:`uniact_core.sim.Judge`) steps the G1 and decides falls.
-    Register only trackers that can run with what your distribution installs; the name must be
-    unique across all plugins.
+    Call ``register(name, factory, description="", roles=(), paper_table2=None)`` once per
+    tracker: ``factory(**options)`` returns a :class:`uniact_core.tracker.Tracker`, a controller
+    (observation → PD targets or torques); the core's judge (:class:`uniact_core.sim.Judge`) steps
+    the G1 and decides falls. ``roles`` declare what the core may pick it for when no tracker is
+    named (:data:`uniact_core.plugins.TRACKER_ROLES`: ``default``, ``stream``, ``baseline``,
+    ``bench``); the core never picks a tracker by its name. ``paper_table2``: the paper's Table 2
+    rows of this tracker, if it reports any. Register only trackers that can run with what your
+    distribution installs; the name must be unique across all plugins.
     """
 
 

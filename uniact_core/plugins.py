@@ -22,6 +22,7 @@ import pluggy
 
 from uniact_core import hookspecs
 from uniact_core.errors import PluginConflictError, PluginError, UniactError, UniactInputError
+from uniact_core.target import MotionTarget
 from uniact_core.tokenizer import ModalityTokenizer
 from uniact_core.tracker import Tracker
 from uniact_core.verifier import Verifier
@@ -45,12 +46,28 @@ class ModalityEntry:
     plugin: PluginInfo
 
 
+#: What a tracker may be registered as (``register(name, factory, description, roles=(...))``); the
+#: core picks trackers by these, never by name.
+TRACKER_ROLES = {
+    "default": "`uniact track` without --tracker",
+    "stream": "the tracker streamed motion goes to unless one is named: the viewer's tracked mode, `bench latency`",
+    "baseline": "the tracker `bench latency` falls back to when no stream tracker loads (it needs nothing to run)",
+    "bench": "one of the trackers `uniact bench trackers` compares without --trackers",
+}
+
+
 @dataclass(frozen=True)
 class TrackerEntry:
     name: str
     factory: Callable[..., Tracker]
     description: str
     plugin: PluginInfo
+    #: Roles it is registered with (:data:`TRACKER_ROLES`).
+    roles: tuple[str, ...] = ()
+    #: The paper's Table 2 rows of this tracker, by our route: ``{route: (row as printed, (MPJPE,
+    #: velocity error, success %) for each of low quality, unseen, reconstruction)}``; shown beside
+    #: ours by ``uniact eval report``. ``None``: the paper reports no rows of it.
+    paper_table2: dict[str, tuple[str, tuple[float, ...]]] | None = None
 
 
 @dataclass(frozen=True)
@@ -128,11 +145,18 @@ class Registry:
                 )
             self.modalities[tokenizer.name] = ModalityEntry(tokenizer, info)
 
-        def register_tracker(name: str, factory: Callable[..., Tracker], description: str = "") -> None:
+        def register_tracker(name: str, factory: Callable[..., Tracker], description: str = "",
+                             roles: tuple[str, ...] = (), paper_table2: dict | None = None) -> None:  # fmt: skip
+            if isinstance(roles, str) or not all(isinstance(r, str) for r in roles):
+                raise PluginError(f"plugin {_who(info)}: tracker {name!r}: roles must be a tuple of names, got {roles!r}")
+            unknown = sorted(set(roles) - set(TRACKER_ROLES))
+            if unknown:
+                raise PluginError(f"plugin {_who(info)}: tracker {name!r} has unknown roles {unknown}; "
+                                  f"known: {', '.join(TRACKER_ROLES)}")  # fmt: skip
             if name in self.trackers:
                 other = self.trackers[name].plugin
                 raise PluginConflictError(f"tracker {name!r} is registered by both {_who(other)} and {_who(info)}", other)
-            self.trackers[name] = TrackerEntry(name, factory, description, info)
+            self.trackers[name] = TrackerEntry(name, factory, description, info, tuple(roles), paper_table2)
 
         def register_verifier(verifier: Verifier) -> None:
             if not isinstance(verifier, Verifier):
@@ -160,6 +184,51 @@ class Registry:
             return self.modalities[name].tokenizer
         except KeyError:
             raise PluginError(f"unknown modality {name!r}; loaded: {', '.join(sorted(self.modalities)) or 'none'}") from None
+
+    def text(self) -> ModalityTokenizer:
+        """The text vocabulary (the one tokenizer with ``is_text``), whatever its name."""
+        texts = [e.tokenizer for e in self.modalities.values() if e.tokenizer.is_text]
+        if len(texts) != 1:
+            raise PluginError(f"exactly one text vocabulary is needed, found {len(texts)}: {[t.name for t in texts]}")
+        return texts[0]
+
+    def target(self) -> MotionTarget:
+        """The motion target (the one registered :class:`~uniact_core.target.MotionTarget`): what a
+        new generator decodes into, the tokenizer of the FSQ route of ``bench trackers``."""
+        targets = [e.tokenizer for e in self.modalities.values() if isinstance(e.tokenizer, MotionTarget)]
+        if len(targets) != 1:
+            found = ", ".join(t.name for t in targets) or "none"
+            raise PluginError(f"exactly one motion target (a uniact_core.target.MotionTarget) is needed, found {found}")
+        return targets[0]
+
+    def categories(self) -> tuple[str, ...]:
+        """The evaluation categories the modalities declare (``evaluation_category``), text first,
+        then in codebook order."""
+        tokenizers = sorted((e.tokenizer for e in self.modalities.values()), key=lambda t: (not t.is_text, t.order, t.name))
+        return tuple(dict.fromkeys(t.evaluation_category for t in tokenizers if t.evaluation_category))
+
+    def path_modality(self) -> ModalityTokenizer:
+        """The condition modality whose inputs are root paths to walk (it implements ``target_path``):
+        the files ``render --trajectory`` and ``track --render --trajectory`` draw on the floor."""
+        found = sorted((e.tokenizer for e in self.modalities.values()
+                        if type(e.tokenizer).target_path is not ModalityTokenizer.target_path), key=lambda t: (t.order, t.name))  # fmt: skip
+        if not found:
+            raise PluginError("no loaded modality gives a path to walk (none implements target_path)")
+        return found[0]
+
+    def trackers_with(self, role: str) -> list[str]:
+        """The trackers registered with ``role`` (:data:`TRACKER_ROLES`), in load order."""
+        if role not in TRACKER_ROLES:
+            raise PluginError(f"unknown tracker role {role!r}; known: {', '.join(TRACKER_ROLES)}")
+        return [name for name, entry in self.trackers.items() if role in entry.roles]
+
+    def default_tracker(self, role: str = "default") -> str:
+        """The name of the first tracker registered with ``role`` (plugins load in entry-point name order)."""
+        names = self.trackers_with(role)
+        if not names:
+            raise PluginError(f"no loaded tracker has the role {role!r} ({TRACKER_ROLES[role]}); "
+                              f"name one (loaded: {', '.join(sorted(self.trackers)) or 'none'})")  # fmt: skip
+        return names[0]
 
     def verifier(self, modality: str) -> Verifier | None:
         """The verifier registered for conditions of ``modality``, or ``None`` when no plugin

@@ -327,8 +327,9 @@ def render_side_by_side(
 
 
 def trajectory_points(path: str | os.PathLike) -> np.ndarray:
-    """Positions ``[N, 2]`` of a trajectory file, read by the trajectory plugin's own loader."""
+    """Positions ``[N, 2]`` of a trajectory file, read by the plugin of the modality whose inputs
+    are paths to walk (its own loader and ``target_path``)."""
     from uniact_core.plugins import get_registry
 
-    trajectory = get_registry().modality("trajectory").load(path)
-    return np.asarray(trajectory.positions, dtype=np.float64)[:, :2]
+    modality = get_registry().path_modality()
+    return np.asarray(modality.target_path(modality.load(path)), dtype=np.float64)[:, :2]

@@ -74,6 +74,16 @@ class ModalityTokenizer(abc.ABC):
     #: that are not increments (summed only where a generator's spec lists the modality, the whole
     #: codebook as the cycle). Codes above it carry more (``code // increment_cycle``), kept as they are.
     increment_cycle: ClassVar[int | None] = None
+    #: The dataset clip kind (a clip's ``modality`` field) whose clips carry this modality's
+    #: condition, under which evaluations report it: the clips ``uniact train evaluator`` learns
+    #: from and the categories of ``uniact bench trackers``; ``None``: no evaluation category.
+    evaluation_category: ClassVar[str | None] = None
+    #: The paper's Table 1 rows for generation from this modality, as printed there, that ``uniact
+    #: eval report`` shows beside ours: ``{row: (FID, Diversity, MM-Dist, R@1 %, R@2 %, R@3 %, root
+    #: error m, Genre, success %)}`` (``None`` where the paper has no value); empty: none.
+    paper_table1: ClassVar[dict[str, tuple[float | None, ...]]] = {}
+    #: Where the paper's Table 1 lists this modality among the others (the report keeps its order).
+    paper_table1_position: ClassVar[int] = 0
 
     @property
     @abc.abstractmethod

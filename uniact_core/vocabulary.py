@@ -102,6 +102,23 @@ class UnifiedVocabulary:
         return [r.name for r in self.ranges if r.kind in ("text", "codebook") and r.name not in self.unavailable]
 
     @property
+    def text_modality(self) -> str:
+        """The name of the text vocabulary's range, whatever the text plugin calls it."""
+        return next(r.name for r in self.ranges if r.kind == "text")
+
+    @property
+    def target_modality(self) -> str:
+        """The usable modality that is a :class:`~uniact_core.target.MotionTarget` (what a new
+        generator on this vocabulary decodes into); an error unless exactly one is."""
+        from uniact_core.target import MotionTarget
+
+        targets = [m for m in self.modalities if isinstance(self.tokenizers.get(m), MotionTarget)]
+        if len(targets) != 1:
+            raise VocabularyError(f"exactly one motion target (a uniact_core.target.MotionTarget) is needed in the "
+                                  f"vocabulary, found {', '.join(targets) or 'none'}")  # fmt: skip
+        return targets[0]
+
+    @property
     def conditions(self) -> list[str]:
         """Usable modalities with a delimiter pair, i.e. that can condition generation."""
         delimited = {r.name for r in self.ranges if r.kind == "delimiter"}
@@ -239,7 +256,7 @@ class VocabularyAllocator:
             block_start = text_size + n_specials
             delimiter_start = block_start + block
 
-        ranges = [Range("text", "text", 0, kept, **origin(text.name))]
+        ranges = [Range(text.name, "text", 0, kept, **origin(text.name))]
         ranges += [Range(name, "text_special", i, 1, **origin(text.name)) for name, i in specials]
         ranges += [Range(SOM, "special", block_start, 1), Range(EOM, "special", block_start + 1, 1)]
         cursor = block_start + 2

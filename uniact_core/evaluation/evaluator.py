@@ -40,6 +40,13 @@ CHECKPOINT = "evaluator.pt"
 STATE = "training_state.pt"
 
 
+def evaluation_categories() -> tuple[str, ...]:
+    """The clip kinds the installed modalities declare as their evaluation categories."""
+    from uniact_core.plugins import get_registry
+
+    return get_registry().categories()
+
+
 @dataclass
 class EvaluatorConfig:
     latent_dim: int = 128
@@ -58,7 +65,9 @@ class EvaluatorConfig:
     lr: float = 3e-4
     weight_decay: float = 1e-4
     seed: int = 0
-    modalities: tuple[str, ...] = ("text", "music", "trajectory")
+    # clip kinds whose texts train it, the first for its test retrieval: every modality's
+    # evaluation category (text first), as the installed plugins declare them
+    modalities: tuple[str, ...] = field(default_factory=evaluation_categories)
     checkpoint_every: int = 500
     threads: int = 1
     extra: dict = field(default_factory=dict)
@@ -66,7 +75,8 @@ class EvaluatorConfig:
     @classmethod
     def from_dict(cls, d: dict) -> EvaluatorConfig:
         d = dict(d)
-        d["modalities"] = tuple(d.get("modalities", cls.modalities))
+        if "modalities" in d:
+            d["modalities"] = tuple(d["modalities"])
         return cls(**{k: v for k, v in d.items() if k in cls.__dataclass_fields__})
 
 

@@ -18,37 +18,32 @@ from uniact_core.provenance import commit, machine
 # Paper Table 1: FID, Diversity, MM-Dist, R@1, R@2, R@3 (%), root error (m), Genre, success (%).
 T1_METRICS = ("fid", "diversity", "mm_dist", "r1", "r2", "r3", "root_error_m", "genre", "success_pct")
 T1_LOWER_BETTER = {"fid", "mm_dist", "root_error_m"}
-PAPER_TABLE1 = {
-    "text": {
-        "Ours": (1.69, 5.21, 2.45, 41.59, 54.28, 60.63, None, None, 83.1),
-        "Ours (0.25× codes)": (1.84, 5.04, 2.67, 33.19, 36.42, 38.75, None, None, 79.6),
-        "Ours (2× downsamp.)": (1.73, 4.92, 2.51, 38.03, 50.90, 58.13, None, None, 80.9),
-        "BeyondMimic+MDM (best baseline)": (2.93, 5.72, 2.93, 24.53, 28.78, 34.68, None, None, 65.3),
-    },
-    "trajectory": {
-        "Ours": (0.77, 3.01, 1.77, 56.15, 65.26, 71.43, 0.151, None, 97.3),
-        "Ours (0.25× codes)": (0.80, 3.02, 1.78, 55.60, 60.32, 65.89, 0.195, None, 94.3),
-        "Ours (2× downsamp.)": (0.79, 3.13, 1.82, 54.18, 63.15, 69.90, 0.163, None, 95.8),
-        "BeyondMimic+MDM (best baseline)": (2.58, 3.53, 2.65, 12.33, 17.23, 27.16, 1.284, None, 35.2),
-    },
-    "music": {
-        "Ours": (1.53, 4.34, 2.61, 53.13, 65.05, 69.82, None, 0.97, 87.4),
-        "Ours (0.25× codes)": (1.74, 4.42, 2.79, 48.10, 61.92, 66.86, None, 0.88, 75.6),
-        "Ours (2× downsamp.)": (1.58, 4.31, 2.84, 45.63, 58.99, 66.91, None, 0.80, 84.4),
-        "BeyondMimic+MDM (best baseline)": (1.97, 4.66, 3.37, 17.91, 21.20, 26.59, None, 0.77, 57.1),
-    },
-}
+# The paper's rows come from the plugins they describe: each modality's Table 1 rows
+# (``ModalityTokenizer.paper_table1``), the Table 2 rows of the tracker that has them
+# (``register(..., paper_table2=...)``).
 #: our ``--model`` / ``--variant`` names (Makefile ``results``) → the paper's row names
 ABLATIONS = {"0.25x codes": "Ours (0.25× codes)", "downsample 4": "Ours (2× downsamp.)"}
-# Paper Table 2 (BeyondMimic): MPJPE, velocity error, success (%) for (a) low quality, (b) unseen, (c) reconstruction.
-PAPER_TABLE2 = {
-    "BeyondMimic+FSQ": (36.10, 52.62, 95.4, 45.61, 31.60, 95.2, 14.48, 22.06, 100.0),
-    "BeyondMimic+FSQ (0.25× codes)": (50.90, 61.99, 90.5, 51.33, 37.49, 91.0, 23.32, 25.02, 100.0),
-    "BeyondMimic+FSQ (2× downsampled)": (46.19, 60.29, 88.4, 57.78, 37.44, 87.2, 20.07, 23.10, 100.0),
-    "BeyondMimic": (68.34, 66.86, 76.2, 48.93, 37.35, 90.5, 12.59, 19.99, 100.0),
-}
 T2_SETTINGS = ("low_quality", "unseen", "reconstruction")
 T2_METRICS = (("mpjpe_cm", False), ("body_vel_err_cm_s", False), ("success_rate", True))  # (key, higher is better)
+
+
+def paper_table1(registry=None) -> dict[str, dict[str, tuple]]:
+    """The paper's Table 1 rows by modality, in the paper's order, as the modalities declare them."""
+    from uniact_core.plugins import get_registry
+
+    registry = registry or get_registry()
+    tokenizers = sorted((e.tokenizer for e in registry.modalities.values() if e.tokenizer.paper_table1),
+                        key=lambda t: (t.paper_table1_position, t.name))  # fmt: skip
+    return {t.name: dict(t.paper_table1) for t in tokenizers}
+
+
+def paper_table2(registry=None) -> tuple[str | None, dict[str, tuple[str, tuple]]]:
+    """``(tracker, {route: (paper row, values)})`` of the tracker registered with the paper's Table 2."""
+    from uniact_core.plugins import get_registry
+
+    registry = registry or get_registry()
+    entry = next((e for e in registry.trackers.values() if e.paper_table2), None)
+    return (entry.name, dict(entry.paper_table2)) if entry is not None else (None, {})
 
 
 def _fmt(value) -> str:
@@ -89,7 +84,7 @@ def generation_setup(generation: dict) -> str:
             f"batches (mean ± 95 % interval); seed {cfg['seed']}{tracked}.")
 
 
-def table1_comparison(generation: dict) -> str:
+def table1_comparison(generation: dict, registry=None) -> str:
     """Paper Table 1 beside ours, and per metric whether the full model vs each ablation is ordered as in the paper."""
     lines = ["### Against the paper's Table 1", "",
              ("Paper rows as printed (R@k and success in %); ours scaled the same way. Agreement: ✓ our full "
@@ -99,7 +94,7 @@ def table1_comparison(generation: dict) -> str:
     head = ["modality", "row", "FID ↓", "Div. ↑", "MM-Dist ↓", "R@1 ↑", "R@2 ↑", "R@3 ↑", "root err. ↓", "Genre ↑", "success ↑"]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     agreement = []
-    for modality, paper_rows in PAPER_TABLE1.items():
+    for modality, paper_rows in paper_table1(registry).items():
         ours_rows = generation.get("tables", {}).get(modality, {})
         for name, values in paper_rows.items():
             lines.append(f"| {modality} | paper: {name} | " + " | ".join(_fmt(v) for v in values) + " |")
@@ -144,11 +139,14 @@ def _ours_t1(row: dict, metric: str, part: int = 0) -> float | None:
     return value * 100 if metric in ("r1", "r2", "r3") else value
 
 
-def table2_comparison(tracking: dict) -> str:
-    """Paper Table 2 beside our ``beyondmimic`` rows; agreement of the FSQ vs raw and full vs ablation orderings."""
-    ours = {row["route"]: row for row in tracking.get("table", []) if row["tracker"] == "beyondmimic"}
-    routes = {"fsq": "BeyondMimic+FSQ", "fsq:0.25x codes": "BeyondMimic+FSQ (0.25× codes)",
-              "fsq:downsample 4": "BeyondMimic+FSQ (2× downsampled)", "raw": "BeyondMimic"}  # fmt: skip
+def table2_comparison(tracking: dict, registry=None) -> str:
+    """Paper Table 2 beside our rows of the tracker it reports (the one registered with its rows);
+    agreement of the FSQ vs raw and full vs ablation orderings."""
+    tracker, paper = paper_table2(registry)
+    ours = {row["route"]: row for row in tracking.get("table", []) if row["tracker"] == tracker}
+    routes = {route: name for route, (name, _) in paper.items()}
+    printed = {route: values for route, (_, values) in paper.items()}
+    paper_tracker = routes.get("raw")  # how the paper names the tracker itself; ours by its name
     head = ["row"] + [f"({c}) {m}" for c in "abc" for m in ("MPJPE ↓", "vel. err. ↓", "Suc. % ↑")]
     lines = ["### Against the paper's Table 2", "",
              ("Paper rows as printed (units not stated there); ours: MPJPE cm, body velocity error cm/s, success %. "
@@ -157,15 +155,16 @@ def table2_comparison(tracking: dict) -> str:
     ours_values = {}
     for route, row in ours.items():
         ours_values[route] = [row.get(s, {}).get(m) for s in T2_SETTINGS for m, _ in T2_METRICS]
-    for name, values in PAPER_TABLE2.items():
-        lines.append(f"| paper: {name} | " + " | ".join(_fmt(v) for v in values) + " |")
+    for route, name in routes.items():
+        lines.append(f"| paper: {name} | " + " | ".join(_fmt(v) for v in printed[route]) + " |")
     for route, name in routes.items():
         if route in ours_values:
-            lines.append(f"| ours: {name.replace('BeyondMimic', 'beyondmimic')} | " + " | ".join(_fmt(v) for v in ours_values[route]) + " |")
-    pairs = [("fsq", "raw", "FSQ vs raw")] + [("fsq", r, f"FSQ vs {r[4:]}") for r in ("fsq:0.25x codes", "fsq:downsample 4")]
+            label = name.replace(paper_tracker, tracker) if paper_tracker and tracker else name
+            lines.append(f"| ours: {label} | " + " | ".join(_fmt(v) for v in ours_values[route]) + " |")
+    pairs = [("fsq", "raw", "FSQ vs raw")] + [("fsq", f"fsq:{name}", f"FSQ vs {name}") for name in ABLATIONS]
     higher = [h for _ in T2_SETTINGS for _, h in T2_METRICS]
-    agreement = [f"| {label} | {_agreement(ours_values[a], ours_values[b], PAPER_TABLE2[routes[a]], PAPER_TABLE2[routes[b]], higher)} |"
-                 for a, b, label in pairs if a in ours_values and b in ours_values]  # fmt: skip
+    agreement = [f"| {label} | {_agreement(ours_values[a], ours_values[b], printed[a], printed[b], higher)} |"
+                 for a, b, label in pairs if a in ours_values and b in ours_values and a in printed and b in printed]  # fmt: skip
     if agreement:
         lines += ["", "| comparison | " + " | ".join(head[1:]) + " |", "|" + "---|" * len(head)] + agreement
     lines += _missing_ablations([name for name in ABLATIONS if f"fsq:{name}" not in ours], "tokenizers")

@@ -9,7 +9,7 @@ import typer
 
 def track_command(
     reference: Path = typer.Argument(None, help="Reference MotionClip .npz (29 joint positions)."),
-    tracker: str = typer.Option("holosoma-wbt", "--tracker", help="Tracker name (see `uniact plugins`)."),
+    tracker: str | None = typer.Option(None, "--tracker", help="Tracker name (see `uniact plugins`) [default: the one registered as the default]."),
     policy: Path | None = typer.Option(None, "--policy", help="ONNX policy file for policy trackers."),
     seed: int = typer.Option(0, "--seed"),
     out: Path = typer.Option(Path("result.npz"), "--out", help="Where to write the result .npz."),
@@ -32,6 +32,7 @@ def track_command(
 
     options = {"policy": str(policy)} if policy is not None else {}
     config = SimConfig(physics_hz=physics_hz)
+    tracker = tracker or get_registry().default_tracker()
     if check_conventions:
         from uniact_core.sim.conventions import check, report
 

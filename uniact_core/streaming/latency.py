@@ -48,20 +48,22 @@ PAPER_H100 = {"generation_ms": 14.1, "decode_ms": 0.98, "track_ms": 3.49, "trans
 
 
 def make_tracker(registry, name: str | None = None):
-    """``(name, tracker)``: the one asked for, else ``beyondmimic`` if it loads (needs its policy), else ``pd``."""
+    """``(name, tracker)``: the one asked for, else the first that loads of those registered as the
+    ``stream`` tracker (``beyondmimic``: needs its policy), then as the ``baseline`` (``pd``)."""
     from uniact_core.errors import UniactError
 
     if name:
         return name, registry.tracker(name)
-    for candidate in ("beyondmimic", "pd"):
-        if candidate in registry.trackers:
-            try:
-                tracker = registry.tracker(candidate)
-                tracker.reset()
-                return candidate, tracker
-            except (UniactError, OSError):
-                continue
-    raise UniactError("no tracker available for the latency benchmark (need beyondmimic or pd)")
+    candidates = list(dict.fromkeys(registry.trackers_with("stream") + registry.trackers_with("baseline")))
+    for candidate in candidates:
+        try:
+            tracker = registry.tracker(candidate)
+            tracker.reset()
+            return candidate, tracker
+        except (UniactError, OSError):
+            continue
+    need = " or ".join(candidates) or "a tracker registered with the role 'stream' or 'baseline'"
+    raise UniactError(f"no tracker available for the latency benchmark (need {need})")
 
 
 def measure_chunk(generator, chunk: int, instructions: int, registry=None, tracker: str | None = None,

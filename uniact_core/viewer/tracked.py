@@ -35,7 +35,6 @@ POSE_MAGIC = b"UT"
 POSE_VERSION = 1
 FLAG_FIRST = 1
 FLAG_FELL = 2
-DEFAULT_TRACKER = "beyondmimic"
 #: Messages from the page that go on to the motion server; the rest are answered here.
 FORWARDED = ("instruct", "stop")
 
@@ -190,10 +189,12 @@ class TrackedSession:
 async def handle_tracked(server, websocket) -> None:
     """Serve one ``/track`` connection (call after the server authenticated it)."""
     from uniact_core.errors import UniactError
+    from uniact_core.plugins import get_registry
 
     query = parse_qs(urlsplit(websocket.request.path).query)
-    name = (query.get("tracker") or [DEFAULT_TRACKER])[0]
     try:
+        # unnamed: the tracker registered for streamed motion (role "stream")
+        name = query["tracker"][0] if query.get("tracker") else get_registry().default_tracker("stream")
         # Building a tracker may load an ONNX policy: off the event loop, which serves everyone.
         session = await asyncio.to_thread(TrackedSession, server, websocket, name, asyncio.get_running_loop())
     except UniactError as exc:

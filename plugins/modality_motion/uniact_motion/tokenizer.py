@@ -13,12 +13,16 @@ from uniact_fsq.tokenizer import FSQTokenizer
 from uniact_core.errors import UniactInputError
 from uniact_core.motion import MotionClip
 from uniact_core.robot import g1
+from uniact_core.target import MotionTarget
 from uniact_core.tokenizer import Instruction
 
 MOTION_FPS = 30.0
 
 
-class MotionTokenizer(FSQTokenizer):
+class MotionTokenizer(FSQTokenizer, MotionTarget):
+    """The motion target (:class:`~uniact_core.target.MotionTarget`): the FSQ base implements its
+    stream decoder, rates, checkpoint and loading; the G1's joint limits are its clamp."""
+
     name = "motion"
     order = 10
     default_levels = (8, 8, 8, 6, 5)

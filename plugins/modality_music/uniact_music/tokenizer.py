@@ -9,7 +9,7 @@ import hashlib
 import os
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 from uniact_fsq.tokenizer import FSQTokenizer
@@ -48,6 +48,15 @@ def cached_features(path: Path, compute: Callable[[], np.ndarray]) -> np.ndarray
 class MusicTokenizer(FSQTokenizer):
     name = "music"
     order = 20
+    evaluation_category = "music"  # UA-Net-mini's dances
+    # the paper's Table 1, music rows: FID, Diversity, MM-Dist, R@1/2/3 %, root error, Genre, success %
+    paper_table1: ClassVar[dict[str, tuple[float | None, ...]]] = {
+        "Ours": (1.53, 4.34, 2.61, 53.13, 65.05, 69.82, None, 0.97, 87.4),
+        "Ours (0.25× codes)": (1.74, 4.42, 2.79, 48.10, 61.92, 66.86, None, 0.88, 75.6),
+        "Ours (2× downsamp.)": (1.58, 4.31, 2.84, 45.63, 58.99, 66.91, None, 0.80, 84.4),
+        "BeyondMimic+MDM (best baseline)": (1.97, 4.66, 3.37, 17.91, 21.20, 26.59, None, 0.77, 57.1),
+    }
+    paper_table1_position = 2
     default_levels = (8, 8, 8, 12)
     feature_fps = FPS
     feature_dim = FEATURE_DIM

@@ -18,7 +18,7 @@ import os
 from functools import cached_property
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -86,6 +86,15 @@ def read_hf_tokenizer_dir(path: Path) -> tuple[dict[bytes, int], dict[str, int]]
 class QwenTextTokenizer(TextTokenizer):
     name = "text"
     condition_vector_size = TEXT_DIM
+    evaluation_category = "text"  # UA-Net-mini's text clips
+    # the paper's Table 1, text rows: FID, Diversity, MM-Dist, R@1/2/3 %, root error, Genre, success %
+    paper_table1: ClassVar[dict[str, tuple[float | None, ...]]] = {
+        "Ours": (1.69, 5.21, 2.45, 41.59, 54.28, 60.63, None, None, 83.1),
+        "Ours (0.25× codes)": (1.84, 5.04, 2.67, 33.19, 36.42, 38.75, None, None, 79.6),
+        "Ours (2× downsamp.)": (1.73, 4.92, 2.51, 38.03, 50.90, 58.13, None, None, 80.9),
+        "BeyondMimic+MDM (best baseline)": (2.93, 5.72, 2.93, 24.53, 28.78, 34.68, None, None, 65.3),
+    }
+    paper_table1_position = 0
 
     def __init__(
         self, ranks: dict[bytes, int], special_tokens: dict[str, int], source: str,

@@ -23,7 +23,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -196,6 +196,15 @@ class TrajectoryTokenizer(ModalityTokenizer):
     token_rate = TOKEN_FPS
     order = 30
     increment_cycle = NUM_BINS  # heading changes (a speed bin rides above them)
+    evaluation_category = "trajectory"  # UA-Net-mini's walks
+    # the paper's Table 1, trajectory rows: FID, Diversity, MM-Dist, R@1/2/3 %, root error m, Genre, success %
+    paper_table1: ClassVar[dict[str, tuple[float | None, ...]]] = {
+        "Ours": (0.77, 3.01, 1.77, 56.15, 65.26, 71.43, 0.151, None, 97.3),
+        "Ours (0.25× codes)": (0.80, 3.02, 1.78, 55.60, 60.32, 65.89, 0.195, None, 94.3),
+        "Ours (2× downsamp.)": (0.79, 3.13, 1.82, 54.18, 63.15, 69.90, 0.163, None, 95.8),
+        "BeyondMimic+MDM (best baseline)": (2.58, 3.53, 2.65, 12.33, 17.23, 27.16, 1.284, None, 35.2),
+    }
+    paper_table1_position = 1
 
     def __init__(self, still_threshold: float = 0.02, speed_bins: int = 1, speed_bin_width: float = SPEED_BIN_WIDTH,
                  checkpoint: Path | None = None):  # fmt: skip

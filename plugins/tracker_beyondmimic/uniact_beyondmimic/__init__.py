@@ -33,10 +33,16 @@ def _student(**options):
 
 @hookimpl
 def register_trackers(register):
-    register("pd", _pd, "reference joints straight to PD targets (baseline)")
-    register("holosoma-wbt", _wbt, "holosoma pretrained whole-body tracker (ONNX, 154-D obs, Apache-2.0)")
-    register("holosoma-loco", _loco, "holosoma pretrained velocity-command walking (ONNX, 100-D obs): legs walk the reference's root velocity, arms from the reference")
-    register("beyondmimic", _student, "UniAct tracker, 151-D obs without global orientation (distilled student)")
+    from uniact_beyondmimic.paper import PAPER_TABLE2
+
+    # roles (uniact_core.plugins.TRACKER_ROLES): what the core picks each for when none is named
+    register("pd", _pd, "reference joints straight to PD targets (baseline)", roles=("baseline", "bench"))
+    register("holosoma-wbt", _wbt, "holosoma pretrained whole-body tracker (ONNX, 154-D obs, Apache-2.0)",
+             roles=("default", "bench"))
+    register("holosoma-loco", _loco, "holosoma pretrained velocity-command walking (ONNX, 100-D obs): legs walk the reference's root velocity, arms from the reference",
+             roles=("bench",))
+    register("beyondmimic", _student, "UniAct tracker, 151-D obs without global orientation (distilled student)",
+             roles=("stream", "bench"), paper_table2=PAPER_TABLE2)
 
 
 @hookimpl
