@@ -11,6 +11,7 @@ import xml.etree.ElementTree as ET
 import mujoco
 import numpy as np
 import pytest
+from uniact_beyondmimic.holosoma import LOCO_ONNX
 
 from uniact_core import g1_model as gm
 from uniact_core import holosoma_assets as ha
@@ -257,7 +258,7 @@ def test_our_model_matches_the_published_urdf(model, urdf):
 
 def test_our_gains_and_stance_match_the_pretrained_policies(wheel):
     wbt = ha.read_onnx_metadata(wheel, ha.WBT_ONNX)
-    loco = ha.read_onnx_metadata(wheel, ha.LOCO_ONNX)
+    loco = ha.read_onnx_metadata(wheel, LOCO_ONNX)
     for meta in (wbt, loco):
         assert tuple(meta["dof_names"]) == SPEC.joint_names
         np.testing.assert_allclose(meta["kp"], SPEC.kp, rtol=1e-6)
@@ -276,7 +277,7 @@ def test_pretrained_locomotion_policy_keeps_our_model_standing(model, wheel):
     still, balances our model through RobotSpec's own PD gains for 2 s."""
     import onnxruntime
 
-    session = onnxruntime.InferenceSession(ha.read_member(wheel, ha.LOCO_ONNX), providers=["CPUExecutionProvider"])
+    session = onnxruntime.InferenceSession(ha.read_member(wheel, LOCO_ONNX), providers=["CPUExecutionProvider"])
     input_name = session.get_inputs()[0].name
     qa, va = gm.joint_qpos_addresses(model), gm.joint_dof_addresses(model)
     phase = np.full(2, np.pi)  # both feet in the same phase: holosoma's "stand still" gait phase

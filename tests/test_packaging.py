@@ -15,7 +15,7 @@ from conftest import ROOT
 
 # Scripts that run in their own environment, never imported by the distribution that ships them.
 OWN_ENVIRONMENT = {"uniact_core/dataset/real/holosoma_worker.py"}
-# Optional imports guarded by a fallback (holosoma_assets uses onnx if present, else onnxruntime).
+# Optional imports guarded by a fallback (holosoma_assets reads ONNX metadata with onnx if present, else onnxruntime).
 OPTIONAL = {"onnx"}
 
 

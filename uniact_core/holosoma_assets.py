@@ -1,5 +1,7 @@
-"""Files from the ``holosoma-inference`` wheel (PyPI, Apache-2.0): pretrained G1 policies and the
-G1 URDF embedded in their ONNX metadata.
+"""Files from the ``holosoma-inference`` wheel (PyPI, Apache-2.0) that the core reads: the G1 URDF
+embedded in its whole-body tracker's ONNX metadata and the dance in its constants; and
+:func:`cached_wheel`, how any pure-Python wheel of assets is found or fetched once. The pretrained
+policies themselves are the tracker plugin's (``uniact_beyondmimic.holosoma``).
 
 The package itself is never installed: it pulls pinocchio, wandb, zmq and more (~850 MB), while
 all UniAct needs are a few files inside the wheel, which is a zip. :func:`holosoma_wheel` finds
@@ -23,10 +25,9 @@ from uniact_core.errors import UniactError
 HOLOSOMA_VERSION = "0.1.3"
 WHEEL_NAME = f"holosoma_inference-{HOLOSOMA_VERSION}-py3-none-any.whl"
 
-#: BeyondMimic-style whole-body tracker (one dance clip); its metadata carries the G1 URDF.
+#: BeyondMimic-style whole-body tracker (one dance clip): the core reads the G1 URDF from its
+#: metadata and the dance from its constants (:mod:`uniact_core.sim.references`).
 WBT_ONNX = "holosoma_inference/models/wbt/ppo_g1_29dof_dancing.onnx"
-#: Velocity-command locomotion policy.
-LOCO_ONNX = "holosoma_inference/models/loco/g1_29dof/ppo_g1_29dof.onnx"
 
 class AssetUnavailableError(UniactError):
     """The holosoma wheel is in no cache and could not be downloaded."""

@@ -15,7 +15,8 @@ DANCE_FRAMES = 6574  # 131.5 s at 50 Hz
 
 @lru_cache(maxsize=1)
 def wbt_onnx_bytes() -> bytes:
-    """The holosoma whole-body tracker ONNX (``ppo_g1_29dof_dancing.onnx``) from the cached wheel."""
+    """The holosoma whole-body tracker ONNX (``ppo_g1_29dof_dancing.onnx``) from the cached wheel:
+    the dance's source (the policy in it is the tracker plugin's)."""
     from uniact_core.holosoma_assets import WBT_ONNX, holosoma_wheel, read_member
 
     return read_member(holosoma_wheel(), WBT_ONNX)

@@ -115,9 +115,9 @@ class HolosomaLocoTracker(PolicyTracker):
 
     def __init__(self, policy=None, kp_pos: float = 2.0, kp_yaw: float = 1.0, dead_band: float = 0.1,
                  reference_waist: bool = False) -> None:
-        from uniact_core.holosoma_assets import LOCO_ONNX, holosoma_wheel, read_member
+        from uniact_beyondmimic.holosoma import loco_policy
 
-        data = read_member(holosoma_wheel(), LOCO_ONNX) if policy is None else Path(policy).read_bytes()
+        data = loco_policy() if policy is None else Path(policy).read_bytes()
         policy = OnnxPolicy(data, spec=loco_spec)
         super().__init__(policy)
         robot = g1()

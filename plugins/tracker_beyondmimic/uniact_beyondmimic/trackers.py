@@ -9,12 +9,13 @@ from pathlib import Path
 
 import numpy as np
 
+from uniact_beyondmimic.holosoma import wbt_policy
 from uniact_beyondmimic.onnx_policy import OnnxPolicy
 from uniact_core.paths import models_dir
 from uniact_core.robot import g1
 from uniact_core.rotations import quat_mul, yaw_of, yaw_quat
 from uniact_core.sim.observations import ObsContext, build_observation
-from uniact_core.sim.references import dance_arrays, holosoma_dance_clip, wbt_onnx_bytes
+from uniact_core.sim.references import dance_arrays, holosoma_dance_clip
 from uniact_core.tracker import Observation, Tracker
 
 __all__ = ["BeyondMimicTracker", "HolosomaWBTTracker", "PDTracker", "PolicyTracker", "holosoma_dance_clip"]
@@ -102,7 +103,7 @@ class HolosomaWBTTracker(PolicyTracker):
         embedded_orientation: bool = False,
         root_orientation: bool = True,
     ) -> None:
-        super().__init__(OnnxPolicy(policy if policy is not None else wbt_onnx_bytes()))
+        super().__init__(OnnxPolicy(policy if policy is not None else wbt_policy()))
         #: Use the dance's own recorded torso orientation (frame = step index) instead of FK with
         #: an upright pelvis: only meaningful when the reference *is* the embedded dance.
         self.embedded_orientation = embedded_orientation
