@@ -201,3 +201,20 @@ def test_genre_intervals_resample_distinct_clips():
     distinct = [0, 1, 2, 6, 7, 8]
     assert _genre_score_of(features, labels, drawn) == pytest.approx(metrics.genre_score(features[distinct], [genres[i] for i in distinct]))
     assert np.isnan(_genre_score_of(features, labels, np.array([0, 1, 2])))  # one genre: undefined
+
+
+def test_each_modality_can_be_tracked_by_the_tracker_that_suits_it(trained, tiny_evaluator, tmp_path):
+    """`--tracker pd --tracker text=holosoma-wbt`: text is tracked by holosoma-wbt, which stands where
+    the PD baseline falls; the report names both."""
+    from uniact_core.evaluation.generation import evaluate_generation
+    from uniact_core.evaluation.report import generation_setup
+
+    root, registry, _ = trained
+    kwargs = {"clips": 4, "seconds": 2.0, "replications": 2, "modalities": ("text",), "registry": registry,
+              "progress": lambda *_: None, "resume": False}  # fmt: skip
+    args = (root / "data", {"ours": root / "gen"}, tiny_evaluator)
+    plain = evaluate_generation(*args, tracker="pd", **kwargs)
+    mixed = evaluate_generation(*args, tracker={"": "pd", "text": "holosoma-wbt"}, **kwargs)
+    assert plain["tables"]["text"]["ground truth"]["success_pct"] == 0.0  # PD alone does not stand
+    assert mixed["tables"]["text"]["ground truth"]["success_pct"] > 0.0
+    assert "text: holosoma-wbt, the rest: pd" in generation_setup(mixed)

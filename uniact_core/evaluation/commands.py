@@ -44,7 +44,7 @@ def eval_generation_command(
         [], "--model", help="NAME=DIR of a generator (repeatable; default: ours=models/generator)."
     ),
     evaluator: Path | None = typer.Option(None, "--evaluator", help="Evaluator directory (default: models/evaluator)."),
-    tracker: str | None = typer.Option(None, "--tracker", help="Also run every motion through this tracker (success rate)."),
+    tracker: list[str] = typer.Option([], "--tracker", help="Also run every motion through this tracker (success rate); MODALITY=NAME tracks one modality with another (repeatable), e.g. --tracker beyondmimic --tracker trajectory=twist2."),
     clips: int = typer.Option(64, "--clips", help="Test clips per modality."),
     seconds: float = typer.Option(10.0, "--seconds", help="Music / trajectory condition length."),
     replications: int = typer.Option(20, "--replications"),
@@ -63,7 +63,14 @@ def eval_generation_command(
     from uniact_core.generator.commands import default_generator_dir
 
     models = {name: Path(path) for name, path in name_values(model or [f"ours={default_generator_dir()}"], "--model").items()}
-    result = evaluate_generation(data, models, evaluator, clips, seconds, replications, seed, tracker,
+    trackers = name_values([t for t in tracker if "=" in t], "--tracker")
+    plain = [t for t in tracker if "=" not in t]
+    if len(plain) > 1:
+        from uniact_core.errors import UniactInputError
+
+        raise UniactInputError(f"--tracker names {len(plain)} default trackers ({', '.join(plain)}); give one, and MODALITY=NAME for the rest")
+    chosen = ({"": plain[0]} if plain else {}) | trackers if trackers else (plain[0] if plain else None)
+    result = evaluate_generation(data, models, evaluator, clips, seconds, replications, seed, chosen,
                                  tuple(m for m in modalities.split(",") if m), progress=typer.echo, resume=resume,
                                  mm_instructions=mm_instructions, mm_repeats=mm_repeats, held_out=tuple(held_out),
                                  held_out_template=held_out_template)  # fmt: skip

@@ -258,7 +258,7 @@ def evaluate_generation(
     seconds: float = 10.0,
     replications: int = 20,
     seed: int = 0,
-    tracker: str | None = None,
+    tracker: str | dict[str, str] | None = None,
     modalities: tuple[str, ...] | None = None,
     progress: Callable[[str], None] = print,
     registry=None,
@@ -284,7 +284,11 @@ def evaluate_generation(
         modalities = evaluated_modalities(first.vocab, first.spec.target_modality)
     modalities = tuple(m for m in modalities if m != "none")  # `--modalities none`: the held-out sets only
     sets = held_out_sets(first.vocab, held_out)
-    robot = registry.tracker(tracker) if tracker else None
+    # one tracker for every modality, or per modality ({"": default, "trajectory": "twist2"}): each
+    # modality tracked by the tracker that suits it
+    per_modality = tracker if isinstance(tracker, dict) else ({"": tracker} if tracker else {})
+    robots = {m: registry.tracker(name) for m, name in per_modality.items()}
+    robot = robots.get("")
     result: dict[str, Any] = {"config": {"data": str(data), "models": {k: str(v) for k, v in models.items()}, "clips": clips,
                                          "seconds": seconds, "replications": replications, "seed": seed, "tracker": tracker,
                                          "mm_instructions": mm_instructions, "mm_repeats": mm_repeats,
@@ -292,7 +296,8 @@ def evaluate_generation(
                               "made": provenance(), "cases": {}, "tables": {}}  # fmt: skip
     identity = {**result["config"], "dataset": file_digest(Path(data) / "index.json"),
                 "weights": {k: file_digest(Path(v) / "generator.json") for k, v in models.items()},
-                "tracker_weights": robot.weights() if robot else None,
+                "tracker_weights": ({m: r.weights() for m, r in robots.items()} if isinstance(tracker, dict)
+                                    else robot.weights() if robot else None),
                 "held_out_sets": {n: entries for n, (_, entries) in sets.items()}}  # an edited set is generated afresh  # fmt: skip
     run = ResumableRun("eval-generation", identity, keep=resume)
     # outside the identity: the template-wording row only adds pieces under keys of its own, so runs
@@ -330,6 +335,7 @@ def evaluate_generation(
                     repeats.append(evaluator.motion_features(again))
                 multimodal[name] = np.stack(repeats)
         table = {}
+        robot = robots.get(modality, robots.get(""))
         for name, motions in rows.items():
             successes = None
             if robot is not None:

@@ -78,7 +78,10 @@ def generation_setup(generation: dict) -> str:
     cfg = generation["config"]
     models = ", ".join(f"**{name}** = `{path}`" for name, path in cfg["models"].items())
     sizes = ", ".join(f"{m} {n}" for m, n in generation.get("cases", {}).items())
-    tracked = f"; success through the `{cfg['tracker']}` tracker in MuJoCo" if cfg.get("tracker") else ""
+    tracker = cfg.get("tracker")
+    if isinstance(tracker, dict):  # per modality: "" is every other modality's
+        tracker = ", ".join(f"{m or 'the rest'}: {t}" for m, t in sorted(tracker.items(), key=lambda kv: kv[0] or "~"))
+    tracked = f"; success through the `{tracker}` tracker in MuJoCo" if tracker else ""
     return (f"Generators: {models}. Test clips per modality: {sizes or '?'} (at most {cfg['clips']}); "
             f"{cfg['seconds']:g} s music/trajectory conditions; {cfg['replications']} replications of the random "
             f"batches (mean ± 95 % interval); seed {cfg['seed']}{tracked}.")
