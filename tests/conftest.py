@@ -60,6 +60,18 @@ def wheel_available() -> bool:
         return False
 
 
+def plugin_distribution(root: Path, module: str) -> dict:
+    """The test plugin ``tests/plugins/<module>`` installed as a distribution: an entry point in a
+    ``.dist-info`` under ``root``; returns the environment that puts it on ``PYTHONPATH``."""
+    name = module.removeprefix("uniact_")
+    info = root / f"{module}-1.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {module.replace('_', '-')}\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text(f"[uniact]\n{name} = {module}\n")
+    plugins = Path(__file__).resolve().parent / "plugins"
+    return {"PYTHONPATH": os.pathsep.join([str(root), str(plugins), os.environ.get("PYTHONPATH", "")])}
+
+
 def run_cli(*args: str, env: dict | None = None, cwd: Path | None = None) -> subprocess.CompletedProcess:
     """Run the installed ``uniact`` console script."""
     exe = Path(sys.executable).parent / "uniact"

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import run_cli
+from conftest import plugin_distribution, run_cli
 
 from uniact_core.errors import PluginError
 from uniact_core.motion import MotionClip
@@ -117,19 +117,8 @@ def test_a_factory_returning_no_tracker_is_a_plugin_error():
         reg.tracker("old")
 
 
-def _liar_distribution(root: Path) -> dict:
-    """tests/plugins/uniact_liar installed as a distribution (an entry point on PYTHONPATH)."""
-    info = root / "uniact_liar-1.0.dist-info"
-    info.mkdir()
-    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: uniact-liar\nVersion: 1.0\n")
-    (info / "entry_points.txt").write_text("[uniact]\nliar = uniact_liar\n")
-    import os
-
-    return {"PYTHONPATH": os.pathsep.join([str(root), str(PLUGINS), os.environ.get("PYTHONPATH", "")])}
-
-
 def test_track_cli_judges_a_third_party_tracker(tmp_path):
-    env = _liar_distribution(tmp_path)
+    env = plugin_distribution(tmp_path, "uniact_liar")
     ref = tmp_path / "stand.npz"
     standing(2.0).save(ref)
     out = tmp_path / "result.npz"
@@ -150,7 +139,7 @@ def test_bench_trackers_cli_judges_a_third_party_tracker(tmp_path):
     samples = [Sample("text", f"{side}{i}", wave(side, 2.5, rng), texts=[f"wave the {side} hand"])
                for i in range(3) for side in ("left", "right")]  # fmt: skip
     data = write_dataset(tmp_path / "data", samples, {"name": "judge", "scale": "test"}, seed=0)
-    env = _liar_distribution(tmp_path)
+    env = plugin_distribution(tmp_path, "uniact_liar")
     out = tmp_path / "bench.json"
     proc = run_cli("bench", "trackers", "--data", str(data), "--trackers", "liar,beyondmimic", "--settings", "reconstruction",
                    "--clips", "2", "--seconds", "2", "--workers", "1", "--no-resume", "--json-out", str(out), env=env)  # fmt: skip
@@ -197,7 +186,7 @@ def test_an_option_a_tracker_does_not_take_is_one_input_error(registry, tmp_path
         registry.tracker("liar", policy="x.onnx")
     ref = tmp_path / "stand.npz"
     standing(0.5).save(ref)
-    proc = run_cli("track", str(ref), "--tracker", "liar", "--policy", "x.onnx", env=_liar_distribution(tmp_path))
+    proc = run_cli("track", str(ref), "--tracker", "liar", "--policy", "x.onnx", env=plugin_distribution(tmp_path, "uniact_liar"))
     assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
 
 

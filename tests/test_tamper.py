@@ -6,13 +6,12 @@ success), and an isolated controller (`--isolate`) cannot reach the state at all
 from __future__ import annotations
 
 import json
-import os
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import run_cli
+from conftest import plugin_distribution, run_cli
 
 from uniact_core.errors import TamperError
 from uniact_core.motion import MotionClip
@@ -36,14 +35,6 @@ def _squat(seconds: float = 2.0) -> MotionClip:
         dof[:, spec.index(f"{side}_hip_pitch_joint")] -= bend
         dof[:, spec.index(f"{side}_ankle_pitch_joint")] -= bend
     return MotionClip(dof, 50.0)
-
-
-def _distribution(root: Path) -> dict:
-    info = root / "uniact_cheater-1.0.dist-info"
-    info.mkdir()
-    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: uniact-cheater\nVersion: 1.0\n")
-    (info / "entry_points.txt").write_text("[uniact]\ncheater = uniact_cheater\n")
-    return {"PYTHONPATH": os.pathsep.join([str(root), str(PLUGINS), os.environ.get("PYTHONPATH", "")])}
 
 
 @pytest.fixture
@@ -113,7 +104,7 @@ def test_isolation_changes_nothing_for_an_honest_tracker():
 
 
 def test_track_cli_refuses_a_tampered_run_in_one_line(tmp_path):
-    env = _distribution(tmp_path)
+    env = plugin_distribution(tmp_path, "uniact_cheater")
     ref = tmp_path / "squat.npz"
     _squat().save(ref)
     proc = run_cli("track", str(ref), "--tracker", "cheater", "--out", str(tmp_path / "r.npz"), env=env)
@@ -127,7 +118,7 @@ def test_track_cli_refuses_a_tampered_run_in_one_line(tmp_path):
 
 
 def test_bench_trackers_gives_a_tampered_verdict(tmp_path):
-    env = _distribution(tmp_path)
+    env = plugin_distribution(tmp_path, "uniact_cheater")
     folder = tmp_path / "refs"
     folder.mkdir()
     _squat(3.0).save(folder / "squat.npz")

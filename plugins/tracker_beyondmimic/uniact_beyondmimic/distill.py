@@ -163,18 +163,22 @@ class DaggerMix(Tracker):
     def reset(self, seed: int | None = None) -> None:
         self.teacher.reset(seed)
 
-    def act(self, obs: Observation) -> np.ndarray:
-        ctx = self.teacher.context(obs)
-        o_t = build_observation(ctx, self.teacher.policy.spec.layout)
-        o_s = build_observation(ctx, STUDENT_LAYOUT).astype(np.float32)
-        a_t = self.teacher.policy.act(o_t)
+    def choose(self, o_s: np.ndarray, a_t: np.ndarray) -> np.ndarray:
+        """Record (student observation, teacher label); the executed raw action: the teacher's
+        with probability ``beta``, else the student's."""
         a = a_t
         if self.student is not None and self.rng.random() >= self.beta:
             with torch.no_grad():
                 a = self.student(torch.from_numpy(o_s)[None])[0].numpy().astype(np.float64)
         self.obs_s.append(o_s)
         self.act_t.append(a_t.astype(np.float32))
-        return self.teacher.action_to_target(a)
+        return a
+
+    def act(self, obs: Observation) -> np.ndarray:
+        ctx = self.teacher.context(obs)
+        o_t = build_observation(ctx, self.teacher.policy.spec.layout)
+        o_s = build_observation(ctx, STUDENT_LAYOUT).astype(np.float32)
+        return self.teacher.action_to_target(self.choose(o_s, self.teacher.policy.act(o_t)))
 
 
 class GenericDaggerMix(DaggerMix):
@@ -195,15 +199,8 @@ class GenericDaggerMix(DaggerMix):
         ctx = ObsContext.of(obs, self.default, self.last_action, self.perm)
         o_s = build_observation(ctx, STUDENT_LAYOUT).astype(np.float32)
         target = np.asarray(self.teacher.act(obs), dtype=np.float64)
-        a_t = (target - self.default) / STUDENT_ACTION_SCALE
-        a = a_t
-        if self.student is not None and self.rng.random() >= self.beta:
-            with torch.no_grad():
-                a = self.student(torch.from_numpy(o_s)[None])[0].numpy().astype(np.float64)
-        self.obs_s.append(o_s)
-        self.act_t.append(a_t.astype(np.float32))
-        self.last_action = a
-        return self.default + STUDENT_ACTION_SCALE * a
+        self.last_action = self.choose(o_s, (target - self.default) / STUDENT_ACTION_SCALE)
+        return self.default + STUDENT_ACTION_SCALE * self.last_action
 
 
 def rollout(teacher, student: Student | None, reference, beta: float, rng: np.random.Generator, seed: int,
