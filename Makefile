@@ -98,15 +98,16 @@ ablations: install
 # and songs, the ablation rows; Table 2 (b) "unseen" is the real corpus's held-out sources in 10 s windows).
 results: install
 	mkdir -p runs/results
-	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --tracker beyondmimic \
+	$(VENV)/bin/uniact eval generation --data $(DATA) --clips 64 --replications 20 --tracker beyondmimic --tracker trajectory=holosoma-loco \
 		--model ours=models/generator --model "0.25x codes=runs/gen_c3840" --model "downsample 4=runs/gen_ds4" \
 		--held-out paraphrases --json-out runs/results/generation.json --md-out runs/results/generation.md
 	@# 64 walks of a synthesis seed no generator trains on (UA-Net-mini's own test split has 10).
 	$(VENV)/bin/uniact data synth --out data/ua-net-mini-walks-full-s9 --scale full --seed 9 --only trajectory
 	$(VENV)/bin/uniact eval generation --data data/ua-net-mini-walks-full-s9 --modalities trajectory --clips 64 --replications 20 \
 		--model ours=models/generator --json-out runs/results/generation_walks.json --md-out runs/results/generation_walks.md
-	@# Issue 15's tracked target on UA-Net-mini's walks: through holosoma-loco, which walks a path
-	@# (the table above tracks every modality with beyondmimic, which follows joints only).
+	@# Issue 15's tracked target on UA-Net-mini's walks, through holosoma-loco, the tracker that walks a path
+	@# (Table 1 above tracks walks with it too; twist2 stays up on them but drifts 2.8 m off the path:
+	@# it reads the root velocity, not the position).
 	$(VENV)/bin/uniact eval generation --data $(DATA) --modalities trajectory --clips 64 --replications 20 \
 		--tracker holosoma-loco --model ours=models/generator \
 		--json-out runs/results/generation_walks_tracked.json --md-out runs/results/generation_walks_tracked.md
