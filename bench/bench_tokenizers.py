@@ -78,7 +78,10 @@ def linear_baselines(data: Path, clips: list[MotionClip], dims: list[int]) -> di
     directions of the dataset's training frames. The k at which it reaches an error says how many
     numbers per frame that error takes on this motion (a token carries len(levels) per downsample frames)."""
     dataset = Dataset(data)
-    train = np.concatenate([dataset.motion(r).resample(30.0).dof_pos for r in dataset.select(split="train")])
+    records = dataset.select(split="train")
+    if not dims or not records:  # a held-out-only dataset (e.g. the evaluation clip) has no basis of its own
+        return {}
+    train = np.concatenate([dataset.motion(r).resample(30.0).dof_pos for r in records])
     mean = train.mean(axis=0)
     _, _, basis = np.linalg.svd(train - mean, full_matrices=False)
     kin = G1Kinematics()
