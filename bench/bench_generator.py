@@ -1,13 +1,14 @@
 """Demo generator: speed against plain ``model.generate`` and instruction-following checks.
 
-    .venv/bin/python bench/bench_generator.py [--model models/generator] [--runs 10] [--json-out F] [--speed-only]
+    .venv/bin/python bench/bench_generator.py [--model models/generator] [--runs 10] [--json-out F] [--speed-only] [--guidance W]
 
 Speed (one process, torch threads as given): time to first motion token, tokens/s and real-time
 factor (real time = 15 motion tokens/s) of our constrained streaming loop (static KV cache, ``uniact_core.generator.kv_decode``; and the
 same loop through transformers' forward with its dynamic cache, ``backend="hf"``, and with its
 ``StaticCache``, ``backend="hf-static"``), side by side with
 transformers' ``model.generate`` (greedy-free sampling, same prompt, same number of new tokens,
-KV cache on) as the peer.
+KV cache on) as the peer. ``--guidance W`` adds a row: the static loop with classifier-free
+guidance (the unconditional prompt beside the conditional one, two rows per step).
 
 Checks (the issue's instruction-following probes), each over several seeds:
 * "wave the right/left hand": the named arm's shoulder moves more than the other one;
@@ -30,16 +31,19 @@ from uniact_core.generator.sampling import Sampling, Timing, generate_conditione
 from uniact_core.robot import g1
 
 
-def speed(generator: MotionGenerator, runs: int) -> dict:
+def speed(generator: MotionGenerator, runs: int, guidance: float | None = None) -> dict:
     vocab = generator.vocab
     text = vocab.tokenizer("text").encode("wave the right hand twice")
-    ours, ours_hf, ours_hf_static, peer = [], [], [], []
+    ours, ours_hf, ours_hf_static, ours_guided, peer = [], [], [], [], []
     lm = generator.base_lm().eval()
     for seed in range(runs):
-        for backend, rows in (("static", ours), ("hf", ours_hf), ("hf-static", ours_hf_static)):
+        loops = [("static", ours, None), ("hf", ours_hf, None), ("hf-static", ours_hf_static, None)]
+        if guidance is not None:
+            loops.append(("static", ours_guided, guidance))
+        for backend, rows, weight in loops:
             timing = Timing()
-            tokens = list(generate_tokens(generator, {"text": text}, max_tokens=90, min_tokens=90, sampling=Sampling(seed=seed),
-                                          timing=timing, backend=backend))  # fmt: skip
+            tokens = list(generate_tokens(generator, {"text": text}, max_tokens=90, min_tokens=90,
+                                          sampling=Sampling(seed=seed, guidance=weight), timing=timing, backend=backend))  # fmt: skip
             rows.append((timing.first_token_s, len(tokens) / timing.seconds))
         ids = torch.from_numpy(generator.id_map.to_rows(prompt_ids(generator, {"text": text}, None)))[None]
         torch.manual_seed(seed)
@@ -53,8 +57,10 @@ def speed(generator: MotionGenerator, runs: int) -> dict:
         peer.append((first, (out.shape[1] - ids.shape[1]) / (time.perf_counter() - started)))
     med = lambda rows, i: float(np.median([r[i] for r in rows]))
     row = lambda rows: {"first_token_ms": 1000 * med(rows, 0), "tokens_per_s": med(rows, 1), "rtf": med(rows, 1) / 15}
+    guided = {f"ours, guidance {guidance:g}": row(ours_guided)} if guidance is not None else {}  # both rows, one batch
     return {
         "ours": row(ours),  # static KV cache (uniact_core.generator.kv_decode)
+        **guided,
         "ours, transformers forward": row(ours_hf),  # same loop, backend="hf" (DynamicCache)
         "ours, transformers StaticCache": row(ours_hf_static),  # same loop, backend="hf-static"
         "model.generate": row(peer),
@@ -142,11 +148,12 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--json-out", type=Path)
     parser.add_argument("--speed-only", action="store_true", help="only the speed comparison, no instruction checks")
+    parser.add_argument("--guidance", type=float, help="also time the loop with classifier-free guidance at this weight")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     generator = MotionGenerator.load(args.model)
     seeds = list(range(args.seeds))
-    report = {"speed": speed(generator, args.runs)}
+    report = {"speed": speed(generator, args.runs, args.guidance)}
     if not args.speed_only:
         report.update({**wave_check(generator, seeds), **turn_check(generator, seeds), **tempo_check(generator, seeds)})
     report["trained"] = generator.spec.trained

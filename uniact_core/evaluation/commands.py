@@ -57,10 +57,14 @@ def eval_generation_command(
     mm_repeats: int = typer.Option(5, "--mm-repeats", help="Generations per such instruction (< 2: no Multimodality)."),
     held_out: list[str] = typer.Option([], "--held-out", help="Also evaluate a held-out instruction set a plugin ships, e.g. paraphrases (repeatable; with --modalities none, only it)."),
     held_out_template: bool = typer.Option(True, "--held-out-template/--no-held-out-template", help="Also generate each held-out class from a dataset (template) text: the phrasing's cost (doubles the generations)."),
+    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W for every generator (1 or unset: none)."),
 ) -> None:
     """The Table 1 analog: ground truth, a retrieval baseline and each generator, per modality."""
     from uniact_core.evaluation.generation import evaluate_generation, markdown, write_outputs
     from uniact_core.generator.commands import default_generator_dir
+    from uniact_core.generator.sampling import check_guidance
+
+    guidance = check_guidance(guidance, "--guidance")
 
     models = {name: Path(path) for name, path in name_values(model or [f"ours={default_generator_dir()}"], "--model").items()}
     trackers = name_values([t for t in tracker if "=" in t], "--tracker")
@@ -73,7 +77,7 @@ def eval_generation_command(
     result = evaluate_generation(data, models, evaluator, clips, seconds, replications, seed, chosen,
                                  tuple(m for m in modalities.split(",") if m), progress=typer.echo, resume=resume,
                                  mm_instructions=mm_instructions, mm_repeats=mm_repeats, held_out=tuple(held_out),
-                                 held_out_template=held_out_template)  # fmt: skip
+                                 held_out_template=held_out_template, guidance=guidance)  # fmt: skip
     write_outputs(result, json_out, md_out)
     typer.echo(markdown(result))
 

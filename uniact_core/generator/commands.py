@@ -50,6 +50,7 @@ def train_generator_command(
     condition_layout: str = typer.Option("prefix", "--condition-layout", help="Timed conditions (music, trajectory): 'prefix' (the paper's) or 'aligned' (each code before the motion tokens of its time; docs/MODELS.md)."),
     lookahead: float = typer.Option(1.0, "--lookahead", help="Aligned layout: seconds a code comes before the motion of its time."),
     condition_vector: list[str] = typer.Option([], "--condition-vector", help="MODALITY: also condition on its plugin's fixed-size vector (text: a frozen sentence encoder's embedding), projected onto its closing delimiter (repeatable; docs/MODELS.md)."),
+    condition_dropout: float = typer.Option(0.0, "--condition-dropout", help="Share of the windows whose condition is replaced by an empty one, per modality (e.g. 0.1): what classifier-free guidance (--guidance) needs; recorded in the spec."),
 ) -> None:
     """Train the motion generator (demo model from scratch, or LoRA on a real Qwen2.5)."""
     from uniact_core.generator.condition_vectors import vector_sizes
@@ -64,7 +65,7 @@ def train_generator_command(
                          condition_vectors=list(dict.fromkeys(condition_vector)))  # fmt: skip
     vector_sizes(vocab, spec.condition_vectors)  # refused before the dataset is read
     config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost),
-                               data_boost=boosts(data_boost, "--data-boost"))  # fmt: skip
+                               data_boost=boosts(data_boost, "--data-boost"), condition_dropout=condition_dropout)  # fmt: skip
     train_generator(vocab, list(data), out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
 
 
@@ -96,6 +97,7 @@ def generate_command(
     seconds: float | None = typer.Option(None, "--seconds", help="Maximum duration."),
     seed: int = typer.Option(0, "--seed"),
     temperature: float = typer.Option(0.8, "--temperature"),
+    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W: logits = uncond + W (cond - uncond); 1 or unset: none (docs/MODELS.md, \"Generator v6\")."),
     out: Path = typer.Option(..., "--out", help="Where to write the MotionClip (.npz, 30 fps)."),
     render: Path | None = typer.Option(None, "--render", help="Also render it (.mp4, .gif or .png)."),
 ) -> None:
@@ -108,7 +110,7 @@ def generate_command(
     from uniact_core.dataset.compose import compose_body_parts
     from uniact_core.generator.model import MotionGenerator
     from uniact_core.generator.pipeline import Pipeline
-    from uniact_core.generator.sampling import Sampling, Timing
+    from uniact_core.generator.sampling import Sampling, Timing, check_guidance
     from uniact_core.motion import MotionClip
 
     # Every argument is checked before the model loads: a bad --render or --out found after
@@ -116,13 +118,14 @@ def generate_command(
     if seconds is not None:
         seconds = limits.number(seconds, "--seconds", 0.0, MAX_GENERATE_SECONDS, low_open=True)
     temperature = limits.number(temperature, "--temperature", 0.0, MAX_TEMPERATURE)
+    guidance = check_guidance(guidance, "--guidance")
     check_output(out)
     if render is not None:
         check_output(render, RENDER_SUFFIXES)
     generator = MotionGenerator.load(model or default_generator_dir())
     vocab = generator.vocab
     pipeline = Pipeline(generator, chunk=2)
-    sampling = Sampling(temperature=temperature, seed=seed)
+    sampling = Sampling(temperature=temperature, seed=seed, guidance=guidance)
     raws = read_instructions(generator, instructions)
     text = next((raw for m, raw in raws.items() if vocab.tokenizer(m).is_text), None)
     if text and unseen_share(generator, text) > 0.5:

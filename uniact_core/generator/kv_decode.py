@@ -43,22 +43,32 @@ def supported(lm) -> str | None:
 
 @dataclass
 class KVCache:
-    """Keys and values of every layer, ``[layers, kv_heads, capacity, head_dim]``, filled up to ``length``."""
+    """Keys and values of every layer, ``[layers, rows, kv_heads, capacity, head_dim]``, filled up
+    to ``length``. ``rows`` sequences advance together (one position each per step);
+    ``valid`` (``[rows, capacity]``, None: every position) marks the positions a row attends to,
+    so a shorter sequence can be left-padded to the others' length (classifier-free guidance:
+    the conditional and the unconditional prompt in one batch)."""
 
     k: torch.Tensor
     v: torch.Tensor
     cos: torch.Tensor  # [capacity, head_dim]: the rotary table of every position it can hold
     sin: torch.Tensor
     length: int = 0
+    valid: torch.Tensor | None = None
 
     @property
     def capacity(self) -> int:
-        return self.k.shape[2]
+        return self.k.shape[3]
+
+    @property
+    def rows(self) -> int:
+        return self.k.shape[1]
 
 
 class StaticQwen2:
-    """``lm.model``'s forward on one sequence with a :class:`KVCache`; returns the last position's
-    final hidden state (the head is applied by the caller, on the rows it allows).
+    """``lm.model``'s forward on one sequence (or a few, side by side) with a :class:`KVCache`;
+    returns the last position's final hidden state (the head is applied by the caller, on the
+    rows it allows).
 
     The fused weights are copies: :func:`static_model` rebuilds them when a parameter changes
     (its version counter moves on an in-place update such as a training step).
@@ -94,9 +104,10 @@ class StaticQwen2:
                 ))  # fmt: skip
             self.norm = model.norm.weight.detach()
 
-    def new_cache(self, capacity: int) -> KVCache:
-        """An empty cache for ``capacity`` positions (the prompt plus every token to generate)."""
-        shape = (len(self.layers), self.kv_heads, capacity, self.head_dim)
+    def new_cache(self, capacity: int, rows: int = 1) -> KVCache:
+        """An empty cache for ``capacity`` positions (the prompt plus every token to generate) of
+        ``rows`` sequences."""
+        shape = (len(self.layers), rows, self.kv_heads, capacity, self.head_dim)
         positions = torch.arange(capacity, dtype=torch.float32)
         freqs = positions[:, None] * self.inv_freq[None, :]
         emb = torch.cat((freqs, freqs), dim=-1)
@@ -109,37 +120,54 @@ class StaticQwen2:
         return x * cos + rotated * sin
 
     def forward(self, ids: torch.Tensor, cache: KVCache, add: torch.Tensor | None = None) -> torch.Tensor:
-        """Feed ``ids`` ([T] rows, at positions ``cache.length`` on); the last one's hidden state
-        [hidden]. ``add`` ([T, hidden]) is added to their input embeddings (condition vectors)."""
-        n, start = ids.shape[0], cache.length
+        """Feed ``ids`` ([T] rows of one sequence, or [rows, T], at positions ``cache.length`` on);
+        the last one's hidden state ([hidden], or [rows, hidden]). ``add`` ([T, hidden] or
+        [rows, T, hidden]) is added to their input embeddings (condition vectors)."""
+        single = ids.dim() == 1
+        if single:
+            ids = ids[None]
+            add = None if add is None else add[None]
+        b, n, start = ids.shape[0], ids.shape[1], cache.length
         end = start + n
         if end > cache.capacity:
             raise ValueError(f"KV cache holds {cache.capacity} positions, {end} needed")
+        if b != cache.rows:
+            raise ValueError(f"KV cache holds {cache.rows} sequences, {b} given")
         cos, sin = cache.cos[start:end], cache.sin[start:end]
-        x = F.embedding(ids, self.embed)  # [T, hidden]
+        x = F.embedding(ids, self.embed)  # [B, T, hidden]
         if add is not None:
             x = x + add.to(x.dtype)
-        if n > 1 and start > 0:  # a chunk after a prefix: causal within the chunk, all of the prefix
+        causal = False
+        if cache.valid is not None and n == 1:  # one step of left-padded rows: every real position so far
+            mask = cache.valid[:, None, None, :end]
+        elif cache.valid is not None:  # left-padded rows: each attends to its own positions only
+            mask = torch.ones(n, end, dtype=torch.bool).tril(start) & cache.valid[:, None, :end]
+            # a padding position attends to itself, so no softmax row is empty (a NaN in its values
+            # would reach the real positions through their zero weights)
+            mask[:, torch.arange(n), start + torch.arange(n)] = True
+            mask = mask[:, None]  # [B, 1, T, end]: every head alike
+        elif n > 1 and start > 0:  # a chunk after a prefix: causal within the chunk, all of the prefix
             mask = torch.ones(n, end, dtype=torch.bool).tril(start)
         else:
             mask = None
-        causal = n > 1 and start == 0
+            causal = n > 1 and start == 0
         for i, (w_in, w_qkv, b_qkv, w_o, w_post, w_gate_up, w_down) in enumerate(self.layers):
             h = F.rms_norm(x, (self.hidden,), w_in, self.eps)
             q, k, v = F.linear(h, w_qkv, b_qkv).split(self.split, dim=-1)
-            q = self._rotate(q.view(n, self.heads, self.head_dim).transpose(0, 1), cos, sin)
-            k = self._rotate(k.view(n, self.kv_heads, self.head_dim).transpose(0, 1), cos, sin)
-            cache.k[i, :, start:end] = k
-            cache.v[i, :, start:end] = v.view(n, self.kv_heads, self.head_dim).transpose(0, 1)
-            att = F.scaled_dot_product_attention(q[None], cache.k[i, None, :, :end], cache.v[i, None, :, :end],
+            q = self._rotate(q.view(b, n, self.heads, self.head_dim).transpose(1, 2), cos, sin)
+            k = self._rotate(k.view(b, n, self.kv_heads, self.head_dim).transpose(1, 2), cos, sin)
+            cache.k[i, :, :, start:end] = k
+            cache.v[i, :, :, start:end] = v.view(b, n, self.kv_heads, self.head_dim).transpose(1, 2)
+            att = F.scaled_dot_product_attention(q, cache.k[i, :, :, :end], cache.v[i, :, :, :end],
                                                  attn_mask=mask, is_causal=causal, scale=self.scale,
                                                  enable_gqa=self.heads != self.kv_heads)  # fmt: skip
-            x = x + F.linear(att[0].transpose(0, 1).reshape(n, -1), w_o)
+            x = x + F.linear(att.transpose(1, 2).reshape(b, n, -1), w_o)
             h = F.rms_norm(x, (self.hidden,), w_post, self.eps)
             gate, up = F.linear(h, w_gate_up).chunk(2, dim=-1)
             x = x + F.linear(F.silu(gate) * up, w_down)
         cache.length = end
-        return F.rms_norm(x[-1], (self.hidden,), self.norm, self.eps)
+        out = F.rms_norm(x[:, -1], (self.hidden,), self.norm, self.eps)
+        return out[0] if single else out
 
 
 def _version(lm) -> tuple:

@@ -128,6 +128,10 @@ class GeneratorSpec:
     # Modalities whose condition vector (e.g. text's sentence embedding) is added, projected, to
     # their closing delimiter's embedding (generator/condition_vectors.py); empty: the paper's model.
     condition_vectors: list[str] = field(default_factory=list)
+    # Share of the training windows whose condition was replaced by an empty one, per modality
+    # (``--condition-dropout``): a generator trained with it knows the unconditional prompts that
+    # classifier-free guidance (``--guidance W``) contrasts with; 0 in checkpoints written before it.
+    condition_dropout: float = 0.0
     trained: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:

@@ -13,14 +13,16 @@ all generate through here, so a condition set is turned into motion one way ever
 * :func:`generate` — the whole motion as one clip; :class:`EmptyMotionError` when the model ends
   it before the first frame.
 
-Sampling (temperature, top-k, top-p, the minimum length, any caller's constraint) is a chain of logits processors (:class:`~uniact_core.generator.sampling.Sampling`);
+Sampling (temperature, top-k, top-p, the minimum length, classifier-free guidance, any caller's
+constraint) is a chain of logits processors (:class:`~uniact_core.generator.sampling.Sampling`);
 nothing here or in a caller edits the token loop to add one.
 
 **Extension point: choosing among continuations.** :meth:`Pipeline.next_chunk` produces each
 chunk of tokens the decoder turns into frames; by default it takes the next ``chunk`` tokens of
 the one sampled stream. A search over continuations (e.g. verifier-guided decoding, issue 32)
-overrides it: sample N candidate chunks from the same state (the token loop's KV cache forked N
-ways), decode each from ``decoder.state()`` (``restore()`` between them), score the frames and
+overrides it: sample N candidate chunks from the same state (the token loop's KV cache holds
+several rows side by side, :class:`~uniact_core.generator.kv_decode.KVCache`, as guidance uses
+it), decode each from ``decoder.state()`` (``restore()`` between them), score the frames and
 return the chosen chunk with the decoder left at its state. Everything after it (frames, the
 clip) is unchanged.
 """

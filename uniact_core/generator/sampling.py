@@ -8,8 +8,8 @@ caller uses (a clip, frames, a token stream, whatever the condition) is
 :mod:`uniact_core.generator.pipeline`.
 
 Each step's logits go through a chain of small **logits processors**
-(:meth:`Sampling.processors`), in order: the minimum length, any ``constraints`` a caller adds,
-then temperature, top-k and top-p;
+(:meth:`Sampling.processors`), in order: classifier-free guidance (when ``guidance`` is set and
+not 1), the minimum length, any ``constraints`` a caller adds, then temperature, top-k and top-p;
 :func:`draw` samples the token. A processor is a callable ``(step, candidates) -> candidates``
 (:class:`Step`, :class:`Candidates`): a new constraint is a new processor in
 ``Sampling(constraints=...)``, not an edit of the loop. The chain of the defaults is the fused
@@ -19,6 +19,7 @@ sampler it replaced, draw for draw (tests/test_pipeline.py).
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -31,6 +32,8 @@ from uniact_core.generator.condition_vectors import prompt_additions
 from uniact_core.generator.model import MotionGenerator
 from uniact_core.generator.sequences import HISTORY_TOKENS, aligned_feeds, cumulative_sizes
 from uniact_core.vocabulary import SOM
+
+MAX_GUIDANCE = 10.0  # a guidance weight beyond this only amplifies noise between the two rows
 
 
 @dataclass
@@ -49,18 +52,34 @@ class Candidates:
     ``scores``: their logits; ``index``: their positions among the allowed rows (None: every
     allowed row, in order); ``ordered``: ``scores`` sorted descending; ``probs``: the draw's weights
     once a processor has computed them (zeros excluded), None otherwise — a processor that changes
-    ``scores`` returns None there."""
+    ``scores`` returns None there; ``unconditional``: the allowed rows' logits for the prompt with
+    every condition emptied, while guidance has not used them yet."""
 
     scores: torch.Tensor
     index: torch.Tensor | None = None
     ordered: bool = False
     probs: torch.Tensor | None = None
+    unconditional: torch.Tensor | None = None
 
 
 class LogitsProcessor(Protocol):
-    """One constraint on a step's logits."""
+    """One constraint on a step's logits. ``unconditional = True`` on the class asks the loop for
+    the unconditional row as well (:class:`ClassifierFreeGuidance`)."""
 
     def __call__(self, step: Step, candidates: Candidates) -> Candidates: ...
+
+
+@dataclass(frozen=True)
+class ClassifierFreeGuidance:
+    """``l_uncond + w * (l_cond - l_uncond)`` (Ho & Salimans): ``w > 1`` leans on the condition,
+    ``w = 0`` ignores it. Runs first, on every allowed row."""
+
+    weight: float
+    unconditional = True  # the loop runs the prompt with its conditions emptied beside it
+
+    def __call__(self, step: Step, c: Candidates) -> Candidates:
+        u = c.unconditional
+        return Candidates(u + self.weight * (c.scores - u))
 
 
 @dataclass(frozen=True)
@@ -139,18 +158,37 @@ def draw(c: Candidates, rng: torch.Generator) -> int:
     return int(pick) if c.index is None else int(c.index[pick])
 
 
+def guided(weight: float | None) -> bool:
+    """Whether a guidance weight changes anything: None and 1 are the unguided loop, bit for bit."""
+    return weight is not None and float(weight) != 1.0
+
+
+def check_guidance(weight, what: str = "guidance") -> float | None:
+    """A guidance weight as given by a user: None, or a finite number in [0, MAX_GUIDANCE]."""
+    if weight is None:
+        return None
+    if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not math.isfinite(weight) or not 0 <= weight <= MAX_GUIDANCE:
+        from uniact_core.errors import UniactInputError
+
+        raise UniactInputError(f"{what} must be a number in [0, {MAX_GUIDANCE:g}] (1: no guidance), got {weight!r}")
+    return float(weight)
+
+
 @dataclass
 class Sampling:
     temperature: float = 0.8
     top_k: int = 50
     top_p: float = 0.95
     seed: int = 0
+    #: classifier-free guidance weight; None or 1: none (the conditional row alone)
+    guidance: float | None = None
     #: extra processors, applied after the minimum length and before the temperature
     constraints: tuple[LogitsProcessor, ...] = field(default_factory=tuple)
 
     def processors(self) -> list[LogitsProcessor]:
         """The chain one step's logits go through, in order."""
-        chain: list[LogitsProcessor] = [MinLength()]
+        chain: list[LogitsProcessor] = [ClassifierFreeGuidance(float(self.guidance))] if guided(self.guidance) else []
+        chain.append(MinLength())
         chain.extend(self.constraints)
         if self.temperature <= 0:
             chain.append(Greedy())
@@ -236,6 +274,55 @@ def _hf_step(lm, capacity: int | None = None):
 BACKENDS = ("static", "hf", "hf-static")
 
 
+def _guided_forward(generator: MotionGenerator, lm, backend: str, prompts: list[tuple[torch.Tensor, torch.Tensor | None]], extra: int):
+    """The forward of several prompts side by side (guidance: the conditional one and the
+    unconditional one), as ``step(ids) -> [rows, hidden]``: ``step(None)`` feeds the prompts
+    (with their condition-vector additions), then each call one token, the same for every row.
+
+    ``"static"``: one batch through the KV-cached decoder, the shorter prompts left-padded (their
+    padding masked, and rotary positions only matter relative to each other, so a padded row
+    computes what it would alone); the ``transformers`` backends: one cache per row."""
+    from uniact_core.generator.kv_decode import static_model
+
+    fast = static_model(generator, lm) if backend == "static" else None
+    if fast is not None:
+        width = max(len(ids) for ids, _ in prompts)
+        rows = torch.zeros(len(prompts), width, dtype=torch.long)
+        valid = torch.zeros(len(prompts), width + extra, dtype=torch.bool)
+        adds = None
+        for r, (ids, add) in enumerate(prompts):
+            offset = width - len(ids)
+            rows[r, offset:] = ids
+            valid[r, offset:] = True
+            if add is not None:
+                adds = torch.zeros(len(prompts), width, add.shape[-1]) if adds is None else adds
+                adds[r, offset:] = add
+        cache = fast.new_cache(width + extra, rows=len(prompts))
+        cache.valid = valid
+
+        def step(ids: torch.Tensor | None) -> torch.Tensor:
+            if ids is None:
+                return fast.forward(rows, cache, adds)
+            return fast.forward(ids.expand(len(prompts), -1), cache)
+
+        return step
+    capacity = (lambda ids: len(ids) + extra) if backend == "hf-static" else (lambda ids: None)
+    steps = [_hf_step(lm, capacity(ids)) for ids, _ in prompts]
+
+    def step_each(ids: torch.Tensor | None) -> torch.Tensor:
+        if ids is None:
+            return torch.stack([s(p, add) for s, (p, add) in zip(steps, prompts)])
+        return torch.stack([s(ids) for s in steps])
+
+    return step_each
+
+
+def empty_conditions(conditions: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """The unconditional prompt's conditions: every modality kept, its codes emptied (the
+    condition dropout of training, ``GeneratorTraining.condition_dropout``)."""
+    return {m: np.zeros(0, dtype=np.int64) for m in conditions}
+
+
 @torch.inference_mode()
 def generate_tokens(
     generator: MotionGenerator,
@@ -259,13 +346,20 @@ def generate_tokens(
     ``feeds`` (the aligned layout, :func:`~uniact_core.generator.sequences.aligned_feeds`): global
     condition ids fed right before target token ``j``; ``feeds[0]`` ends the prompt.
 
-    Each step's logits go through ``sampling.processors()``."""
+    Each step's logits go through ``sampling.processors()``; with guidance the prompt with its
+    conditions emptied (:func:`empty_conditions`, same history) runs beside it, and every sampled
+    token is fed to both."""
     from uniact_core.generator.kv_decode import static_model
 
     if backend not in BACKENDS:
         raise ValueError(f"backend must be one of {', '.join(BACKENDS)}, got {backend!r}")
     sampling = sampling or Sampling()
     processors = sampling.processors()
+    unconditional = any(getattr(p, "unconditional", False) for p in processors)
+    if unconditional and feeds:
+        from uniact_core.errors import UniactInputError
+
+        raise UniactInputError("guidance needs a generator with the prefix condition layout (this one interleaves timed codes)")
     lm = generator.base_lm().eval()
     rng = torch.Generator().manual_seed(sampling.seed)
     allowed, head, eom_index = _constrained_head(generator, lm)  # head: [n_allowed, hidden]
@@ -275,17 +369,28 @@ def generate_tokens(
     started = time.perf_counter()
     add = prompt_additions(generator, prompt, len(ids))
     extra = max_tokens + sum(len(f) for f in feeds[1 : max_tokens + 1])
-    fast = static_model(generator, lm) if backend == "static" else None
-    if fast is not None:
-        cache = fast.new_cache(len(ids) + extra)
-        forward = lambda step_ids, add=None: fast.forward(step_ids, cache, add)
-    elif backend == "hf-static":  # transformers' StaticCache, sized as the static backend's cache
-        forward = _hf_step(lm, len(ids) + extra)
+    rows = None
+    if unconditional:
+        empty = prompt_ids(generator, empty_conditions(conditions), history)
+        empty_ids = torch.from_numpy(generator.id_map.to_rows(empty).astype(np.int64))
+        rows = _guided_forward(generator, lm, backend, [(ids, add), (empty_ids, prompt_additions(generator, empty, len(empty_ids)))], extra)
     else:
-        forward = _hf_step(lm)
+        fast = static_model(generator, lm) if backend == "static" else None
+        if fast is not None:
+            cache = fast.new_cache(len(ids) + extra)
+            forward = lambda step_ids, add=None: fast.forward(step_ids, cache, add)
+        elif backend == "hf-static":  # transformers' StaticCache, sized as the static backend's cache
+            forward = _hf_step(lm, len(ids) + extra)
+        else:
+            forward = _hf_step(lm)
     here = Step(0, min_tokens, eom_index)
     for step in range(max_tokens):
-        candidates = Candidates(torch.mv(head, forward(ids, add) if step == 0 else forward(ids)))
+        if rows is None:
+            candidates = Candidates(torch.mv(head, forward(ids, add) if step == 0 else forward(ids)))
+        else:  # [allowed, 2]: the conditional and the unconditional column, one matrix product (on the
+            # 2-core machine faster than the single row's matrix-vector product, so guidance costs ~nothing here)
+            logits = torch.mm(head, rows(None if step == 0 else ids).T)
+            candidates = Candidates(logits[:, 0], unconditional=logits[:, 1])
         here.index = step
         for process in processors:
             candidates = process(here, candidates)

@@ -103,6 +103,16 @@ def _window_starts(n_target: int, window_tokens: float, rng: np.random.Generator
     return window, sorted(rng.integers(0, n_target - window + 1, size=max(1, 2 * n_target // window)).tolist())
 
 
+def drop_conditions(conditions: dict[str, np.ndarray], dropout: float, rng: np.random.Generator) -> dict[str, np.ndarray]:
+    """Each condition replaced by an empty one (its delimiters, no codes) with probability
+    ``dropout``, independently per modality: the unconditional prompts classifier-free guidance
+    contrasts with (:func:`~uniact_core.generator.sampling.empty_conditions`). ``dropout`` 0 draws
+    nothing from ``rng``, so a run without it is the run before it existed."""
+    if not dropout:
+        return conditions
+    return {m: (np.zeros(0, dtype=np.int64) if rng.random() < dropout else c) for m, c in conditions.items()}
+
+
 def window_examples(
     vocab: UnifiedVocabulary,
     target_modality: str,
@@ -110,8 +120,10 @@ def window_examples(
     window_seconds: float,
     rng: np.random.Generator,
     text_dropout: float = 0.0,
+    condition_dropout: float = 0.0,
 ) -> list[Example]:
-    """Examples from one clip: whole clip if it fits the window, else random aligned windows."""
+    """Examples from one clip: whole clip if it fits the window, else random aligned windows
+    (``condition_dropout``: :func:`drop_conditions`)."""
     n_target = len(clip.target)
     window, starts = _window_starts(n_target, window_seconds * clip.target_rate, rng)
     texts = clip.texts
@@ -132,6 +144,7 @@ def window_examples(
             conditions["text"] = texts[int(rng.integers(len(texts)))]
         if not conditions:
             continue
+        conditions = drop_conditions(conditions, condition_dropout, rng)
         history = clip.target[max(0, start - HISTORY_TOKENS) : start] if start > 0 else None
         examples.append(build_example(vocab, target_modality, clip.target[start:stop], conditions, history, end=stop == n_target))
     return examples
@@ -227,6 +240,7 @@ def aligned_window_examples(
     text_dropout: float = 0.0,
     lookahead: float = 1.0,
     cumulative: dict[str, int] | None = None,
+    condition_dropout: float = 0.0,
 ) -> list[Example]:
     """:func:`window_examples` in the aligned layout: the same windows and history; each timed
     condition is cut from the window's start up to ``lookahead`` seconds past its end."""
@@ -249,6 +263,7 @@ def aligned_window_examples(
             conditions["text"] = clip.texts[int(rng.integers(len(clip.texts)))]
         if not conditions:
             continue
+        conditions = drop_conditions(conditions, condition_dropout, rng)
         history = clip.target[max(0, start - HISTORY_TOKENS) : start] if start > 0 else None
         examples.append(aligned_example(vocab, target_modality, clip.target[start:stop], clip.target_rate, conditions,
                                         clip.rates, history, stop == n_target, lookahead, cumulative))  # fmt: skip

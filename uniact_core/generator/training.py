@@ -20,7 +20,7 @@ from uniact_core.dataset.noise import NoiseModel
 from uniact_core.errors import UniactInputError
 from uniact_core.generator.condition_vectors import ATTRIBUTE, VectorTable, add_to_embeddings, collate_vectors
 from uniact_core.generator.model import GeneratorSpec, MotionGenerator
-from uniact_core.generator.sequences import IGNORE, ClipTokens, Example, token_rates, window_examples
+from uniact_core.generator.sequences import IGNORE, ClipTokens, Example, drop_conditions, token_rates, window_examples
 from uniact_core.vocabulary import UnifiedVocabulary
 
 
@@ -41,6 +41,13 @@ class GeneratorTraining:
     data_boost: dict[str, int] = field(default_factory=dict)
     eval_steps: int = 250
     save_steps: int = 250
+    # share of the windows (and reference pairs) whose condition is replaced by an empty one, drawn
+    # per modality: the unconditional prompts of classifier-free guidance (recorded in the spec)
+    condition_dropout: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.condition_dropout < 1.0:  # NaN fails too
+            raise UniactInputError(f"--condition-dropout must be in [0, 1), got {self.condition_dropout}")
 
 
 def tokenize_dataset(vocab: UnifiedVocabulary, dataset: Dataset, split: str, target: str, log=print) -> list[ClipTokens]:
@@ -94,12 +101,13 @@ def build_examples(vocab, clips, pairs, spec: GeneratorSpec, config: GeneratorTr
         for _ in range(config.epochs_of_windows * boost):
             if spec.condition_layout == "aligned":  # same windows; timed codes interleaved (sequences.py)
                 examples += aligned_window_examples(vocab, spec.target_modality, clip, spec.window_seconds, rng, dropout,
-                                                    spec.lookahead_seconds, cumulative)  # fmt: skip
+                                                    spec.lookahead_seconds, cumulative, config.condition_dropout)  # fmt: skip
             else:
-                examples += window_examples(vocab, spec.target_modality, clip, spec.window_seconds, rng, dropout)
+                examples += window_examples(vocab, spec.target_modality, clip, spec.window_seconds, rng, dropout, config.condition_dropout)
     window = int(spec.window_seconds * 15)
     for noisy, clean in pairs:
-        examples.append(build_example(vocab, spec.target_modality, clean[:window], {spec.target_modality: noisy[:window]}, end=len(clean) <= window))
+        reference = drop_conditions({spec.target_modality: noisy[:window]}, config.condition_dropout, rng)
+        examples.append(build_example(vocab, spec.target_modality, clean[:window], reference, end=len(clean) <= window))
     order = rng.permutation(len(examples))
     return [examples[i] for i in order]
 
@@ -203,6 +211,7 @@ def train_generator(
         train_clips += tokenize_dataset(vocab, dataset, "train", spec.target_modality, log) * data_boost.get(str(Path(given)), 1)
         test_clips += tokenize_dataset(vocab, dataset, "test", spec.target_modality, log)
         pairs += reference_examples(vocab, dataset, "train", spec.target_modality, config.reference_share, rng)
+    spec.condition_dropout = config.condition_dropout
     if base_model:
         generator = MotionGenerator.from_base_model(base_model, vocab, spec, lora=lora, seed=config.seed)
     else:

@@ -19,12 +19,13 @@ def serve_command(
     lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Seconds of motion the server may run ahead of the client (inf: no pacing)."),
     max_sessions: int | None = typer.Option(None, "--max-sessions", help="Sessions served at once (default: measured, as many as stream in real time)."),
     idle_timeout: float = typer.Option(DEFAULT_IDLE_TIMEOUT, "--idle-timeout", help="Close a connection after this many seconds with nothing received or sent, freeing its slot (inf: never)."),
+    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W of instructions without a \"guidance\" field (1 or unset: none; docs/STREAMING.md)."),
 ) -> None:
     """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md);
     the same port serves the live viewer page at http://HOST:PORT/ (docs/VIEWER.md)."""
     from uniact_core.streaming.server import serve_command as run
 
-    run(host, port, model, token, allowed_root, chunk, lead, max_sessions, idle_timeout=idle_timeout)
+    run(host, port, model, token, allowed_root, chunk, lead, max_sessions, idle_timeout=idle_timeout, guidance=guidance)
 
 
 def client_command(

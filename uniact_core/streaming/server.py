@@ -108,6 +108,7 @@ class ServerConfig:
     # freed: one client that connects and stays silent held its slot forever (inf: never).
     idle_timeout: float = DEFAULT_IDLE_TIMEOUT
     temperature: float = 0.8
+    guidance: float | None = None  # classifier-free guidance of an instruction without a "guidance" field (None: none)
 
     @property
     def transport_max_size(self) -> int:
@@ -126,6 +127,9 @@ class ServerConfig:
         # the stream after its first frame; inf is the documented "no pacing".
         self.lead = limits.number(self.lead, "--lead", 0.0, None, allow_inf=True)
         self.temperature = limits.number(self.temperature, "--temperature", 0.0, 10.0)
+        from uniact_core.generator.sampling import check_guidance
+
+        self.guidance = check_guidance(self.guidance, "--guidance")
         self.idle_timeout = limits.number(self.idle_timeout, "--idle-timeout", 0.0, None, low_open=True, allow_inf=True)
         if self.max_sessions is not None and (isinstance(self.max_sessions, bool) or not isinstance(self.max_sessions, int)
                                               or not 1 <= self.max_sessions <= MAX_SESSIONS_CEILING):  # fmt: skip
@@ -624,7 +628,7 @@ class Session:
         self.event("started", id=instr.id, first_seq=self.seq, replaced=replaced, history=len(self.history),
                    server_time=time.monotonic())  # fmt: skip
         timing.mark("started_event")
-        tokens = server.token_stream(conditions, list(self.history), seconds, min_seconds, seed)
+        tokens = server.token_stream(conditions, list(self.history), seconds, min_seconds, seed, server.guidance(instr.fields))
         pending: list[int] = []
         first, reason = True, "complete"
         try:
@@ -768,7 +772,8 @@ class StreamServer:
             self._seed_lead(self.capacity)
             return self.capacity
         decoder = self.target.stream_decoder()
-        warm = self.pipeline.tokens(conditions, None, 4 / self.token_rate, 4 / self.token_rate, Sampling(self.config.temperature))
+        warm = self.pipeline.tokens(conditions, None, 4 / self.token_rate, 4 / self.token_rate,
+                                    Sampling(self.config.temperature, guidance=self.config.guidance))  # fmt: skip
         decoder.push(list(warm))  # first calls are slow (allocations, kernel selection): not the rate
         tokens = 0
         started = time.perf_counter()
@@ -778,7 +783,7 @@ class StreamServer:
         while time.perf_counter() - started < seconds:
             n = max(self.config.chunk, int(4 * self.token_rate))  # ~4 s of motion per prompt
             stream = self.pipeline.tokens(conditions, None, n / self.token_rate, n / self.token_rate,
-                                          Sampling(self.config.temperature, seed=seed))  # fmt: skip
+                                          Sampling(self.config.temperature, seed=seed, guidance=self.config.guidance))  # fmt: skip
             pending: list[int] = []
             for token in stream:
                 tokens += 1
@@ -871,7 +876,19 @@ class StreamServer:
         seed = fields.get("seed", 0)
         if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < 2**63:
             raise Violation("seed must be a non-negative integer")
+        self.guidance(fields)  # refused here, before the instruction starts
         return conditions, seconds, min_seconds, seed
+
+    def guidance(self, fields: dict[str, Any]) -> float | None:
+        """An instruction's classifier-free guidance weight: its ``guidance`` field, else ``--guidance``."""
+        from uniact_core.generator.sampling import check_guidance
+
+        if fields.get("guidance") is None:
+            return self.config.guidance
+        try:
+            return check_guidance(fields["guidance"])
+        except UniactInputError as exc:
+            raise Violation(str(exc)) from None
 
     def _seconds(self, value: Any, name: str, allow_zero: bool = False) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
@@ -880,10 +897,10 @@ class StreamServer:
             raise Violation(f"{name} must be in (0, {self.config.max_seconds:g}] s, got {value}")
         return float(value)
 
-    def token_stream(self, conditions, history: list[int], seconds: float, min_seconds: float, seed: int):
+    def token_stream(self, conditions, history: list[int], seconds: float, min_seconds: float, seed: int, guidance: float | None = None):
         from uniact_core.generator.sampling import Sampling
 
-        sampling = Sampling(temperature=self.config.temperature, seed=seed)
+        sampling = Sampling(temperature=self.config.temperature, seed=seed, guidance=guidance)
         hist = np.asarray(history, dtype=np.int64) if history else None
         return self.pipeline.tokens(conditions, hist, seconds, min_seconds, sampling)
 
@@ -1149,6 +1166,7 @@ def serve_command(
     chunk: int = 2,
     lead: float = DEFAULT_LEAD,
     max_sessions: int | None = None,
+    guidance: float | None = None,
     idle_timeout: float = DEFAULT_IDLE_TIMEOUT,
 ) -> None:
     import torch
@@ -1157,7 +1175,7 @@ def serve_command(
     torch.set_num_threads(1)  # inference is serialized under one lock: one thread avoids oversubscription
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     config = ServerConfig(host=host, port=port, token=token or os.environ.get("UNIACT_SERVE_TOKEN") or None,
-                          allowed_root=allowed_root, chunk=chunk, lead=lead, max_sessions=max_sessions,
+                          allowed_root=allowed_root, chunk=chunk, lead=lead, max_sessions=max_sessions, guidance=guidance,
                           idle_timeout=idle_timeout)  # fmt: skip
     server = load_server(model, config)
     if max_sessions is None:
