@@ -58,6 +58,7 @@ def eval_generation_command(
     held_out: list[str] = typer.Option([], "--held-out", help="Also evaluate a held-out instruction set a plugin ships, e.g. paraphrases (repeatable; with --modalities none, only it)."),
     held_out_template: bool = typer.Option(True, "--held-out-template/--no-held-out-template", help="Also generate each held-out class from a dataset (template) text: the phrasing's cost (doubles the generations)."),
     guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W for every generator (1 or unset: none)."),
+    search: int = typer.Option(1, "--search", help="Verifier-guided decoding for every generator: N candidates per chunk (1: plain sampling; docs/MODELS.md)."),
 ) -> None:
     """The Table 1 analog: ground truth, a retrieval baseline and each generator, per modality."""
     from uniact_core.evaluation.generation import evaluate_generation, markdown, write_outputs
@@ -65,8 +66,9 @@ def eval_generation_command(
     from uniact_core.generator.sampling import check_guidance
 
     guidance = check_guidance(guidance, "--guidance")
+    from uniact_core.generator.search import check_search
 
-    models = {name: Path(path) for name, path in name_values(model or [f"ours={default_generator_dir()}"], "--model").items()}
+    search = check_search(search, "--search")
     trackers = name_values([t for t in tracker if "=" in t], "--tracker")
     plain = [t for t in tracker if "=" not in t]
     if len(plain) > 1:
@@ -74,10 +76,11 @@ def eval_generation_command(
 
         raise UniactInputError(f"--tracker names {len(plain)} default trackers ({', '.join(plain)}); give one, and MODALITY=NAME for the rest")
     chosen = ({"": plain[0]} if plain else {}) | trackers if trackers else (plain[0] if plain else None)
+    models = {name: Path(path) for name, path in name_values(model or [f"ours={default_generator_dir()}"], "--model").items()}
     result = evaluate_generation(data, models, evaluator, clips, seconds, replications, seed, chosen,
                                  tuple(m for m in modalities.split(",") if m), progress=typer.echo, resume=resume,
                                  mm_instructions=mm_instructions, mm_repeats=mm_repeats, held_out=tuple(held_out),
-                                 held_out_template=held_out_template, guidance=guidance)  # fmt: skip
+                                 held_out_template=held_out_template, guidance=guidance, search=search)  # fmt: skip
     write_outputs(result, json_out, md_out)
     typer.echo(markdown(result))
 

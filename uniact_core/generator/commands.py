@@ -98,6 +98,8 @@ def generate_command(
     seed: int = typer.Option(0, "--seed"),
     temperature: float = typer.Option(0.8, "--temperature"),
     guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W: logits = uncond + W (cond - uncond); 1 or unset: none (docs/MODELS.md, \"Generator v6\")."),
+    search: int = typer.Option(1, "--search", help="Verifier-guided decoding: N candidate continuations per chunk, the one the instruction's verifiers score best kept (1: plain sampling; docs/MODELS.md, \"Verifier-guided search\")."),
+    search_weight: list[str] = typer.Option([], "--search-weight", help="MODALITY=W: that modality's verifier weight in the search (default 1; 0: not scored; repeatable)."),
     out: Path = typer.Option(..., "--out", help="Where to write the MotionClip (.npz, 30 fps)."),
     render: Path | None = typer.Option(None, "--render", help="Also render it (.mp4, .gif or .png)."),
 ) -> None:
@@ -119,6 +121,10 @@ def generate_command(
         seconds = limits.number(seconds, "--seconds", 0.0, MAX_GENERATE_SECONDS, low_open=True)
     temperature = limits.number(temperature, "--temperature", 0.0, MAX_TEMPERATURE)
     guidance = check_guidance(guidance, "--guidance")
+    from uniact_core.generator.search import Search, check_search, weights_of
+
+    search = check_search(search, "--search")
+    weights = weights_of(search_weight)
     check_output(out)
     if render is not None:
         check_output(render, RENDER_SUFFIXES)
@@ -133,7 +139,8 @@ def generate_command(
 
     def run(conditions: dict[str, np.ndarray]) -> tuple[MotionClip, Timing, int]:
         timing = Timing()
-        return pipeline.generate(conditions, seconds=seconds, sampling=sampling, timing=timing), timing, timing.tokens
+        guided = Search(search, {m: raws[m] for m in conditions}, weights) if search > 1 else None
+        return pipeline.generate(conditions, seconds=seconds, sampling=sampling, timing=timing, search=guided), timing, timing.tokens
 
     started = time.perf_counter()
     conditions = encode_instructions(generator, raws)

@@ -70,8 +70,15 @@ class Pipeline:
         min_seconds: float = 0.0,
         sampling: Sampling | None = None,
         timing: Timing | None = None,
+        search=None,
     ) -> Iterator[int]:
-        """Local target codes for ``conditions`` (local codes per modality), after ``history``."""
+        """Local target codes for ``conditions`` (local codes per modality), after ``history``.
+        ``search``: a :class:`~uniact_core.generator.search.Search` (verifier-guided decoding);
+        one that changes nothing (one candidate, no verifier) is plain sampling, bit for bit."""
+        if search is not None and search.active():
+            from uniact_core.generator.search import SearchTokens
+
+            return SearchTokens(self, conditions, search, history, seconds, min_seconds, sampling, timing)
         if self.timed(conditions):
             return generate_conditioned(self.generator, conditions, self.rates, self.token_rate, history, seconds, sampling, timing)
         n = max(1, round((seconds or self.generator.spec.max_seconds) * self.token_rate))
@@ -81,6 +88,8 @@ class Pipeline:
         """The next chunk of codes to decode (empty: the motion ended). The extension point for a
         search over continuations (module docstring); ``decoder`` is the stream's decoder, at the
         state the chunk continues from."""
+        if hasattr(tokens, "next_chunk"):  # a search chooses among continuations (search.py)
+            return tokens.next_chunk(decoder, self.chunk)
         return list(itertools.islice(tokens, self.chunk))
 
     def stream(self, conditions: dict[str, np.ndarray], decoder=None, **options) -> Iterator[np.ndarray]:

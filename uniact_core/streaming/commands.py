@@ -20,12 +20,13 @@ def serve_command(
     max_sessions: int | None = typer.Option(None, "--max-sessions", help="Sessions served at once (default: measured, as many as stream in real time)."),
     idle_timeout: float = typer.Option(DEFAULT_IDLE_TIMEOUT, "--idle-timeout", help="Close a connection after this many seconds with nothing received or sent, freeing its slot (inf: never)."),
     guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W of instructions without a \"guidance\" field (1 or unset: none; docs/STREAMING.md)."),
+    search: int = typer.Option(1, "--search", help="Verifier-guided decoding: N candidates per chunk for instructions without a \"search\" field (1: none; docs/STREAMING.md)."),
 ) -> None:
     """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md);
     the same port serves the live viewer page at http://HOST:PORT/ (docs/VIEWER.md)."""
     from uniact_core.streaming.server import serve_command as run
 
-    run(host, port, model, token, allowed_root, chunk, lead, max_sessions, idle_timeout=idle_timeout, guidance=guidance)
+    run(host, port, model, token, allowed_root, chunk, lead, max_sessions, idle_timeout=idle_timeout, guidance=guidance, search=search)
 
 
 def client_command(

@@ -109,6 +109,7 @@ class ServerConfig:
     idle_timeout: float = DEFAULT_IDLE_TIMEOUT
     temperature: float = 0.8
     guidance: float | None = None  # classifier-free guidance of an instruction without a "guidance" field (None: none)
+    search: int = 1  # verifier-guided decoding, candidates per chunk, of an instruction without a "search" field (1: none)
 
     @property
     def transport_max_size(self) -> int:
@@ -127,10 +128,13 @@ class ServerConfig:
         # the stream after its first frame; inf is the documented "no pacing".
         self.lead = limits.number(self.lead, "--lead", 0.0, None, allow_inf=True)
         self.temperature = limits.number(self.temperature, "--temperature", 0.0, 10.0)
+        self.idle_timeout = limits.number(self.idle_timeout, "--idle-timeout", 0.0, None, low_open=True, allow_inf=True)
         from uniact_core.generator.sampling import check_guidance
 
         self.guidance = check_guidance(self.guidance, "--guidance")
-        self.idle_timeout = limits.number(self.idle_timeout, "--idle-timeout", 0.0, None, low_open=True, allow_inf=True)
+        from uniact_core.generator.search import check_search
+
+        self.search = check_search(self.search, "--search")
         if self.max_sessions is not None and (isinstance(self.max_sessions, bool) or not isinstance(self.max_sessions, int)
                                               or not 1 <= self.max_sessions <= MAX_SESSIONS_CEILING):  # fmt: skip
             raise UniactInputError(f"--max-sessions must be an integer in [1, {MAX_SESSIONS_CEILING}], got {self.max_sessions!r}")
@@ -612,7 +616,8 @@ class Session:
         timing.mark("notice", instr.noticed or picked)  # an idle worker sees it when it picks it up
         timing.mark("boundary", picked)
         try:
-            conditions, seconds, min_seconds, seed = server.prepare(instr.fields, timing)
+            raws: dict[str, Any] = {}  # the raw conditions, for a search's verifiers
+            conditions, seconds, min_seconds, seed = server.prepare(instr.fields, timing, raws)
         except (UniactError, ValueError, TypeError, KeyError, OverflowError, MemoryError, OSError, RuntimeError) as exc:
             # MemoryError too: an input that slips past the size checks ends its instruction with
             # an error, never the session's worker (which would leave the client unanswered); so
@@ -628,7 +633,8 @@ class Session:
         self.event("started", id=instr.id, first_seq=self.seq, replaced=replaced, history=len(self.history),
                    server_time=time.monotonic())  # fmt: skip
         timing.mark("started_event")
-        tokens = server.token_stream(conditions, list(self.history), seconds, min_seconds, seed, server.guidance(instr.fields))
+        tokens = server.token_stream(conditions, list(self.history), seconds, min_seconds, seed, server.guidance(instr.fields),
+                                     server.search(instr.fields, raws))  # fmt: skip
         pending: list[int] = []
         first, reason = True, "complete"
         try:
@@ -845,10 +851,12 @@ class StreamServer:
             raise Violation(f"{what}: cannot open {shown(value)!r}: {path_problem(exc) or type(exc).__name__}") from None
         return path
 
-    def prepare(self, fields: dict[str, Any], timing: InstructionTiming | None = None) -> tuple[dict[str, np.ndarray], float, float, int]:
+    def prepare(self, fields: dict[str, Any], timing: InstructionTiming | None = None,
+                raws: dict[str, Any] | None = None) -> tuple[dict[str, np.ndarray], float, float, int]:  # fmt: skip
         """An ``instruct`` message → conditions: each field a modality declares is read by that
         modality's plugin (``from_message``), which refuses what it cannot take in one line.
-        ``timing`` gets the ``encode_lock`` and ``encode`` stage marks."""
+        ``timing`` gets the ``encode_lock`` and ``encode`` stage marks; ``raws``, when given, each
+        modality's raw condition (what a search's verifiers score against)."""
         cfg = self.config
         conditions: dict[str, np.ndarray] = {}
         lock_waited = 0.0
@@ -859,6 +867,8 @@ class StreamServer:
                 continue
             tokenizer = self.generator.condition_tokenizer(modality)
             raw = tokenizer.from_message(value, MessageContext(field_name, self._path, cfg))
+            if raws is not None:
+                raws[modality] = raw
             if tokenizer.is_text:  # text encoding shares the model's thread budget (as generation)
                 waiting = time.monotonic()
                 with self.model_lock:
@@ -877,7 +887,20 @@ class StreamServer:
         if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < 2**63:
             raise Violation("seed must be a non-negative integer")
         self.guidance(fields)  # refused here, before the instruction starts
+        self.search(fields, {})
         return conditions, seconds, min_seconds, seed
+
+    def search(self, fields: dict[str, Any], raws: dict[str, Any]):
+        """An instruction's verifier-guided search (its ``search`` field, else ``--search``) over
+        ``raws``; None when it is 1 (plain sampling)."""
+        from uniact_core.generator.search import Search, check_search
+
+        n = self.config.search if fields.get("search") is None else fields["search"]
+        try:
+            n = check_search(n)
+        except UniactInputError as exc:
+            raise Violation(str(exc)) from None
+        return Search(n, raws) if n > 1 else None
 
     def guidance(self, fields: dict[str, Any]) -> float | None:
         """An instruction's classifier-free guidance weight: its ``guidance`` field, else ``--guidance``."""
@@ -897,12 +920,13 @@ class StreamServer:
             raise Violation(f"{name} must be in (0, {self.config.max_seconds:g}] s, got {value}")
         return float(value)
 
-    def token_stream(self, conditions, history: list[int], seconds: float, min_seconds: float, seed: int, guidance: float | None = None):
+    def token_stream(self, conditions, history: list[int], seconds: float, min_seconds: float, seed: int, guidance: float | None = None,
+                     search=None):  # fmt: skip
         from uniact_core.generator.sampling import Sampling
 
         sampling = Sampling(temperature=self.config.temperature, seed=seed, guidance=guidance)
         hist = np.asarray(history, dtype=np.int64) if history else None
-        return self.pipeline.tokens(conditions, hist, seconds, min_seconds, sampling)
+        return self.pipeline.tokens(conditions, hist, seconds, min_seconds, sampling, search=search)
 
     # -- connections ------------------------------------------------------------------------------
     def _authorized_header(self, websocket) -> bool | None:
@@ -1168,6 +1192,7 @@ def serve_command(
     max_sessions: int | None = None,
     guidance: float | None = None,
     idle_timeout: float = DEFAULT_IDLE_TIMEOUT,
+    search: int = 1,
 ) -> None:
     import torch
     import typer
@@ -1176,7 +1201,7 @@ def serve_command(
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     config = ServerConfig(host=host, port=port, token=token or os.environ.get("UNIACT_SERVE_TOKEN") or None,
                           allowed_root=allowed_root, chunk=chunk, lead=lead, max_sessions=max_sessions, guidance=guidance,
-                          idle_timeout=idle_timeout)  # fmt: skip
+                          idle_timeout=idle_timeout, search=search)  # fmt: skip
     server = load_server(model, config)
     if max_sessions is None:
         capacity = server.measure_capacity()
