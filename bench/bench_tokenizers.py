@@ -12,8 +12,9 @@ token × tokens per second), spent by a linear code (:class:`LinearCode`: princi
 the training blocks, uniformly quantised) and by a retrieval code (:class:`RetrievalCode`:
 training poses), and the per-frame nearest training pose, all fitted on the train splits of every
 ``--data`` with each dataset the same weight (as the tokenizer's ``--share 0.5 --share 0.5``).
-Reconstruction: joint RMSE (rad), MPJPE (cm, root-relative, FK of the core
-model), joint-velocity error (rad/s), codebook usage and perplexity. Robustness (the kinematic
+Reconstruction: joint RMSE (rad) and the share of its square that is one constant offset per
+joint over the clip (a pose the code cannot reach rather than motion it blurs), MPJPE (cm,
+root-relative, FK of the core model), joint-velocity error (rad/s), codebook usage and perplexity. Robustness (the kinematic
 half of the paper's Table 2): the noise model at ×1, ×2, ×4, ×8; error of the noisy input vs the
 clean reference, and of FSQ(noisy) vs the clean reference. Speed: encode/decode real-time
 factor, and per-chunk latency of the causal decoder for 1- and 4-token chunks. With
@@ -51,8 +52,12 @@ def errors(kin: G1Kinematics, ref: np.ndarray, out: np.ndarray) -> dict[str, flo
     pos_ref, _ = kin.forward(ref, on_floor=True)
     pos_out, _ = kin.forward(out, on_floor=True)
     vel = np.abs(np.gradient(ref, 1 / 30, axis=0) - np.gradient(out, 1 / 30, axis=0)).mean()
+    error = out - ref
+    squared = float((error**2).mean())
     return {
-        "joint_rmse_rad": float(np.sqrt(((ref - out) ** 2).mean())),
+        "joint_rmse_rad": float(np.sqrt(squared)),
+        # how much of the squared error is one constant offset per joint over the clip
+        "offset_share": float((error.mean(axis=0) ** 2).mean() / squared) if squared > 0 else 0.0,
         "mpjpe_cm": 100 * mpjpe(pos_ref, pos_out),
         "vel_err_rad_s": float(vel),
     }
@@ -395,19 +400,19 @@ def markdown(results: list[dict], title: str = "held-out clips", baseline: dict 
     if peer_scores and baseline:
         lines += [f"### Peers on the same bits ({title})", "", peer_markdown(results, baseline, peer_scores, bits_per_second or 0.0), ""]
     lines += [f"### Reconstruction ({title})", "",
-              "| tokenizer | codes | ds | joint RMSE (rad) | MPJPE (cm) | vel. err (rad/s) | output / input std (rad) | codes used | perplexity |",
-              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+              "| tokenizer | codes | ds | joint RMSE (rad) | offset share | MPJPE (cm) | vel. err (rad/s) | output / input std (rad) | codes used | perplexity |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
     if baseline:
-        lines.append(f"| mean pose of each clip | – | – | {baseline['joint_rmse_rad']:.4f} | {baseline['mpjpe_cm']:.2f} | "
+        lines.append(f"| mean pose of each clip | – | – | {baseline['joint_rmse_rad']:.4f} | 0 | {baseline['mpjpe_cm']:.2f} | "
                      f"{baseline['vel_err_rad_s']:.3f} | 0 / {baseline['input_std_rad']:.3f} | – | – |")  # fmt: skip
     for k, m in (linear or {}).items():
         lines.append(f"| linear: {k} numbers per frame (PCA of the train split) | – | – | {m['joint_rmse_rad']:.4f} | "
-                     f"{m['mpjpe_cm']:.2f} | {m['vel_err_rad_s']:.3f} | – | – | – |")  # fmt: skip
+                     f"{m['offset_share']:.2f} | {m['mpjpe_cm']:.2f} | {m['vel_err_rad_s']:.3f} | – | – | – |")  # fmt: skip
     for r in results:
         m = r["reconstruction"]
         std = f"{m['output_std_rad']:.3f} / {baseline['input_std_rad']:.3f}" if baseline else f"{m['output_std_rad']:.3f}"
-        lines.append(f"| {_label(r)} {r['levels']} | {r['codes']} | {r['downsample']} | {m['joint_rmse_rad']:.4f} | {m['mpjpe_cm']:.2f} | "
-                     f"{m['vel_err_rad_s']:.3f} | {std} | {m['codes_used_pct']:.1f}% | {m['perplexity']:.0f} |")  # fmt: skip
+        lines.append(f"| {_label(r)} {r['levels']} | {r['codes']} | {r['downsample']} | {m['joint_rmse_rad']:.4f} | {m['offset_share']:.2f} | "
+                     f"{m['mpjpe_cm']:.2f} | {m['vel_err_rad_s']:.3f} | {std} | {m['codes_used_pct']:.1f}% | {m['perplexity']:.0f} |")  # fmt: skip
     if any(r.get("semantic") for r in results):
         lines += ["", "### What the evaluator sees (clips with a text)", "",
                   "| tokenizer | clips | FID vs originals ↓ | text R@1 of reconstructions ↑ | R@1 of the originals |", "|---|---:|---:|---:|---:|"]  # fmt: skip
