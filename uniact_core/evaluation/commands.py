@@ -24,13 +24,14 @@ def train_evaluator_command(
     max_frames: int = typer.Option(100, "--max-frames", help="Longest window the motion encoder sees (frames at 10 fps)."),
     threads: int = typer.Option(1, "--threads", help="torch threads while training."),
     eval_every: int = typer.Option(200, "--eval-every", help="Log test retrieval every N steps."),
-    modalities: str = typer.Option("text,music,trajectory", "--modalities", help="Clip kinds whose texts train it."),
+    modalities: str = typer.Option("", "--modalities", help="Clip kinds whose texts train it, comma-separated (default: every modality's evaluation category, text first)."),
 ) -> None:
     """Train the TMR-style text/motion evaluator (features for FID, R-precision, MM-Dist); resumable."""
     from uniact_core.evaluation.evaluator import EvaluatorConfig, train_evaluator
 
+    kinds = tuple(m.strip() for m in modalities.split(",") if m.strip())
     config = EvaluatorConfig(steps=steps, seed=seed, batch_size=batch_size, lr=lr, max_frames=max_frames, threads=threads,
-                             modalities=tuple(m.strip() for m in modalities.split(",") if m.strip()))  # fmt: skip
+                             **({"modalities": kinds} if kinds else {}))  # fmt: skip
     out = out or default_evaluator_dir()
     _, info = train_evaluator(data, out, config, log=typer.echo, eval_every=eval_every)
     test = info.get("test", {})

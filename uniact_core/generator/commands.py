@@ -86,7 +86,7 @@ def encode_instructions(generator, raws: dict[str, Any]) -> dict[str, np.ndarray
 
 def unseen_share(generator, text: str) -> float:
     """Share of an instruction's characters the demo model only knows as raw bytes."""
-    ids = generator.vocab.tokenizer("text").encode(text)
+    ids = generator.vocab.tokenizer(generator.vocab.text_modality).encode(text)
     return float(np.mean(ids < 256))
 
 

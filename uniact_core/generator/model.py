@@ -32,6 +32,7 @@ import torch
 from uniact_core.atomic import atomic_dir
 from uniact_core.errors import MissingCheckpointError, UniactInputError, VocabularyError
 from uniact_core.generator.condition_vectors import ConditionProjectors
+from uniact_core.target import MotionTarget
 from uniact_core.vocabulary import EOM, SOM, UnifiedVocabulary
 
 CONDITION_LAYOUTS = ("prefix", "aligned")
@@ -81,7 +82,8 @@ def checkpoint_vocabulary(path: str | os.PathLike, registry=None, meta: dict[str
     def accept(modality: str, tokenizer) -> str | None:
         return _weights_problem(tokenizer, recorded[modality], modality, source) if modality in recorded else None
 
-    required = ("text", meta.get("spec", {}).get("target_modality", "motion"))
+    text = next(r["name"] for r in meta["layout"]["ranges"] if r["kind"] == "text")
+    required = (text, meta.get("spec", {}).get("target_modality") or registry.target().name)
     return pinned_vocabulary(meta["layout"], registry, swaps, required, source, accept)
 
 
@@ -105,7 +107,9 @@ def check_tokenizers(vocab: UnifiedVocabulary, recorded: dict[str, dict[str, str
 
 @dataclass
 class GeneratorSpec:
-    target_modality: str = "motion"
+    # The modality it decodes into, a uniact_core.target.MotionTarget; None: the vocabulary's one
+    # motion target, fixed when the generator is built (and recorded in generator.json).
+    target_modality: str | None = None
     mode: str = "compact"  # "compact" (demo id map) or "full" (global ids are model ids)
     window_seconds: float = 10.0  # training window of music/trajectory conditions
     max_seconds: float = 12.0  # default cap for open-ended (text) generation
@@ -186,9 +190,14 @@ class MotionGenerator:
                  projectors: ConditionProjectors | None = None):  # fmt: skip
         if spec.mode == "compact":
             # The text ids this model has rows for; BPE over them (plus bytes) never leaves the map.
-            text = vocab.range_of("text")
+            name = vocab.text_modality
+            text = vocab.range_of(name)
             allowed = frozenset(int(i) for i in id_map.global_ids if text.start <= i < text.stop)
-            vocab = vocab.with_tokenizer("text", vocab.tokenizer("text").restricted(len(text), allowed))
+            vocab = vocab.with_tokenizer(name, vocab.tokenizer(name).restricted(len(text), allowed))
+        spec.target_modality = spec.target_modality or vocab.target_modality
+        if not isinstance(vocab.tokenizer(spec.target_modality), MotionTarget):
+            raise VocabularyError(f"the target modality {spec.target_modality!r} is not a motion target "
+                                  "(a uniact_core.target.MotionTarget: stream decoder, frame rate, frames per token)")  # fmt: skip
         self.vocab = vocab
         self.model = model
         self.id_map = id_map
@@ -235,7 +244,7 @@ class MotionGenerator:
         new_ids = np.array([i for r in vocab.ranges if r.kind in ("special", "delimiter", "codebook") for i in range(r.start, r.stop)])
         generator = torch.Generator().manual_seed(seed)
         with torch.no_grad():
-            text = vocab.range_of("text")
+            text = vocab.range_of(vocab.text_modality)
             for weight in {id(w): w for w in (model.get_input_embeddings().weight, model.get_output_embeddings().weight)}.values():
                 mean = weight[: text.stop].mean(0)
                 std = weight[: text.stop].std(0)

@@ -141,7 +141,7 @@ def window_examples(
                 if b > a:
                     conditions[modality] = codes[a:b]
         if texts and rng.random() >= text_dropout:
-            conditions["text"] = texts[int(rng.integers(len(texts)))]
+            conditions[vocab.text_modality] = texts[int(rng.integers(len(texts)))]
         if not conditions:
             continue
         conditions = drop_conditions(conditions, condition_dropout, rng)
@@ -260,7 +260,7 @@ def aligned_window_examples(
                 if b > a:
                     conditions[modality] = codes[a:b]
         if clip.texts and rng.random() >= text_dropout:
-            conditions["text"] = clip.texts[int(rng.integers(len(clip.texts)))]
+            conditions[vocab.text_modality] = clip.texts[int(rng.integers(len(clip.texts)))]
         if not conditions:
             continue
         conditions = drop_conditions(conditions, condition_dropout, rng)

@@ -66,8 +66,8 @@ def tokenize_dataset(vocab: UnifiedVocabulary, dataset: Dataset, split: str, tar
             inputs = vocab.tokenizer(modality).dataset_inputs(dataset, record)
             if not inputs:
                 continue
-            if modality == "text":
-                tokens.texts = [vocab.tokenizer("text").encode(t) for t in inputs]
+            if vocab.tokenizer(modality).is_text:
+                tokens.texts = [vocab.tokenizer(modality).encode(t) for t in inputs]
             else:
                 tokens.conditions[modality] = vocab.tokenizer(modality).encode(inputs[0])
         clips.append(tokens)
@@ -202,6 +202,7 @@ def train_generator(
     if unknown:
         raise UniactInputError(f"data boost for {', '.join(unknown)}, which is not among the datasets ({', '.join(map(str, data))})")
     datasets = [Dataset(d) for d in data]
+    spec.target_modality = spec.target_modality or vocab.target_modality  # the vocabulary's motion target
     rng = np.random.default_rng(config.seed)
     # several datasets (e.g. UA-Net-mini and the real corpus's walks) train one model: their train
     # splits together, and their test splits for the eval loss

@@ -749,6 +749,7 @@ class StreamServer:
         self.pipeline = Pipeline(generator)  # the one generation pipeline (uniact_core/generator/pipeline.py)
         # Message field → modality, as each condition's plugin declares it (the core names none).
         self.instruction_fields = {i.field: m for m in self.vocab.conditions if (i := self.vocab.tokenizer(m).instruction())}
+        self.text_field = next((f for f, m in self.instruction_fields.items() if self.vocab.tokenizer(m).is_text), None)
         self.model_lock = threading.Lock()
         # The lead over the client's playhead, shared by the sessions (they share the model lock,
         # so one's production time is the others' wait): measured, or fixed at --lead.
@@ -770,8 +771,9 @@ class StreamServer:
         decoder pushes, frame packing) run for ``seconds``; see :class:`Capacity`."""
         from uniact_core.generator.sampling import Sampling
 
-        text = self.vocab.tokenizer("text").encode("walk forward and wave") if "text" in self.vocab.modalities else None
-        conditions = {"text": text} if text is not None else {}
+        name = self.vocab.text_modality
+        text = self.vocab.tokenizer(name).encode("walk forward and wave") if name in self.vocab.modalities else None
+        conditions = {name: text} if text is not None else {}
         measured = _CAPACITY_CACHE.setdefault(self.generator, {})
         if self.config.chunk in measured:  # one measurement per model and process (tests start many servers)
             self.capacity = measured[self.config.chunk]
@@ -1076,9 +1078,9 @@ class StreamServer:
             session.report_playhead(float(played))
             return None
         if kind == "instruct":
-            text = data.get("text")
+            text = data.get(self.text_field) if self.text_field else None
             if isinstance(text, str) and len(text) > cfg.max_text_chars:  # cheap checks before queueing
-                return self._error(session, f"text has {len(text)} characters; the limit is {cfg.max_text_chars}")
+                return self._error(session, f"{self.text_field} has {len(text)} characters; the limit is {cfg.max_text_chars}")
             if "cut" in data and not isinstance(data["cut"], bool):
                 return self._error(session, f'"cut" must be true or false, got {data["cut"]!r}')
             instr = Instruction(next(self._instr_ids), data, time.monotonic())
