@@ -155,7 +155,8 @@ def generator(trained):
 @pytest.fixture
 def make_server(generator):
     """``make(**ServerConfig options)`` starts a real StreamServer on a free loopback port; all are shut down after."""
-    from uniact_core.streaming.server import ServerConfig, StreamServer
+    from uniact_core.streaming.config import ServerConfig
+    from uniact_core.streaming.server import StreamServer
 
     servers: list = []
 

@@ -32,8 +32,11 @@ from websockets.sync.client import connect
 from uniact_core import limits
 from uniact_core.errors import UniactError, UniactInputError
 from uniact_core.motion import MotionClip
+from uniact_core.streaming.capacity import CAPACITY_HEADROOM, Capacity
+from uniact_core.streaming.config import ServerConfig
 from uniact_core.streaming.protocol import unpack_frame
-from uniact_core.streaming.server import CAPACITY_HEADROOM, Capacity, ServerConfig, Session, StreamServer
+from uniact_core.streaming.server import StreamServer
+from uniact_core.streaming.session import Session
 
 JUMP_BOUND = 0.5  # rad per 30 fps frame, as in tests/test_streaming.py (the docs' promise)
 WAVE = MotionClip(np.zeros((30, 29), dtype=np.float32), 30.0)
@@ -417,7 +420,7 @@ def offline_server(generator):
 def test_property_any_instruction_is_prepared_or_refused_in_one_line(offline_server, fields):
     before = rss_peak_mb()
     try:
-        conditions, seconds, _, seed = offline_server.prepare(fields)
+        conditions, seconds, _, seed = offline_server.conditions.prepare(fields)
     except REFUSED as exc:
         assert "\n" not in str(exc).strip() and str(exc).strip(), repr(exc)
         assert not isinstance(exc, RecursionError)

@@ -143,17 +143,19 @@ def test_aligned_timed_feeds_refuse_guidance(guided):
 def test_pipeline_and_server_take_a_guidance(guided):
     from uniact_core.generator.pipeline import generate
     from uniact_core.generator.sampling import Sampling
-    from uniact_core.streaming.server import ServerConfig, StreamServer, Violation
+    from uniact_core.streaming.config import ServerConfig
+    from uniact_core.streaming.messages import Violation
+    from uniact_core.streaming.server import StreamServer
 
     text = guided.vocab.tokenizer("text").encode("wave the left hand")
     clip = generate(guided, {"text": text}, seconds=2.0, sampling=Sampling(seed=0, guidance=2.5))
     assert clip.num_frames >= 2
     server = StreamServer(guided, ServerConfig(port=0, max_sessions=1, guidance=1.5))
-    assert server.guidance({}) == 1.5 and server.guidance({"guidance": 3}) == 3.0
+    assert server.conditions.guidance({}) == 1.5 and server.conditions.guidance({"guidance": 3}) == 3.0
     with pytest.raises(Violation, match="guidance"):
-        server.prepare({"text": "wave the left hand", "guidance": "strong"})
+        server.conditions.prepare({"text": "wave the left hand", "guidance": "strong"})
     with pytest.raises(Violation, match="guidance"):
-        server.prepare({"text": "wave the left hand", "guidance": -1})
+        server.conditions.prepare({"text": "wave the left hand", "guidance": -1})
     hist = list(range(10))
     assert list(server.token_stream({"text": text}, hist, 1.0, 1.0, 4, 2.5)) == list(
         server.pipeline.tokens({"text": text}, np.array(hist), 1.0, 1.0, Sampling(seed=4, guidance=2.5)))  # fmt: skip

@@ -368,8 +368,9 @@ def test_a_vq_target_trains_and_generates_with_no_core_change(vq_world, tmp_path
 def test_the_vq_stream_decoder_rewinds_and_streams_through_the_server(vq_world):
     from websockets.sync.client import connect
 
+    from uniact_core.streaming.config import ServerConfig
     from uniact_core.streaming.protocol import unpack_frame
-    from uniact_core.streaming.server import ServerConfig, StreamServer
+    from uniact_core.streaming.server import StreamServer
 
     _, _, _, generator = vq_world
     target = generator.vocab.tokenizer(generator.spec.target_modality)

@@ -237,14 +237,15 @@ def test_search_option_is_checked():
 def test_server_instruction_field(hand):
     """``search`` in an instruct message: checked before the instruction starts, then the token stream
     the session decodes is the search's (scored through a decoder of its own)."""
-    from uniact_core.streaming.server import ServerConfig, StreamServer
+    from uniact_core.streaming.config import ServerConfig
+    from uniact_core.streaming.server import StreamServer
 
     registry, verifier, generator = hand
     server = StreamServer(generator, ServerConfig())
     with pytest.raises(Exception, match="search must be a whole number"):
-        server.prepare({"text": "wave the left hand", "search": 0})
-    assert server.search({}, {}) is None and server.search({"search": 1}, {}) is None
-    search = server.search({"search": 3}, {"hand": "left"})
+        server.conditions.prepare({"text": "wave the left hand", "search": 0})
+    assert server.conditions.search({}, {}) is None and server.conditions.search({"search": 1}, {}) is None
+    search = server.conditions.search({"search": 3}, {"hand": "left"})
     assert search.n == 3
     search.registry = registry  # the test-only verifier lives in this registry, not the loaded plugins
     conditions = {"hand": generator.vocab.tokenizer("hand").encode("left")}

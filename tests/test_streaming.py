@@ -20,8 +20,9 @@ from websockets.sync.client import connect
 
 from uniact_core.errors import UniactInputError
 from uniact_core.streaming.client import MotionCache, Player, StreamClient
+from uniact_core.streaming.config import ServerConfig
 from uniact_core.streaming.protocol import FRAME_HEADER, pack_frame, unpack_frame
-from uniact_core.streaming.server import ServerConfig, StreamServer
+from uniact_core.streaming.server import StreamServer
 
 JUMP_BOUND = 0.5  # rad, largest joint change between consecutive 30 fps frames while switching
 
@@ -500,7 +501,7 @@ def test_stop_cuts_the_queued_lead_settles_and_rests(make_server):
     """A stop voids the motion queued ahead of the playhead (with a 0.5 s lead, most of it), the
     robot decelerates from where it is and then holds one pose, without counting underruns; a
     new instruction then starts from that pose. What is played stays one seamless stream."""
-    from uniact_core.streaming.server import SETTLE_FRAMES
+    from uniact_core.streaming.seam import SETTLE_FRAMES
 
     server = make_server(lead=0.5, adaptive_lead=False, max_sessions=4)
     client = StreamClient(server.url).start()

@@ -114,7 +114,8 @@ def test_generate_takes_the_new_option_with_no_core_change(hand_world, tmp_path)
 
 def test_client_fields_and_server_parsing_come_from_the_plugin(hand_world, tmp_path):
     from uniact_core.streaming.client import instruction_fields
-    from uniact_core.streaming.server import ServerConfig, StreamServer
+    from uniact_core.streaming.config import ServerConfig
+    from uniact_core.streaming.server import StreamServer
 
     _, _, registry, generator = hand_world
     (tmp_path / "hand.json").write_text(json.dumps({"hand": "right"}))
@@ -122,9 +123,9 @@ def test_client_fields_and_server_parsing_come_from_the_plugin(hand_world, tmp_p
     assert list(fields) == ["hand-file"] and base64.b64decode(fields["hand-file"]["base64"]) == (tmp_path / "hand.json").read_bytes()
     server = StreamServer(generator, ServerConfig())
     assert "hand-file" in server.instruction_fields and "text" in server.instruction_fields
-    conditions, *_ = server.prepare({**fields, "seconds": 2})
+    conditions, *_ = server.conditions.prepare({**fields, "seconds": 2})
     np.testing.assert_array_equal(conditions["hand"], [1, 1, 1])
     with pytest.raises(Exception, match="hand-file: invalid base64"):
-        server.prepare({"hand-file": {"base64": "not base64!"}})
+        server.conditions.prepare({"hand-file": {"base64": "not base64!"}})
     with pytest.raises(Exception, match="file paths are disabled"):
-        server.prepare({"hand-file": {"path": "hand.json"}})
+        server.conditions.prepare({"hand-file": {"path": "hand.json"}})

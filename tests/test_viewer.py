@@ -16,7 +16,8 @@ TOKEN = "s3cret viewer;token"  # characters a cookie value cannot hold as such
 
 @pytest.fixture(scope="module")
 def server():
-    from uniact_core.streaming.server import ServerConfig, load_server
+    from uniact_core.streaming.config import ServerConfig
+    from uniact_core.streaming.server import load_server
 
     instance = load_server(None, ServerConfig(port=0, token=TOKEN, max_sessions=4))
     instance.start_in_thread(timeout=60)

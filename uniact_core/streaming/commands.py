@@ -24,9 +24,10 @@ def serve_command(
 ) -> None:
     """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md);
     the same port serves the live viewer page at http://HOST:PORT/ (docs/VIEWER.md)."""
-    from uniact_core.streaming.server import serve_command as run
+    from uniact_core.streaming.server import run_server
 
-    run(host, port, model, token, allowed_root, chunk, lead, max_sessions, idle_timeout=idle_timeout, guidance=guidance, search=search)
+    run_server(model, host=host, port=port, token=token, allowed_root=allowed_root, chunk=chunk, lead=lead,
+               max_sessions=max_sessions, idle_timeout=idle_timeout, guidance=guidance, search=search)  # fmt: skip
 
 
 def client_command(

@@ -14,9 +14,9 @@ Per instruction:
 * total delay — client sends the instruction → first 50 Hz tick that executes a frame of it
   (includes the ≤ ``lead`` s of old motion still ahead in the cache)
 
-``stages`` breaks the motion generation down (server ``STAGES``: noticing the instruction, the
-worker's token boundary, model-lock waits, prompt encoding, the ``started`` hand-off, prefill),
-median / p95 per stage in ms.
+``stages`` breaks the motion generation down (:data:`uniact_core.streaming.timing.STAGES`:
+noticing the instruction, the worker's token boundary, model-lock waits, prompt encoding, the
+``started`` hand-off, prefill), median / p95 per stage in ms.
 """
 
 from __future__ import annotations
@@ -74,7 +74,8 @@ def measure_chunk(generator, chunk: int, instructions: int, registry=None, track
     the measured production times with ``lead`` its ceiling, else fixed at ``lead``."""
     from uniact_core.plugins import get_registry
     from uniact_core.streaming.client import Player, StreamClient
-    from uniact_core.streaming.server import ServerConfig, StreamServer
+    from uniact_core.streaming.config import ServerConfig
+    from uniact_core.streaming.server import StreamServer
 
     registry = registry or get_registry()
     tracker, robot = make_tracker(registry, tracker)
