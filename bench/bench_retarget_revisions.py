@@ -16,7 +16,7 @@ import json
 from uniact_beyondmimic.evaluate import evaluate
 
 from uniact_core.dataset import Dataset
-from uniact_core.evaluation.tracking import pieces
+from uniact_core.evaluation.tracking.references import pieces
 
 
 def held_out_pieces(dataset: Dataset) -> dict[int, object]:

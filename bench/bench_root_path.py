@@ -29,7 +29,7 @@ import numpy as np
 
 def main() -> None:
     from uniact_core.dataset.format import Dataset
-    from uniact_core.evaluation.tracking import select_clips
+    from uniact_core.evaluation.tracking.references import select_clips
     from uniact_core.motion import MotionClip
     from uniact_core.plugins import get_registry
     from uniact_core.sim.metrics import root_path_error

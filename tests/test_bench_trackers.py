@@ -10,14 +10,9 @@ import pytest
 from conftest import run_cli, wave
 from conftest import wheel_available as _wheel_available
 
-from uniact_core.evaluation.tracking import (
-    CATEGORIES,
-    SETTINGS,
-    corrupt,
-    markdown,
-    through_fsq,
-    tracking_table,
-)
+from uniact_core.evaluation.tracking.references import CATEGORIES, SETTINGS, corrupt, through_fsq
+from uniact_core.evaluation.tracking.report import markdown
+from uniact_core.evaluation.tracking.table import tracking_table
 from uniact_core.motion import MotionClip
 from uniact_core.sim.metrics import PERFORMED_MPJPE_CM
 
@@ -180,7 +175,7 @@ def test_an_interrupted_benchmark_resumes_run_for_run(bench_inputs, table, monke
 
 def test_unseen_set_from_a_dataset_is_its_held_out_sources_only(tmp_path):
     from uniact_core.dataset.format import Sample, write_dataset
-    from uniact_core.evaluation.tracking import unseen_references
+    from uniact_core.evaluation.tracking.references import unseen_references
 
     rng = np.random.default_rng(0)
     samples, splits = [], {}

@@ -300,7 +300,7 @@ def build_app(registry=None) -> typer.Typer:
     from uniact_core.dataset.formats import export_command, import_command
     from uniact_core.dataset.real.command import data_real_command
     from uniact_core.evaluation.commands import eval_generation_command, eval_report_command, train_evaluator_command
-    from uniact_core.evaluation.tracking import bench_trackers_command
+    from uniact_core.evaluation.tracking.command import bench_trackers_command
     from uniact_core.generator.commands import generate_command, train_generator_command
     from uniact_core.instructions import with_instruction_options
     from uniact_core.plugins import get_registry

@@ -11,6 +11,7 @@ Quaternions are ``wxyz`` throughout, as in MuJoCo.
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
 
 import mujoco
@@ -205,6 +206,23 @@ class G1Kinematics:
         of BeyondMimic-style trackers); on the floor without a root."""
         sweep = self._sweep_for(dof_pos, root_pos, root_quat)
         return self._shape(sweep, sweep["points"][:, self._torso], sweep["xquat"][:, self._torso])
+
+
+_SHARED = threading.local()
+
+
+def shared_kinematics(body_names: Sequence[str] | None = None) -> G1Kinematics:
+    """This thread's :class:`G1Kinematics` for ``body_names`` (default: every body), built once.
+
+    For callers that only read FK: building one compiles the G1 model, which costs more than the
+    sweep of a short clip. Per thread, since an instance owns one ``MjData`` that every sweep
+    overwrites; the results are fresh arrays, so a later call never changes an earlier one's.
+    """
+    cache = _SHARED.__dict__.setdefault("by_names", {})
+    key = None if body_names is None else tuple(body_names)
+    if key not in cache:
+        cache[key] = G1Kinematics(key)
+    return cache[key]
 
 
 def position_sensitivity(dof_pos: Array, step: float = 1e-3) -> Array:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from uniact_core.g1_model import FOOT_SITES
-from uniact_core.kinematics import G1Kinematics
+from uniact_core.kinematics import shared_kinematics
 from uniact_core.rotations import rotate_xy, yaw_of, yaw_quat
 
 
@@ -65,7 +65,7 @@ def kinematic_root(dof_pos: np.ndarray, start_xy=(0.0, 0.0), start_yaw: float = 
     the pelvis upright, or with ``tilt`` (``[N, 4]`` wxyz, roll and pitch only) where a captured
     motion has it."""
     dof_pos = np.asarray(dof_pos, dtype=np.float64)
-    kin = G1Kinematics(body_names=FOOT_SITES)
+    kin = shared_kinematics(FOOT_SITES)
     feet, quats = kin.forward(dof_pos, root_pos=np.zeros(3), root_quat=np.array([1.0, 0, 0, 0]) if tilt is None else tilt)
     stance = lower_foot(feet)
     yaw = yaw_from_stance(yaw_of(quats), stance, start_yaw)
@@ -108,7 +108,7 @@ def walked_root(dof_pos: np.ndarray, start_xy=(0.0, 0.0), start_yaw: float = 0.0
     saved with this root is drawn, scored and tracked along the path it implies.
     """
     dof_pos = np.asarray(dof_pos, dtype=np.float64)
-    grounded, _ = G1Kinematics().ground_root(dof_pos)
+    grounded, _ = shared_kinematics().ground_root(dof_pos)
     walked, yaw = kinematic_root(dof_pos, start_xy=start_xy, start_yaw=start_yaw)
     root = np.array(grounded, dtype=np.float64)
     root[:, :2] = walked[:, :2]

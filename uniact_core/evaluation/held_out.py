@@ -25,7 +25,6 @@ default stance held still (the checks' floor).
 
 from __future__ import annotations
 
-from functools import cache
 from typing import Any
 
 import numpy as np
@@ -43,11 +42,10 @@ _BODIES = ("left_shoulder_pitch_link", "right_shoulder_pitch_link", "left_wrist_
 PROTOTYPE_CLIPS = 12  # clips per class prototype: enough for a stable mean, few enough to featurize quickly
 
 
-@cache
 def _kinematics():
-    from uniact_core.kinematics import G1Kinematics
+    from uniact_core.kinematics import shared_kinematics
 
-    return G1Kinematics(_BODIES)
+    return shared_kinematics(_BODIES)
 
 
 def limb_activity(clip: MotionClip) -> dict[str, float]:

@@ -12,7 +12,9 @@ text-to-motion code) and take features from :class:`uniact_core.evaluation.Evalu
 
 Task metrics: :func:`root_rmse` and :func:`net_heading_change` (trajectory), :func:`genre_score`
 and :func:`beat_align_score` (music, ↑), :func:`mpjpe_clips` / :func:`velocity_error_clips` (m,
-m/s; the paper's tables show cm, cm/s) and :func:`is_success` / :func:`success_rate`;
+m/s; the paper's tables show cm, cm/s; on body positions :func:`mpjpe_per_frame` /
+:func:`body_velocity_error`, which the judge's :mod:`uniact_core.sim.metrics` reports too) and
+:func:`is_success` / :func:`success_rate`;
 :func:`bootstrap` intervals over clips for the per-clip ones. Exact definitions: ``docs/EVALUATION.md``.
 
 Everything is numpy; every random choice takes an explicit seed.
@@ -295,15 +297,19 @@ def genre_accuracy(features: Any, genres: Sequence[str], reference_features: Any
 # -- Body-position errors ----------------------------------------------------------------------
 
 
-_KIN: dict[str, Any] = {}
+def pelvis_frame_positions(dof_pos: Array, kinematics=None) -> Array:
+    """Body positions ``[N, B, 3]`` (m) of joint angles ``[N, 29]`` relative to the pelvis, in the
+    pelvis frame, by G1 FK (default: this thread's :func:`~uniact_core.kinematics.shared_kinematics`).
 
+    FK with the pelvis upright at the origin gives the pelvis frame directly: the same as rotating
+    a tracked robot's world positions back by its ``root_quat``, without the robot's root.
+    """
+    if kinematics is None:
+        from uniact_core.kinematics import shared_kinematics
 
-def _kinematics():
-    if "g1" not in _KIN:
-        from uniact_core.kinematics import G1Kinematics
-
-        _KIN["g1"] = G1Kinematics()
-    return _KIN["g1"]
+        kinematics = shared_kinematics()
+    pos, _ = kinematics.forward(np.asarray(dof_pos, dtype=np.float64))
+    return pos - pos[:, :1]
 
 
 def body_positions_local(clip: MotionClip, kinematics=None) -> Array:
@@ -312,11 +318,22 @@ def body_positions_local(clip: MotionClip, kinematics=None) -> Array:
     Clips with ``root_quat`` (tracked robots) are rotated back into their own pelvis frame, so a
     turned or tilted robot is compared by its posture; root-less references have an upright pelvis.
     """
-    kin = kinematics or _kinematics()
-    # FK with the pelvis upright at the origin gives positions in the pelvis frame directly: the
-    # same as rotating a tracked robot's world positions back by its root_quat.
-    pos, _ = kin.forward(clip.dof_pos.astype(np.float64))
-    return pos - pos[:, :1]
+    return pelvis_frame_positions(clip.dof_pos, kinematics)
+
+
+def mpjpe_per_frame(pred_local: Array, ref_local: Array) -> Array:
+    """MPJPE (m) of each frame ``[N]``: mean distance over bodies of pelvis-frame positions
+    ``[N, B, 3]`` (:func:`pelvis_frame_positions`); their mean is :func:`uniact_core.kinematics.mpjpe`."""
+    return np.linalg.norm(pred_local - ref_local, axis=-1).mean(axis=-1)
+
+
+def body_velocity_error(pred_local: Array, ref_local: Array, fps: float) -> float:
+    """Body-velocity error (m/s, ↓) of pelvis-frame positions ``[N, B, 3]`` at ``fps``: mean over
+    frames and bodies of ``|v_pred - v_ref|``, ``v`` by ``np.gradient``; 0 below two frames."""
+    if len(pred_local) < 2:
+        return 0.0
+    dt = 1.0 / fps
+    return float(np.linalg.norm(np.gradient(pred_local, dt, axis=0) - np.gradient(ref_local, dt, axis=0), axis=-1).mean())
 
 
 def _aligned(pred: MotionClip, ref: MotionClip) -> tuple[MotionClip, MotionClip, int]:
@@ -337,18 +354,17 @@ def mpjpe_clips(pred: MotionClip, ref: MotionClip, kinematics=None) -> float:
 
 
 def velocity_error_clips(pred: MotionClip, ref: MotionClip, kinematics=None) -> float:
-    """Body-velocity error (m/s, ↓): mean over frames and bodies of ``|v_pred - v_ref|``.
+    """Body-velocity error (m/s, ↓) of two clips (:func:`body_velocity_error` of their
+    :func:`body_positions_local`); ×100 for the paper's "Error vel." in cm/s.
 
-    ``v`` is the finite-difference (``np.gradient``) velocity of the pelvis-relative body
-    positions of :func:`body_positions_local`; ×100 for the paper's "Error vel." in cm/s.
+    ``pred`` is resampled to ``ref.fps``; both are cut to the shorter.
     """
     pred, ref, n = _aligned(pred, ref)
     if n < 2:
         return 0.0
     a = body_positions_local(pred, kinematics)[:n]
     b = body_positions_local(ref, kinematics)[:n]
-    dt = 1.0 / ref.fps
-    return float(np.linalg.norm(np.gradient(a, dt, axis=0) - np.gradient(b, dt, axis=0), axis=-1).mean())
+    return body_velocity_error(a, b, ref.fps)
 
 
 # -- Success -----------------------------------------------------------------------------------

@@ -8,9 +8,9 @@ import os
 import numpy as np
 
 from uniact_core.atomic import save_npz
-from uniact_core.kinematics import G1Kinematics, mpjpe
+from uniact_core.evaluation.metrics import body_velocity_error, mpjpe_per_frame, pelvis_frame_positions
+from uniact_core.kinematics import mpjpe
 from uniact_core.motion import MotionClip
-from uniact_core.rotations import quat_to_mat
 from uniact_core.tracker import TrackResult
 
 #: A run *performed* its reference when it did not fall and its MPJPE against the original (clean)
@@ -33,33 +33,24 @@ def track_clip(judge, clip: MotionClip, seed: int | None = 0) -> tuple[TrackResu
 
 
 def metrics(result: TrackResult, ref: MotionClip) -> dict[str, np.ndarray | float]:
+    """``result`` against ``ref`` (at the control rate, from its first frame): joint error and joint
+    velocity error per frame (rad, rad/s), MPJPE (cm, overall and per frame) and body velocity
+    error (cm/s) by :mod:`uniact_core.evaluation.metrics`."""
     n = len(result.dof_pos)
     fps = ref.fps
     q_ref = ref.dof_pos[:n].astype(np.float64)
     v_ref = ref.dof_vel()[:n].astype(np.float64)
     v = np.gradient(result.dof_pos, 1.0 / fps, axis=0) if n > 1 else np.zeros_like(result.dof_pos)
-    kin = G1Kinematics()
-    robot_pos, _ = kin.forward(result.dof_pos, result.root_pos, result.root_quat)
-    ref_pos, _ = kin.forward(q_ref, on_floor=True)
-    # root-relative positions in each one's pelvis frame (reference pelvis upright; robot: rotate back)
-    rel = robot_pos - robot_pos[:, :1]
-    rot = np.stack([quat_to_mat(q) for q in result.root_quat])
-    rel_local = np.einsum("nji,nbj->nbi", rot, rel)
-    ref_rel = ref_pos - ref_pos[:, :1]
-    per_frame = np.linalg.norm(rel_local - ref_rel, axis=-1).mean(axis=1)
-    # body velocities (the unit of the paper's "Error vel."): finite differences of the same
-    # root-relative positions
-    if n > 1:
-        dt = 1.0 / fps
-        body_vel = np.linalg.norm(np.gradient(rel_local, dt, axis=0) - np.gradient(ref_rel, dt, axis=0), axis=-1).mean()
-    else:
-        body_vel = 0.0
+    # Each in its own pelvis frame, so the robot's world heading and tilt drop out (the reference's
+    # pelvis is upright): the evaluation's body positions and formulas, the tables' numbers.
+    robot = pelvis_frame_positions(result.dof_pos)
+    target = pelvis_frame_positions(q_ref)
     return {
-        "body_vel_error_cm_s": float(body_vel * 100),
+        "body_vel_error_cm_s": body_velocity_error(robot, target, fps) * 100,
         "joint_error": np.abs(result.dof_pos - q_ref).mean(axis=1),
         "joint_vel_error": np.abs(v - v_ref).mean(axis=1),
-        "mpjpe_per_frame_cm": per_frame * 100,
-        "mpjpe_cm": mpjpe(rel_local, ref_pos - ref_pos[:, :1]) * 100,
+        "mpjpe_per_frame_cm": mpjpe_per_frame(robot, target) * 100,
+        "mpjpe_cm": mpjpe(robot, target) * 100,
     }
 
 

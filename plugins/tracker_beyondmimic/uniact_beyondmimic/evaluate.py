@@ -63,7 +63,7 @@ def references(real: str | None, data: str | None, clips: int, seconds: float, s
     (``real-eval``, the box lift), UA-Net-mini test trajectory walks (``walk``, with their root)
     and text/music clips, and with ``dance`` the whole holosoma dance without its orientation."""
     from uniact_core.dataset import Dataset
-    from uniact_core.evaluation.tracking import crop, pieces, select_clips
+    from uniact_core.evaluation.tracking.references import crop, pieces, select_clips
 
     out = []
     if real:
