@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 PLUGINS := plugins/fsq plugins/dataset_ua_net_mini plugins/modality_text plugins/modality_motion plugins/modality_music plugins/modality_trajectory plugins/tracker_beyondmimic plugins/tracker_twist2
 
-.PHONY: install system-deps demo test lint bench clean models ablations results real viewer
+.PHONY: install system-deps demo test lint bench clean models ablations results real viewer extension
 
 $(PY):
 	python3 -m venv $(VENV)
@@ -133,6 +133,23 @@ results: install
 		--json-out runs/results/tracker_targets.json
 	$(VENV)/bin/uniact eval latency --instructions 50 --json-out runs/results/latency.json
 	$(VENV)/bin/uniact eval report --results runs/results --out docs/RESULTS.md
+
+# The shipped generator taught a modality installed after it was trained (docs/plugins/tutorial.md,
+# section 7; docs/MODELS.md, "Extending the shipped generator"): the gesture example plugin, gesture
+# data from UA-Net-mini's motions, `train generator --init` with replay, then both sides checked.
+# The plugin goes into its own folder on PYTHONPATH, so the venv (and `make test`) stay as they are.
+GESTURE_SITE := runs/gesture-site
+GESTURE_ENV := PYTHONPATH=$(GESTURE_SITE) OMP_NUM_THREADS=1
+extension: install
+	$(PIP) install -q --no-deps --upgrade --target $(GESTURE_SITE) examples/uniact-modality-gesture
+	$(GESTURE_ENV) $(PY) -m uniact_gesture.dataset $(DATA) data/gesture
+	$(GESTURE_ENV) $(VENV)/bin/uniact train generator --init models/generator --data data/gesture --data $(DATA) \
+		--data data/ua-net-mini-walks-s1 --steps 600 --batch-size 8 --lr 5e-4 --seed 0 --out runs/gen_v5_gesture
+	$(GESTURE_ENV) $(VENV)/bin/uniact eval generation --data data/gesture --modalities gesture --clips 32 --replications 10 \
+		--model v5+gesture=runs/gen_v5_gesture --json-out runs/results/gesture.json --md-out runs/results/gesture.md
+	$(GESTURE_ENV) $(VENV)/bin/uniact eval generation --data $(DATA) --clips 32 --replications 10 --held-out paraphrases \
+		--no-held-out-template --model v5=models/generator --model v5+gesture=runs/gen_v5_gesture \
+		--json-out runs/results/extension.json --md-out runs/results/extension.md
 
 # Rebuild the live viewer's bundled script (uniact_core/viewer/static/viewer.js, committed) from
 # src/main.js with the pinned three.js and urdf-loader; only needed after changing the page.

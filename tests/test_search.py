@@ -220,6 +220,29 @@ def test_candidate_zero_does_not_depend_on_how_many_run_beside_it(hand):
     assert a == b and a
 
 
+def test_a_horizon_scores_and_keeps_that_much_motion_per_decision(hand):
+    """With a horizon each decision samples, scores and keeps horizon seconds of motion (the last one
+    what is left): the verifier sees windows that long, and the chunks the pipeline decodes are them."""
+    from uniact_core.generator.search import Search
+
+    registry, verifier, generator = hand
+    conditions = {"hand": generator.vocab.tokenizer("hand").encode("left")}
+    rate = float(generator.vocab.tokenizer(generator.spec.target_modality).token_rate)
+    horizon = 8 / rate  # 8 tokens, where the pipeline's chunk is 2
+    verifier.calls.clear()
+    _, chunks, _ = run_search(generator, conditions, Search(3, {"hand": "left"}, registry=registry, horizon=horizon))
+    assert chunks and all(len(c) == 8 for c in chunks[:-1]) and 1 <= len(chunks[-1]) <= 8
+    assert len(verifier.calls) == len(chunks)
+    for call, chunk in zip(verifier.calls, chunks):  # the window scored is the chunk kept
+        frames = generator.vocab.tokenizer(generator.spec.target_modality).downsample * len(chunk)
+        fps = float(generator.vocab.tokenizer(generator.spec.target_modality).feature_fps)
+        assert call[3] - call[2] == pytest.approx(frames / fps)
+    with pytest.raises(UniactInputError, match="horizon"):
+        Search(3, {"hand": "left"}, horizon=-1.0)
+    with pytest.raises(UniactInputError, match="horizon"):
+        Search(3, {"hand": "left"}, horizon=float("nan"))
+
+
 def test_search_option_is_checked():
     from uniact_core.generator.search import check_search, weights_of
 
@@ -232,6 +255,10 @@ def test_search_option_is_checked():
         weights_of(["music"])
     result = run_cli("generate", "--text", "wave", "--search", "0", "--out", "/tmp/never.npz")
     assert result.returncode == 2 and "--search must be a whole number" in result.stderr
+    for args in (["generate", "--text", "wave", "--search", "4", "--search-horizon", "-1", "--out", "/tmp/never.npz"],
+                 ["eval", "latency", "--search", "0"], ["eval", "latency", "--guidance", "nan"]):  # fmt: skip
+        result = run_cli(*args)
+        assert result.returncode == 2 and "Traceback" not in result.stderr, args
 
 
 def test_server_instruction_field(hand):

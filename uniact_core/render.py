@@ -70,9 +70,9 @@ def _place(clip: MotionClip, target_path: np.ndarray | None) -> _Placed:
         start, yaw0 = path_start(target_path)
         root_pos, root_quat = walked_root(clip.dof_pos, start_xy=start, start_yaw=yaw0)
         return _Placed(clip.dof_pos, root_pos, root_quat)
-    from uniact_core.kinematics import G1Kinematics
+    from uniact_core.kinematics import shared_kinematics
 
-    root_pos, root_quat = G1Kinematics().ground_root(clip.dof_pos)
+    root_pos, root_quat = shared_kinematics().ground_root(clip.dof_pos)
     return _Placed(clip.dof_pos, np.array(root_pos, dtype=np.float64), np.array(root_quat, dtype=np.float64))
 
 

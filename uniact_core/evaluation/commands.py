@@ -60,6 +60,7 @@ def eval_generation_command(
     held_out_template: bool = typer.Option(True, "--held-out-template/--no-held-out-template", help="Also generate each held-out class from a dataset (template) text: the phrasing's cost (doubles the generations)."),
     guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W for every generator (1 or unset: none)."),
     search: int = typer.Option(1, "--search", help="Verifier-guided decoding for every generator: N candidates per chunk (1: plain sampling; docs/MODELS.md)."),
+    search_horizon: float = typer.Option(0.0, "--search-horizon", help="Seconds of motion each search decision samples, scores and keeps (0: one chunk)."),
 ) -> None:
     """The Table 1 analog: ground truth, a retrieval baseline and each generator, per modality."""
     from uniact_core.evaluation.generation import evaluate_generation, markdown, write_outputs
@@ -67,9 +68,11 @@ def eval_generation_command(
     from uniact_core.generator.sampling import check_guidance
 
     guidance = check_guidance(guidance, "--guidance")
-    from uniact_core.generator.search import check_search
+    from uniact_core import limits
+    from uniact_core.generator.search import MAX_HORIZON_S, check_search
 
     search = check_search(search, "--search")
+    search_horizon = limits.number(search_horizon, "--search-horizon", 0.0, MAX_HORIZON_S)
     trackers = name_values([t for t in tracker if "=" in t], "--tracker")
     plain = [t for t in tracker if "=" not in t]
     if len(plain) > 1:
@@ -81,7 +84,8 @@ def eval_generation_command(
     result = evaluate_generation(data, models, evaluator, clips, seconds, replications, seed, chosen,
                                  tuple(m for m in modalities.split(",") if m), progress=typer.echo, resume=resume,
                                  mm_instructions=mm_instructions, mm_repeats=mm_repeats, held_out=tuple(held_out),
-                                 held_out_template=held_out_template, guidance=guidance, search=search)  # fmt: skip
+                                 held_out_template=held_out_template, guidance=guidance, search=search,
+                                 search_horizon=search_horizon)  # fmt: skip
     write_outputs(result, json_out, md_out)
     typer.echo(markdown(result))
 

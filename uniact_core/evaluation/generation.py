@@ -97,7 +97,8 @@ def test_cases(dataset: Dataset, modality: str, limit: int, seconds: float, seed
 
 
 def generate_for(generator, modality: str, case: Case, dataset: Dataset, seed: int, seconds: float,
-                 temperature: float | None = None, guidance: float | None = None, search: int = 1) -> MotionClip:  # fmt: skip
+                 temperature: float | None = None, guidance: float | None = None, search: int = 1,
+                 search_horizon: float = 0.0) -> MotionClip:  # fmt: skip
     from uniact_core.generator.pipeline import EmptyMotionError, generate
     from uniact_core.generator.sampling import Sampling
     from uniact_core.generator.search import Search
@@ -106,7 +107,7 @@ def generate_for(generator, modality: str, case: Case, dataset: Dataset, seed: i
     raw = case.text if tokenizer.is_text else case.raw if case.raw is not None else tokenizer.dataset_inputs(dataset, case.record)[0]
     sampling = Sampling(seed=seed, guidance=guidance) if temperature is None else Sampling(temperature=temperature, seed=seed, guidance=guidance)
     try:
-        guided = Search(search, {modality: raw}) if search > 1 else None  # verifier-guided decoding
+        guided = Search(search, {modality: raw}, horizon=search_horizon) if search > 1 else None  # verifier-guided decoding
         return generate(generator, {modality: tokenizer.encode(raw)}, chunk=4, seconds=seconds, sampling=sampling, search=guided)
     except EmptyMotionError:  # the model ended at once: an empty motion is scored as the default stance
         from uniact_core.robot import g1
@@ -271,6 +272,7 @@ def evaluate_generation(
     held_out_template: bool = True,
     guidance: float | None = None,
     search: int = 1,
+    search_horizon: float = 0.0,
 ) -> dict[str, Any]:
     from uniact_core.evaluation.commands import default_evaluator_dir
     from uniact_core.evaluation.evaluator import Evaluator
@@ -302,6 +304,8 @@ def evaluate_generation(
         result["config"]["guidance"] = guidance
     if search > 1:  # verifier-guided decoding, N candidates per chunk (1: the key is absent, as before)
         result["config"]["search"] = search
+        if search_horizon:
+            result["config"]["search_horizon"] = search_horizon
     identity = {**result["config"], "dataset": file_digest(Path(data) / "index.json"),
                 "weights": {k: file_digest(Path(v) / "generator.json") for k, v in models.items()},
                 "tracker_weights": ({m: r.weights() for m, r in robots.items()} if isinstance(tracker, dict)
@@ -330,7 +334,7 @@ def evaluate_generation(
             made = []
             for i, case in enumerate(cases):
                 made.append(run.motion(f"{modality}/{name}/{i}",
-                                       lambda: generate_for(generator, modality, case, dataset, seed + i, seconds, guidance=guidance, search=search)))  # noqa: B023
+                                       lambda: generate_for(generator, modality, case, dataset, seed + i, seconds, guidance=guidance, search=search, search_horizon=search_horizon)))  # noqa: B023
             progress(f"{modality}: generated {len(made)} clips with {name}")
             rows[name] = made
             if tokenizer.is_text and mm_repeats >= 2:  # HumanML3D's Multimodality: text only
@@ -338,7 +342,7 @@ def evaluate_generation(
                 for i, case in enumerate(cases[:mm_instructions]):
                     again = [made[i]]
                     for r in range(1, mm_repeats):
-                        make = lambda: generate_for(generator, modality, case, dataset, seed + i + 7919 * r, seconds, guidance=guidance, search=search)  # noqa: B023
+                        make = lambda: generate_for(generator, modality, case, dataset, seed + i + 7919 * r, seconds, guidance=guidance, search=search, search_horizon=search_horizon)  # noqa: B023
                         again.append(run.motion(f"{modality}/{name}/{i}/repeat{r}", make))
                     repeats.append(evaluator.motion_features(again))
                 multimodal[name] = np.stack(repeats)

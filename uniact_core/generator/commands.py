@@ -37,7 +37,8 @@ def train_generator_command(
     out: Path | None = typer.Option(None, "--out", help="Checkpoint directory (default: models/generator)."),
     tokenizer: list[str] = typer.Option([], "--tokenizer", help="MODALITY=DIR: train on this tokenizer directory instead of the installed one (ablations; trajectory=models/tokenizers/trajectory-speed: codes with speed)."),
     base_model: Path | None = typer.Option(None, "--base-model", help="Local Qwen2/2.5 checkpoint to fine-tune."),
-    lora: bool = typer.Option(False, "--lora", help="Fine-tune the base model with peft LoRA adapters."),
+    lora: bool = typer.Option(False, "--lora", help="Fine-tune the base model (or the --init generator) with peft LoRA adapters."),
+    init: Path | None = typer.Option(None, "--init", help="Go on from this trained generator, grown for the modalities installed since (their pinned ids after its last; docs/plugins/tutorial.md): its size, layout and tokenizers are kept, so --hidden, --layers, --window-seconds, --condition-layout, --lookahead, --condition-vector and --tokenizer are not used; give the new modality's data and replay data for the old ones."),
     steps: int = typer.Option(2000, "--steps"),
     batch_size: int = typer.Option(16, "--batch-size"),
     lr: float = typer.Option(5e-4, "--lr"),
@@ -58,14 +59,19 @@ def train_generator_command(
     from uniact_core.generator.training import GeneratorTraining, train_generator
     from uniact_core.vocabulary import build_vocabulary
 
+    config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost),
+                               data_boost=boosts(data_boost, "--data-boost"), condition_dropout=condition_dropout)  # fmt: skip
+    if init is not None:
+        if base_model is not None or tokenizer:
+            raise UniactInputError("--init goes on from a trained generator with its own tokenizers: drop --base-model and --tokenizer")
+        train_generator(None, list(data), out or default_generator_dir(), None, config, lora=lora, log=typer.echo, init=init)
+        return
     vocab = build_vocabulary("substitute", checkpoints={m: Path(d) for m, d in name_values(tokenizer, "--tokenizer").items()})
     spec = GeneratorSpec(hidden_size=hidden, layers=layers, window_seconds=window_seconds,
                          intermediate_size=3 * hidden, heads=max(1, hidden // 64), kv_heads=max(1, hidden // 128),
                          condition_layout=condition_layout, lookahead_seconds=lookahead,
                          condition_vectors=list(dict.fromkeys(condition_vector)))  # fmt: skip
     vector_sizes(vocab, spec.condition_vectors)  # refused before the dataset is read
-    config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost),
-                               data_boost=boosts(data_boost, "--data-boost"), condition_dropout=condition_dropout)  # fmt: skip
     train_generator(vocab, list(data), out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
 
 
@@ -97,9 +103,10 @@ def generate_command(
     seconds: float | None = typer.Option(None, "--seconds", help="Maximum duration."),
     seed: int = typer.Option(0, "--seed"),
     temperature: float = typer.Option(0.8, "--temperature"),
-    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W: logits = uncond + W (cond - uncond); 1 or unset: none (docs/MODELS.md, \"Generator v6\")."),
+    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W: logits = uncond + W (cond - uncond); 1 or unset: none (docs/MODELS.md, \"Generator v7: classifier-free guidance\")."),
     search: int = typer.Option(1, "--search", help="Verifier-guided decoding: N candidate continuations per chunk, the one the instruction's verifiers score best kept (1: plain sampling; docs/MODELS.md, \"Verifier-guided search\")."),
     search_weight: list[str] = typer.Option([], "--search-weight", help="MODALITY=W: that modality's verifier weight in the search (default 1; 0: not scored; repeatable)."),
+    search_horizon: float = typer.Option(0.0, "--search-horizon", help="Seconds of motion each search decision samples, scores and keeps (0: one chunk)."),
     out: Path = typer.Option(..., "--out", help="Where to write the MotionClip (.npz, 30 fps)."),
     render: Path | None = typer.Option(None, "--render", help="Also render it (.mp4, .gif or .png)."),
 ) -> None:
@@ -121,10 +128,11 @@ def generate_command(
         seconds = limits.number(seconds, "--seconds", 0.0, MAX_GENERATE_SECONDS, low_open=True)
     temperature = limits.number(temperature, "--temperature", 0.0, MAX_TEMPERATURE)
     guidance = check_guidance(guidance, "--guidance")
-    from uniact_core.generator.search import Search, check_search, weights_of
+    from uniact_core.generator.search import MAX_HORIZON_S, Search, check_search, weights_of
 
     search = check_search(search, "--search")
     weights = weights_of(search_weight)
+    search_horizon = limits.number(search_horizon, "--search-horizon", 0.0, MAX_HORIZON_S)
     check_output(out)
     if render is not None:
         check_output(render, RENDER_SUFFIXES)
@@ -139,7 +147,7 @@ def generate_command(
 
     def run(conditions: dict[str, np.ndarray]) -> tuple[MotionClip, Timing, int]:
         timing = Timing()
-        guided = Search(search, {m: raws[m] for m in conditions}, weights) if search > 1 else None
+        guided = Search(search, {m: raws[m] for m in conditions}, weights, horizon=search_horizon) if search > 1 else None
         return pipeline.generate(conditions, seconds=seconds, sampling=sampling, timing=timing, search=guided), timing, timing.tokens
 
     started = time.perf_counter()

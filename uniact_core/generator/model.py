@@ -183,6 +183,14 @@ def compact_ids(vocab: UnifiedVocabulary, text_ids: set[int]) -> np.ndarray:
     return np.array(sorted(keep), dtype=np.int64)
 
 
+def _embedding_weights(lm) -> list[torch.Tensor]:
+    """The input embedding matrix, and the output one when it is not tied to it."""
+    weights = [lm.get_input_embeddings().weight]
+    if not lm.config.tie_word_embeddings:
+        weights.append(lm.get_output_embeddings().weight)
+    return weights
+
+
 class MotionGenerator:
     """A causal LM over the unified vocabulary, with the id map and the spec it was built with."""
 
@@ -262,6 +270,48 @@ class MotionGenerator:
                 ),
             )  # fmt: skip
         return cls(vocab, model, IdMap.identity(model.get_input_embeddings().weight.shape[0]), spec)
+
+    def extended(self, vocab: UnifiedVocabulary) -> tuple[MotionGenerator, list[str]]:
+        """This (compact) model with rows for every id of ``vocab`` it lacks — a modality installed after
+        it was trained, whose pinned ids come after the last trained one — on ``vocab``; and the
+        modalities that got rows. Every trained id keeps its row's weights; a new row starts at the
+        mean of the trained codebook rows plus a little seeded noise, so a new condition first reads
+        as "some condition" rather than as any one trained code.
+        """
+        if self.spec.mode != "compact":
+            raise UniactInputError("extending a generator needs a demo (compact) model; a base-model generator has a row for every id already")
+        kept = {(r.name, r.kind, r.start, r.size) for r in vocab.ranges}
+        if moved := [r.name for r in self.vocab.ranges if (r.name, r.kind, r.start, r.size) not in kept]:
+            raise VocabularyError(f"the extended vocabulary moves the generator's pinned ids of {', '.join(moved)}")
+        old = self.id_map.global_ids
+        missing = np.setdiff1d(compact_ids(vocab, set()), old)
+        grown = [r.name for r in vocab.ranges if r.kind == "codebook" and np.isin(np.arange(r.start, r.stop), missing).any()]
+        lm = self.base_lm()
+        if len(missing):
+            ids = np.union1d(old, missing)
+            is_old = torch.from_numpy(np.isin(ids, old))
+            old_rows = torch.from_numpy(self.id_map.to_rows(ids[is_old.numpy()]))
+            codebooks = np.concatenate([np.arange(r.start, r.stop) for r in self.vocab.ranges if r.kind == "codebook"])
+            codebooks = codebooks[np.isin(codebooks, old)]  # the trained ones
+            seed = torch.Generator().manual_seed(len(ids))
+            with torch.no_grad():
+                grown_weights = []
+                for weight in _embedding_weights(lm):
+                    trained_codes = weight[torch.from_numpy(self.id_map.to_rows(codebooks))]
+                    rows = trained_codes.mean(0) + torch.randn(len(ids), weight.shape[1], generator=seed) * trained_codes.std(0) * 0.1
+                    rows[is_old] = weight[old_rows]
+                    grown_weights.append(rows)
+                lm.resize_token_embeddings(len(ids))  # new rows' content is replaced just below
+                for weight, rows in zip(_embedding_weights(lm), grown_weights):
+                    weight.copy_(rows)
+            id_map = IdMap(ids, vocab.size)
+            lm.config.eos_token_id = int(id_map.to_rows([vocab.special(EOM)])[0])
+            if lm.generation_config is not None:
+                lm.generation_config.eos_token_id = lm.config.eos_token_id
+        else:
+            id_map = IdMap(old, vocab.size)
+        trained = list(dict.fromkeys([*self.trained, *grown]))
+        return MotionGenerator(vocab, lm, id_map, self.spec, trained, self.projectors), grown
 
     # -- persistence ---------------------------------------------------------------------------
     def save(self, out: str | os.PathLike) -> Path:

@@ -38,6 +38,7 @@ from uniact_core.errors import UniactInputError
 from uniact_core.motion import MotionClip
 
 MAX_SEARCH = 64  # candidates per chunk; beyond this a chunk costs more than it can buy
+MAX_HORIZON_S = 10.0  # longer than a training window: the look ahead would cross prompts
 
 
 def check_search(n, what: str = "search") -> int:
@@ -57,6 +58,13 @@ class Search:
     raws: dict[str, Any]
     weights: dict[str, float] = field(default_factory=dict)
     registry: Any = None
+    # seconds of motion each decision samples, scores and keeps (0: one chunk): a longer look ahead
+    # judges whole steps of a gait rather than a few frames of one, at the price of a later first chunk
+    horizon: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.horizon, (int, float)) and 0.0 <= self.horizon <= MAX_HORIZON_S):
+            raise UniactInputError(f"search horizon must be in [0, {MAX_HORIZON_S:g}] s (0: one chunk), got {self.horizon!r}")
 
     def verifiers(self) -> dict[str, Any]:
         """Modality → its verifier, for the conditions that have one and a non-zero weight."""
@@ -290,7 +298,8 @@ class SearchTokens(Iterator[int]):
         return total
 
     def next_chunk(self, decoder, size: int) -> list[int]:
-        """The chosen next chunk of up to ``size`` tokens (empty: the motion ended); ``decoder`` is left
+        """The chosen next chunk of up to ``size`` tokens, or of the search's horizon when that is longer
+        (empty: the motion ended); ``decoder`` is left
         at the state the chunk continues from (the caller pushes the chunk)."""
         import time
 
@@ -304,6 +313,7 @@ class SearchTokens(Iterator[int]):
             _candidate_rng(self.sampling.seed + self.window_index, self.window_index, self.chunk_index, c)
             for c in range(self.search.n)
         ]
+        size = max(size, round(self.search.horizon * self.pipeline.token_rate))
         full = min(size, w.max_tokens - w.step)
         candidates = w.sample(size, rngs)
         self.chunk_index += 1

@@ -183,19 +183,46 @@ def make_trainer_class():
     return ConstrainedHeadTrainer
 
 
+def with_lora(model, new_rows: list[int], rank: int = 16):
+    """``model`` with peft LoRA adapters on every projection, and the embedding rows ``new_rows`` (a
+    new modality's codes and delimiters, which no trained weight knows) trainable in full."""
+    from peft import LoraConfig, get_peft_model
+
+    from uniact_core.generator.model import LORA_TARGETS
+
+    rows = {"trainable_token_indices": {"embed_tokens": new_rows}} if new_rows else {}
+    config = LoraConfig(r=rank, lora_alpha=2 * rank, lora_dropout=0.0, target_modules=LORA_TARGETS, task_type="CAUSAL_LM", **rows)
+    return get_peft_model(model, config)
+
+
 def train_generator(
-    vocab: UnifiedVocabulary,
+    vocab: UnifiedVocabulary | None,
     data: str | Path | list[str | Path],
     out: str | Path,
-    spec: GeneratorSpec,
+    spec: GeneratorSpec | None,
     config: GeneratorTraining,
     base_model: str | None = None,
     lora: bool = False,
     log=print,
+    init: str | Path | None = None,
+    registry=None,
 ) -> MotionGenerator:
+    """Train a generator on ``data``: from scratch (the demo model), on a base model, or — with
+    ``init`` — on from a trained generator, grown first for the modalities installed since
+    (:meth:`MotionGenerator.extended`): its spec, layout and tokenizers are kept, ``vocab`` and
+    ``spec`` are not used, and ``lora`` trains adapters plus the new rows, merged on save.
+    ``registry``: the plugins whose modalities it is grown for (default: the installed ones)."""
     from transformers import TrainingArguments
 
     out = Path(out)
+    extension = None
+    if init is not None:
+        base = MotionGenerator.load(init, registry=registry)
+        generator, grown = base.extended(base.vocab)
+        if not grown:
+            log(f"{init} already has rows for every installed modality: fine-tuning it as it is")
+        vocab, spec = generator.vocab, generator.spec
+        extension = {"checkpoint": str(init), "grown": grown, "lora": lora, "trained": dict(spec.trained)}
     data = data if isinstance(data, list) else [data]
     data_boost = {str(Path(d)): n for d, n in config.data_boost.items()}  # "dir/" names dir
     unknown = sorted(set(data_boost) - {str(Path(d)) for d in data})
@@ -213,7 +240,11 @@ def train_generator(
         test_clips += tokenize_dataset(vocab, dataset, "test", spec.target_modality, log)
         pairs += reference_examples(vocab, dataset, "train", spec.target_modality, config.reference_share, rng)
     spec.condition_dropout = config.condition_dropout
-    if base_model:
+    if extension is not None:
+        if lora:
+            new_ids = np.setdiff1d(generator.id_map.global_ids, base.id_map.global_ids)
+            generator.model = with_lora(generator.model, generator.id_map.to_rows(new_ids).tolist())
+    elif base_model:
         generator = MotionGenerator.from_base_model(base_model, vocab, spec, lora=lora, seed=config.seed)
     else:
         text_ids = {int(i) for c in train_clips + test_clips for t in c.texts for i in t}
@@ -250,6 +281,8 @@ def train_generator(
     metrics = trainer.evaluate()
     if generator.projectors is not None:  # saved beside the model, not inside its weights
         delattr(generator.model, ATTRIBUTE)
+    if extension is not None and lora:  # a compact model is saved whole: the adapters merged into it
+        generator.model = generator.model.merge_and_unload()
     tokens_seen = config.steps * config.batch_size * (tokens / max(1, len(train_examples)))
     spec.trained = {
         "steps": config.steps, "seed": config.seed, "data": [str(d.root) for d in datasets],
@@ -259,6 +292,8 @@ def train_generator(
         "eval_loss": round(float(metrics["eval_loss"]), 4), "seconds": round(seconds, 1),
         "train_tokens_per_s": round(tokens_seen / seconds, 1) if not resume else None,
     }  # fmt: skip
+    if extension is not None:
+        spec.trained["extended_from"] = extension
     generator.save(out)
     log(f"generator → {out}: eval loss {metrics['eval_loss']:.3f}, {spec.trained['train_tokens_per_s']} train tokens/s")
     return generator

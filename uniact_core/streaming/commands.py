@@ -57,8 +57,10 @@ def bench_latency_command(
     lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Most the server runs ahead of the client playhead (s)."),
     cut: bool = typer.Option(True, "--cut/--no-cut", help="Preempt in place (protocol v2) or queue behind the motion sent."),
     adaptive: bool = typer.Option(True, "--adaptive-lead/--fixed-lead", help="Size the lead from measured production times (--lead the ceiling) or keep --lead."),
+    guidance: float | None = typer.Option(None, "--guidance", help="The server's classifier-free guidance weight for every instruction (1 or unset: none)."),
+    search: int = typer.Option(1, "--search", help="The server's verifier-guided search, candidates per chunk, for every instruction (1: none)."),
 ) -> None:
     """Table 3 latency breakdown: generation, decode, track, transmission, model latency, total delay."""
     from uniact_core.streaming.latency import bench_latency_command as run
 
-    run(model, instructions, chunk, json_out, lead, cut, adaptive)
+    run(model, instructions, chunk, json_out, lead, cut, adaptive, guidance, search)

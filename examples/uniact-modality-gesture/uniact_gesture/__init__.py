@@ -3,6 +3,13 @@
 Input: ``[N, 2]`` pointing positions in [0, 1]^2 at 10 Hz. Each frame becomes the code of the
 10x10 cell it falls in. Installing this distribution adds 100 ids to the unified vocabulary
 (and a ``<gesture>``/``</gesture>`` delimiter pair) with no change to the core.
+
+``python -m uniact_gesture.dataset SRC OUT`` makes gesture conditions from another dataset's
+motions (where the right hand points, ``pointing.py``), and a verifier scores a generated window
+against its gesture (``verifier.py``), so verifier-guided search works for gestures too. A shipped
+generator learns the modality by extension (docs/plugins/tutorial.md, "Teach a shipped generator"):
+
+    uniact train generator --init models/generator --data GESTURE_DATA --data REPLAY_DATA --out DIR
 """
 
 import json
@@ -45,6 +52,22 @@ class GestureTokenizer(ModalityTokenizer):
         except (OSError, ValueError, TypeError) as exc:
             raise UniactInputError(f"{path}: not a JSON list of [x, y] points ({exc})") from None
 
+    def dataset_inputs(self, dataset, record) -> list[np.ndarray]:
+        # a gesture dataset (python -m uniact_gesture.dataset) stores the points beside each motion
+        points = record.labels.get("gesture")
+        return [np.asarray(points, dtype=np.float64)] if points else []
+
+    def clip_scores(self, raw, motion) -> dict[str, float]:
+        """How far the right hand points from the gesture (mean distance, grid units; lower is better),
+        and the same against the gesture played backwards: the same places at other times, so a motion
+        that follows the gesture scores clearly lower on the first, one that ignores it the same."""
+        from uniact_gesture.verifier import pointing_error
+
+        points = np.asarray(raw, dtype=np.float64)
+        end = min(motion.duration, len(points) / self.token_rate)
+        return {"pointing_error": pointing_error(points, motion, 0.0, end),
+                "pointing_error_reversed": pointing_error(points[::-1], motion, 0.0, end)}  # fmt: skip
+
     def decode(self, codes) -> np.ndarray:
         codes = self.check_codes(codes)
         return np.stack([codes % GRID, codes // GRID], axis=1) / GRID + 0.5 / GRID
@@ -53,3 +76,10 @@ class GestureTokenizer(ModalityTokenizer):
 @hookimpl
 def register_modalities(register):
     register(GestureTokenizer())
+
+
+@hookimpl
+def register_verifiers(register):
+    from uniact_gesture.verifier import GestureVerifier
+
+    register(GestureVerifier())
