@@ -55,10 +55,11 @@ REAL_TRAJ ?= data/real-traj
 TOK_MOTION_ARGS := --data $(REAL) --data $(DATA) --share 0.5 --share 0.5 --augment --weigh-errors --hidden 256 --steps 6000 --lr 1e-3 --eval-every 500 --seed 0
 # Every tracker the benchmark tables compare.
 TRACKERS := pd,holosoma-wbt,holosoma-loco,twist2,beyondmimic
-# Generator v5: 6x more procedural walks and trajectory codes with speed (docs/MODELS.md, "Generator v5").
+# Generator v7: v5's data and codes (docs/MODELS.md, "Generator v5") with condition dropout, guidance W = 2
+# recorded as the default for paths, seed 1 of two (docs/MODELS.md, "Generator v7").
 GEN_DATA := --data $(DATA) --data data/ua-net-mini-walks-s1 --data data/ua-net-mini-walks-full-s2
 GEN_ARGS := --tokenizer trajectory=models/tokenizers/trajectory-speed --steps 3000 --batch-size 8 --lr 1e-3 --hidden 192 \
-	--layers 4 --window-seconds 8 --boost trajectory=1 --seed 0
+	--layers 4 --window-seconds 8 --boost trajectory=1 --condition-dropout 0.1 --default-guidance trajectory=2 --seed 1
 models: install
 	$(VENV)/bin/uniact data synth --out $(DATA) --scale demo --seed 0
 	@# The whole real corpus (≈ 2–2.5 h of retargeting on 2 idle cores, resumable), its held-out walks, the
@@ -140,15 +141,17 @@ results: install
 # The plugin goes into its own folder on PYTHONPATH, so the venv (and `make test`) stay as they are.
 GESTURE_SITE := runs/gesture-site
 GESTURE_ENV := PYTHONPATH=$(GESTURE_SITE) OMP_NUM_THREADS=1
+# the generator extended (docs/MODELS.md's figures extend v5: GEN_BASE=DIR of a v5 copy)
+GEN_BASE ?= models/generator
 extension: install
 	$(PIP) install -q --no-deps --upgrade --target $(GESTURE_SITE) examples/uniact-modality-gesture
 	$(GESTURE_ENV) $(PY) -m uniact_gesture.dataset $(DATA) data/gesture
-	$(GESTURE_ENV) $(VENV)/bin/uniact train generator --init models/generator --data data/gesture --data $(DATA) \
-		--data data/ua-net-mini-walks-s1 --steps 600 --batch-size 8 --lr 5e-4 --seed 0 --out runs/gen_v5_gesture
+	$(GESTURE_ENV) $(VENV)/bin/uniact train generator --init $(GEN_BASE) --data data/gesture --data $(DATA) \
+		--data data/ua-net-mini-walks-s1 --steps 600 --batch-size 8 --lr 5e-4 --seed 0 --out runs/gen_gesture
 	$(GESTURE_ENV) $(VENV)/bin/uniact eval generation --data data/gesture --modalities gesture --clips 32 --replications 10 \
-		--model v5+gesture=runs/gen_v5_gesture --json-out runs/results/gesture.json --md-out runs/results/gesture.md
+		--model extended=runs/gen_gesture --json-out runs/results/gesture.json --md-out runs/results/gesture.md
 	$(GESTURE_ENV) $(VENV)/bin/uniact eval generation --data $(DATA) --clips 32 --replications 10 --held-out paraphrases \
-		--no-held-out-template --model v5=models/generator --model v5+gesture=runs/gen_v5_gesture \
+		--no-held-out-template --model base=$(GEN_BASE) --model extended=runs/gen_gesture \
 		--json-out runs/results/extension.json --md-out runs/results/extension.md
 
 # Rebuild the live viewer's bundled script (uniact_core/viewer/static/viewer.js, committed) from

@@ -96,11 +96,9 @@ def wave(side: str, seconds: float, rng) -> MotionClip:
 @pytest.fixture(scope="session")
 def tiny_world(tmp_path_factory):
     """A 2-instruction dataset, a tiny motion tokenizer, and a registry that sees it."""
-    import os
 
     from uniact_fsq.training import train_tokenizer, training_config
 
-    from uniact_core.plugins import load_entry_points, new_registry
 
     root = tmp_path_factory.mktemp("world")
     rng = np.random.default_rng(0)
@@ -113,10 +111,18 @@ def tiny_world(tmp_path_factory):
     features = [s.motion.dof_pos for s in samples]
     config = training_config(levels=(4, 4, 3), hidden=32, steps=150, batch_size=8, window=32, seed=0, lr=1e-3)
     train_tokenizer("motion", features, features[:4], 30.0, config, root / "models" / "tokenizers" / "motion")
-    # FSQ tokenizers read UNIACT_MODELS when constructed: set it only while the registry loads,
-    # so no other test (or subprocess) sees the tiny checkpoint.
+    return root, data, registry_with_models(root / "models")
+
+
+def registry_with_models(models: Path):
+    """A fresh registry of the installed plugins whose trained tokenizers read ``models``.
+
+    FSQ tokenizers read UNIACT_MODELS when constructed: it is set only while the registry loads,
+    so no other test (or subprocess) sees the tiny checkpoint."""
+    from uniact_core.plugins import load_entry_points, new_registry
+
     old = os.environ.get("UNIACT_MODELS")
-    os.environ["UNIACT_MODELS"] = str(root / "models")
+    os.environ["UNIACT_MODELS"] = str(models)
     try:
         registry = new_registry()
         load_entry_points(registry)
@@ -125,7 +131,7 @@ def tiny_world(tmp_path_factory):
             os.environ.pop("UNIACT_MODELS")
         else:
             os.environ["UNIACT_MODELS"] = old
-    return root, data, registry
+    return registry
 
 
 @pytest.fixture(scope="session")

@@ -5,11 +5,11 @@ extended generator generates from a gesture. Pinned ids never move, trained rows
 weights, and the LoRA path changes no trained embedding row at all."""
 
 import json
-import os
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import registry_with_models
 
 ROOT = Path(__file__).resolve().parent.parent
 GESTURE = ROOT / "examples" / "uniact-modality-gesture"
@@ -20,25 +20,14 @@ def gesture_world(trained, tmp_path_factory):
     """The tiny world's registry plus the gesture plugin, and a gesture dataset from its motions."""
     import sys
 
-    from uniact_core.plugins import load_entry_points, new_registry
-
     sys.path.insert(0, str(GESTURE))
     import uniact_gesture
     from uniact_gesture.dataset import build
 
     root, _, _ = trained
-    old = os.environ.get("UNIACT_MODELS")
-    os.environ["UNIACT_MODELS"] = str(root / "models")
-    try:
-        registry = new_registry()
-        load_entry_points(registry)
-        if "gesture" not in registry.modalities:  # not already installed beside the suite
-            registry.add_plugin(uniact_gesture, "gesture", distribution="uniact-modality-gesture", version="0.1.0")
-    finally:
-        if old is None:
-            os.environ.pop("UNIACT_MODELS")
-        else:
-            os.environ["UNIACT_MODELS"] = old
+    registry = registry_with_models(root / "models")
+    if "gesture" not in registry.modalities:  # not already installed beside the suite
+        registry.add_plugin(uniact_gesture, "gesture", distribution="uniact-modality-gesture", version="0.1.0")
     out = tmp_path_factory.mktemp("gesture")
     # the tiny world's clips are text clips: the builder keeps their motions, drops their words
     data = build(root / "data", out / "data")

@@ -161,3 +161,26 @@ def test_pipeline_and_server_take_a_guidance(guided):
         server.pipeline.tokens({"text": text}, np.array(hist), 1.0, 1.0, Sampling(seed=4, guidance=2.5)))  # fmt: skip
     with pytest.raises(UniactInputError, match="guidance"):
         ServerConfig(port=0, guidance=float("nan")).check()
+
+
+def test_a_recorded_default_guidance_is_used_when_none_is_given(guided):
+    """The checkpoint's default_guidance of the conditions given applies where a command or
+    instruction gives no weight; an explicit weight (1: none) wins."""
+    import dataclasses
+
+    from uniact_core.generator.pipeline import Pipeline
+    from uniact_core.generator.sampling import Sampling
+
+    text = guided.vocab.tokenizer("text").encode("wave the left hand")
+
+    def run(generator, guidance):
+        return list(Pipeline(generator).tokens({"text": text}, seconds=2.0, sampling=Sampling(seed=3, guidance=guidance)))
+
+    with_default = dataclasses.replace(guided.spec, default_guidance={"text": 2.0, "music": 3.0})
+    defaulted = type(guided)(guided.vocab, guided.model, guided.id_map, with_default, guided.trained, guided.projectors)
+    assert run(defaulted, None) == run(guided, 2.0)
+    assert run(defaulted, 1.0) == run(guided, None)
+    assert run(defaulted, None) != run(guided, None)
+    elsewhere = dataclasses.replace(guided.spec, default_guidance={"music": 3.0})  # not a condition given: no guidance
+    other = type(guided)(guided.vocab, guided.model, guided.id_map, elsewhere, guided.trained, guided.projectors)
+    assert run(other, None) == run(guided, None)

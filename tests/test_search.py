@@ -2,11 +2,10 @@
 the candidate the verifiers score best, decoded from the decoder's own state; a test-only modality
 gets search by registering its verifier, with no core change."""
 
-import os
 
 import numpy as np
 import pytest
-from conftest import run_cli
+from conftest import registry_with_models, run_cli
 
 from uniact_core.errors import UniactInputError
 from uniact_core.hookspecs import hookimpl
@@ -71,17 +70,10 @@ def hand(tiny_world):
     """A registry with the built-ins and the test-only modality and verifier, and a tiny generator trained with it."""
     from uniact_core.generator.model import GeneratorSpec
     from uniact_core.generator.training import GeneratorTraining, train_generator
-    from uniact_core.plugins import load_entry_points, new_registry
     from uniact_core.vocabulary import build_vocabulary
 
     root, data, _ = tiny_world
-    saved = os.environ.get("UNIACT_MODELS")
-    os.environ["UNIACT_MODELS"] = str(root / "models")
-    try:
-        registry = new_registry()
-        load_entry_points(registry)
-    finally:
-        os.environ.pop("UNIACT_MODELS") if saved is None else os.environ.update(UNIACT_MODELS=saved)
+    registry = registry_with_models(root / "models")
     plugin = HandPlugin()
     registry.add_plugin(plugin, "hand-plugin")
     vocab = build_vocabulary("substitute", registry)

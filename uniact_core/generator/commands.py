@@ -22,6 +22,14 @@ def default_generator_dir() -> Path:
     return models_dir() / "generator"
 
 
+def float_or_nan(text: str) -> float:
+    """A number as typed (NaN where it is none, so the range check that follows names the option)."""
+    try:
+        return float(text)
+    except ValueError:
+        return float("nan")
+
+
 def boosts(items: list[str], option: str = "--boost") -> dict[str, int]:
     """``NAME=N`` items → ``{NAME: N}``, N a whole number ≥ 1 (how many times the windows)."""
     out = {}
@@ -51,26 +59,30 @@ def train_generator_command(
     condition_layout: str = typer.Option("prefix", "--condition-layout", help="Timed conditions (music, trajectory): 'prefix' (the paper's) or 'aligned' (each code before the motion tokens of its time; docs/MODELS.md)."),
     lookahead: float = typer.Option(1.0, "--lookahead", help="Aligned layout: seconds a code comes before the motion of its time."),
     condition_vector: list[str] = typer.Option([], "--condition-vector", help="MODALITY: also condition on its plugin's fixed-size vector (text: a frozen sentence encoder's embedding), projected onto its closing delimiter (repeatable; docs/MODELS.md)."),
+    default_guidance: list[str] = typer.Option([], "--default-guidance", help="MODALITY=W: the guidance weight recorded in the checkpoint for conditions of that modality, what generate, serve and eval use when given none (measure it with eval generation --guidance first; repeatable)."),
     condition_dropout: float = typer.Option(0.0, "--condition-dropout", help="Share of the windows whose condition is replaced by an empty one, per modality (e.g. 0.1): what classifier-free guidance (--guidance) needs; recorded in the spec."),
 ) -> None:
     """Train the motion generator (demo model from scratch, or LoRA on a real Qwen2.5)."""
     from uniact_core.generator.condition_vectors import vector_sizes
     from uniact_core.generator.model import GeneratorSpec
+    from uniact_core.generator.sampling import check_guidance
     from uniact_core.generator.training import GeneratorTraining, train_generator
     from uniact_core.vocabulary import build_vocabulary
 
+    default_guidance = {m: check_guidance(float_or_nan(w), "--default-guidance") for m, w in name_values(default_guidance, "--default-guidance").items()}
     config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost),
                                data_boost=boosts(data_boost, "--data-boost"), condition_dropout=condition_dropout)  # fmt: skip
     if init is not None:
         if base_model is not None or tokenizer:
             raise UniactInputError("--init goes on from a trained generator with its own tokenizers: drop --base-model and --tokenizer")
-        train_generator(None, list(data), out or default_generator_dir(), None, config, lora=lora, log=typer.echo, init=init)
+        train_generator(None, list(data), out or default_generator_dir(), None, config, lora=lora, log=typer.echo, init=init,
+                        default_guidance=default_guidance)  # fmt: skip
         return
     vocab = build_vocabulary("substitute", checkpoints={m: Path(d) for m, d in name_values(tokenizer, "--tokenizer").items()})
     spec = GeneratorSpec(hidden_size=hidden, layers=layers, window_seconds=window_seconds,
                          intermediate_size=3 * hidden, heads=max(1, hidden // 64), kv_heads=max(1, hidden // 128),
                          condition_layout=condition_layout, lookahead_seconds=lookahead,
-                         condition_vectors=list(dict.fromkeys(condition_vector)))  # fmt: skip
+                         condition_vectors=list(dict.fromkeys(condition_vector)), default_guidance=default_guidance)  # fmt: skip
     vector_sizes(vocab, spec.condition_vectors)  # refused before the dataset is read
     train_generator(vocab, list(data), out or default_generator_dir(), spec, config, str(base_model) if base_model else None, lora, log=typer.echo)
 
@@ -103,7 +115,7 @@ def generate_command(
     seconds: float | None = typer.Option(None, "--seconds", help="Maximum duration."),
     seed: int = typer.Option(0, "--seed"),
     temperature: float = typer.Option(0.8, "--temperature"),
-    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W: logits = uncond + W (cond - uncond); 1 or unset: none (docs/MODELS.md, \"Generator v7: classifier-free guidance\")."),
+    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W: logits = uncond + W (cond - uncond); unset: the model's recorded default (none if it records none); 1: none (docs/MODELS.md, \"Generator v7: classifier-free guidance\")."),
     search: int = typer.Option(1, "--search", help="Verifier-guided decoding: N candidate continuations per chunk, the one the instruction's verifiers score best kept (1: plain sampling; docs/MODELS.md, \"Verifier-guided search\")."),
     search_weight: list[str] = typer.Option([], "--search-weight", help="MODALITY=W: that modality's verifier weight in the search (default 1; 0: not scored; repeatable)."),
     search_horizon: float = typer.Option(0.0, "--search-horizon", help="Seconds of motion each search decision samples, scores and keeps (0: one chunk)."),

@@ -136,6 +136,10 @@ class GeneratorSpec:
     # (``--condition-dropout``): a generator trained with it knows the unconditional prompts that
     # classifier-free guidance (``--guidance W``) contrasts with; 0 in checkpoints written before it.
     condition_dropout: float = 0.0
+    # Modality → the guidance weight sampling uses for conditions of that modality when a command or
+    # instruction gives none: what was measured best for this model (``--default-guidance``;
+    # docs/MODELS.md); empty: no guidance unless asked.
+    default_guidance: dict[str, float] = field(default_factory=dict)
     trained: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:

@@ -29,6 +29,7 @@ clip) is unchanged.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from collections.abc import Iterator
 from typing import Any
@@ -74,7 +75,14 @@ class Pipeline:
     ) -> Iterator[int]:
         """Local target codes for ``conditions`` (local codes per modality), after ``history``.
         ``search``: a :class:`~uniact_core.generator.search.Search` (verifier-guided decoding);
-        one that changes nothing (one candidate, no verifier) is plain sampling, bit for bit."""
+        one that changes nothing (one candidate, no verifier) is plain sampling, bit for bit.
+        A ``sampling`` without a guidance weight takes the generator's measured default for the
+        conditions given (``GeneratorSpec.default_guidance``, per modality, the largest of those
+        present; none for a model that records none)."""
+        sampling = sampling or Sampling()
+        defaults = [w for m, w in self.generator.spec.default_guidance.items() if m in conditions]
+        if sampling.guidance is None and defaults:
+            sampling = dataclasses.replace(sampling, guidance=max(defaults))
         if search is not None and search.active():
             from uniact_core.generator.search import SearchTokens
 

@@ -206,6 +206,7 @@ def train_generator(
     log=print,
     init: str | Path | None = None,
     registry=None,
+    default_guidance: dict[str, float] | None = None,
 ) -> MotionGenerator:
     """Train a generator on ``data``: from scratch (the demo model), on a base model, or — with
     ``init`` — on from a trained generator, grown first for the modalities installed since
@@ -222,6 +223,8 @@ def train_generator(
         if not grown:
             log(f"{init} already has rows for every installed modality: fine-tuning it as it is")
         vocab, spec = generator.vocab, generator.spec
+        if default_guidance:
+            spec.default_guidance = dict(default_guidance)
         extension = {"checkpoint": str(init), "grown": grown, "lora": lora, "trained": dict(spec.trained)}
     data = data if isinstance(data, list) else [data]
     data_boost = {str(Path(d)): n for d, n in config.data_boost.items()}  # "dir/" names dir
