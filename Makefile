@@ -119,6 +119,14 @@ results: install
 		--json-out runs/results/generation_real.json --md-out runs/results/generation_real.md
 	$(PY) bench/bench_real_song_bas.py --data data/real-music --model ours=models/generator --clips 40 \
 		--json-out runs/results/bas_real.json
+	@# Issue 32's levers on the held-out walks, tracked in physics: none (guidance 1), the shipped default
+	@# (guidance 2 for paths), search with a 1 s horizon, both; and the real songs with guidance.
+	for lever in "--guidance 1" "" "--guidance 1 --search 4 --search-horizon 1" "--search 4 --search-horizon 1"; do \
+		$(VENV)/bin/uniact eval generation --data data/ua-net-mini-walks-full-s9 --modalities trajectory --clips 64 --replications 20 \
+		--tracker trajectory=holosoma-loco --model ours=models/generator $$lever \
+		--json-out "runs/results/levers_walks$$(echo $$lever | tr -d ' -').json" || exit 1; done
+	$(PY) bench/bench_real_song_bas.py --data data/real-music --model ours=models/generator --clips 40 --guidance 2 \
+		--json-out runs/results/bas_real_guidance2.json
 	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers $(TRACKERS) --noise-scale 0,1,8 --clips 10 \
 		--fsq --variant "0.25x codes=runs/tok_motion_c3840" --variant "downsample 4=runs/tok_motion_ds4" \
 		--unseen $(REAL) --no-dance \

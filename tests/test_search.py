@@ -224,11 +224,14 @@ def test_a_horizon_scores_and_keeps_that_much_motion_per_decision(hand):
     verifier.calls.clear()
     _, chunks, _ = run_search(generator, conditions, Search(3, {"hand": "left"}, registry=registry, horizon=horizon))
     assert chunks and all(len(c) == 8 for c in chunks[:-1]) and 1 <= len(chunks[-1]) <= 8
-    assert len(verifier.calls) == len(chunks)
-    for call, chunk in zip(verifier.calls, chunks):  # the window scored is the chunk kept
-        frames = generator.vocab.tokenizer(generator.spec.target_modality).downsample * len(chunk)
-        fps = float(generator.vocab.tokenizer(generator.spec.target_modality).feature_fps)
-        assert call[3] - call[2] == pytest.approx(frames / fps)
+    target = generator.vocab.tokenizer(generator.spec.target_modality)
+    fps, done = float(target.feature_fps), 0
+    windows = {(round(c[2], 6), round(c[3], 6)) for c in verifier.calls}  # candidates of one length share a call
+    for chunk in chunks:  # the window scored for each decision is the chunk it kept
+        frames = target.downsample * len(chunk)
+        assert (round(done / fps, 6), round((done + frames) / fps, 6)) in windows
+        done += frames
+    assert len({t0 for t0, _ in windows}) == len(chunks)  # one decision per kept chunk
     with pytest.raises(UniactInputError, match="horizon"):
         Search(3, {"hand": "left"}, horizon=-1.0)
     with pytest.raises(UniactInputError, match="horizon"):
