@@ -152,6 +152,7 @@ GESTURE_ENV := PYTHONPATH=$(GESTURE_SITE) OMP_NUM_THREADS=1
 # the generator extended (docs/MODELS.md's figures extend v5: GEN_BASE=DIR of a v5 copy)
 GEN_BASE ?= models/generator
 extension: install
+	mkdir -p runs/results
 	$(PIP) install -q --no-deps --upgrade --target $(GESTURE_SITE) examples/uniact-modality-gesture
 	$(GESTURE_ENV) $(PY) -m uniact_gesture.dataset $(DATA) data/gesture
 	$(GESTURE_ENV) $(VENV)/bin/uniact train generator --init $(GEN_BASE) --data data/gesture --data $(DATA) \

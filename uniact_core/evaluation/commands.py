@@ -58,7 +58,7 @@ def eval_generation_command(
     mm_repeats: int = typer.Option(5, "--mm-repeats", help="Generations per such instruction (< 2: no Multimodality)."),
     held_out: list[str] = typer.Option([], "--held-out", help="Also evaluate a held-out instruction set a plugin ships, e.g. paraphrases (repeatable; with --modalities none, only it)."),
     held_out_template: bool = typer.Option(True, "--held-out-template/--no-held-out-template", help="Also generate each held-out class from a dataset (template) text: the phrasing's cost (doubles the generations)."),
-    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W for every generator (1 or unset: none)."),
+    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W for every generator (unset: each model's recorded default, none if it records none; 1: none)."),
     search: int = typer.Option(1, "--search", help="Verifier-guided decoding for every generator: N candidates per chunk (1: plain sampling; docs/MODELS.md)."),
     search_horizon: float = typer.Option(0.0, "--search-horizon", help="Seconds of motion each search decision samples, scores and keeps (0: one chunk)."),
 ) -> None:

@@ -22,14 +22,6 @@ def default_generator_dir() -> Path:
     return models_dir() / "generator"
 
 
-def float_or_nan(text: str) -> float:
-    """A number as typed (NaN where it is none, so the range check that follows names the option)."""
-    try:
-        return float(text)
-    except ValueError:
-        return float("nan")
-
-
 def boosts(items: list[str], option: str = "--boost") -> dict[str, int]:
     """``NAME=N`` items → ``{NAME: N}``, N a whole number ≥ 1 (how many times the windows)."""
     out = {}
@@ -66,10 +58,11 @@ def train_generator_command(
     from uniact_core.generator.condition_vectors import vector_sizes
     from uniact_core.generator.model import GeneratorSpec
     from uniact_core.generator.sampling import check_guidance
+    from uniact_core.generator.search import weights_of
     from uniact_core.generator.training import GeneratorTraining, train_generator
     from uniact_core.vocabulary import build_vocabulary
 
-    default_guidance = {m: check_guidance(float_or_nan(w), "--default-guidance") for m, w in name_values(default_guidance, "--default-guidance").items()}
+    default_guidance = {m: check_guidance(w, "--default-guidance") for m, w in weights_of(default_guidance, "--default-guidance").items()}
     config = GeneratorTraining(steps=steps, batch_size=batch_size, lr=lr, seed=seed, condition_boost=boosts(boost),
                                data_boost=boosts(data_boost, "--data-boost"), condition_dropout=condition_dropout)  # fmt: skip
     if init is not None:

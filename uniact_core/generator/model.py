@@ -187,6 +187,17 @@ def compact_ids(vocab: UnifiedVocabulary, text_ids: set[int]) -> np.ndarray:
     return np.array(sorted(keep), dtype=np.int64)
 
 
+def with_lora(model, trainable_rows: list[int], rank: int = 16):
+    """``model`` with peft LoRA adapters on every projection, and the embedding rows
+    ``trainable_rows`` (ids no trained weight knows: a base model's modality rows, a new modality's
+    codes and delimiters) trainable in full."""
+    from peft import LoraConfig, get_peft_model
+
+    rows = {"trainable_token_indices": {"embed_tokens": trainable_rows}} if trainable_rows else {}
+    config = LoraConfig(r=rank, lora_alpha=2 * rank, lora_dropout=0.0, target_modules=LORA_TARGETS, task_type="CAUSAL_LM", **rows)
+    return get_peft_model(model, config)
+
+
 def _embedding_weights(lm) -> list[torch.Tensor]:
     """The input embedding matrix, and the output one when it is not tied to it."""
     weights = [lm.get_input_embeddings().weight]
@@ -264,15 +275,7 @@ class MotionGenerator:
                 weight[torch.from_numpy(new_ids)] = mean + noise
         spec.mode, spec.base_model, spec.lora = "full", str(path), lora
         if lora:
-            from peft import LoraConfig, get_peft_model
-
-            model = get_peft_model(
-                model,
-                LoraConfig(
-                    r=lora_rank, lora_alpha=2 * lora_rank, lora_dropout=0.0, target_modules=LORA_TARGETS,
-                    trainable_token_indices={"embed_tokens": new_ids.tolist()}, task_type="CAUSAL_LM",
-                ),
-            )  # fmt: skip
+            model = with_lora(model, new_ids.tolist(), lora_rank)
         return cls(vocab, model, IdMap.identity(model.get_input_embeddings().weight.shape[0]), spec)
 
     def extended(self, vocab: UnifiedVocabulary) -> tuple[MotionGenerator, list[str]]:

@@ -372,8 +372,8 @@ class SearchTokens(Iterator[int]):
         self.window = None
 
 
-def weights_of(items: list[str] | None) -> dict[str, float]:
-    """``MODALITY=W`` items → weights (a finite number >= 0 each)."""
+def weights_of(items: list[str] | None, what: str = "a search weight") -> dict[str, float]:
+    """``MODALITY=W`` items → weights (a finite number >= 0 each); ``what`` names them in errors."""
     weights: dict[str, float] = {}
     for item in items or []:
         modality, sep, value = item.partition("=")
@@ -382,6 +382,6 @@ def weights_of(items: list[str] | None) -> dict[str, float]:
         except ValueError:
             weight = math.nan
         if not sep or not modality or not math.isfinite(weight) or weight < 0:
-            raise UniactInputError(f"a search weight is MODALITY=W with W a number >= 0, got {item!r}")
+            raise UniactInputError(f"{what} is MODALITY=W with W a number >= 0, got {item!r}")
         weights[modality] = weight
     return weights

@@ -19,7 +19,7 @@ from uniact_core.dataset import Dataset
 from uniact_core.dataset.noise import NoiseModel
 from uniact_core.errors import UniactInputError
 from uniact_core.generator.condition_vectors import ATTRIBUTE, VectorTable, add_to_embeddings, collate_vectors
-from uniact_core.generator.model import GeneratorSpec, MotionGenerator
+from uniact_core.generator.model import GeneratorSpec, MotionGenerator, with_lora
 from uniact_core.generator.sequences import IGNORE, ClipTokens, Example, drop_conditions, token_rates, window_examples
 from uniact_core.vocabulary import UnifiedVocabulary
 
@@ -181,18 +181,6 @@ def make_trainer_class():
             return (loss, {"logits": logits}) if return_outputs else loss
 
     return ConstrainedHeadTrainer
-
-
-def with_lora(model, new_rows: list[int], rank: int = 16):
-    """``model`` with peft LoRA adapters on every projection, and the embedding rows ``new_rows`` (a
-    new modality's codes and delimiters, which no trained weight knows) trainable in full."""
-    from peft import LoraConfig, get_peft_model
-
-    from uniact_core.generator.model import LORA_TARGETS
-
-    rows = {"trainable_token_indices": {"embed_tokens": new_rows}} if new_rows else {}
-    config = LoraConfig(r=rank, lora_alpha=2 * rank, lora_dropout=0.0, target_modules=LORA_TARGETS, task_type="CAUSAL_LM", **rows)
-    return get_peft_model(model, config)
 
 
 def train_generator(

@@ -19,7 +19,7 @@ def serve_command(
     lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Seconds of motion the server may run ahead of the client (inf: no pacing)."),
     max_sessions: int | None = typer.Option(None, "--max-sessions", help="Sessions served at once (default: measured, as many as stream in real time)."),
     idle_timeout: float = typer.Option(DEFAULT_IDLE_TIMEOUT, "--idle-timeout", help="Close a connection after this many seconds with nothing received or sent, freeing its slot (inf: never)."),
-    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W of instructions without a \"guidance\" field (1 or unset: none; docs/STREAMING.md)."),
+    guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W of instructions without a \"guidance\" field (unset: the model's recorded default for the instruction's conditions, none if it records none; 1: none; docs/STREAMING.md)."),
     search: int = typer.Option(1, "--search", help="Verifier-guided decoding: N candidates per chunk for instructions without a \"search\" field (1: none; docs/STREAMING.md)."),
 ) -> None:
     """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md);
@@ -57,7 +57,7 @@ def bench_latency_command(
     lead: float = typer.Option(DEFAULT_LEAD, "--lead", help="Most the server runs ahead of the client playhead (s)."),
     cut: bool = typer.Option(True, "--cut/--no-cut", help="Preempt in place (protocol v2) or queue behind the motion sent."),
     adaptive: bool = typer.Option(True, "--adaptive-lead/--fixed-lead", help="Size the lead from measured production times (--lead the ceiling) or keep --lead."),
-    guidance: float | None = typer.Option(None, "--guidance", help="The server's classifier-free guidance weight for every instruction (1 or unset: none)."),
+    guidance: float | None = typer.Option(None, "--guidance", help="The server's classifier-free guidance weight for every instruction (unset: the model's recorded default; 1: none)."),
     search: int = typer.Option(1, "--search", help="The server's verifier-guided search, candidates per chunk, for every instruction (1: none)."),
 ) -> None:
     """Table 3 latency breakdown: generation, decode, track, transmission, model latency, total delay."""

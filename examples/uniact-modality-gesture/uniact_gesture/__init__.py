@@ -61,12 +61,11 @@ class GestureTokenizer(ModalityTokenizer):
         """How far the right hand points from the gesture (mean distance, grid units; lower is better),
         and the same against the gesture played backwards: the same places at other times, so a motion
         that follows the gesture scores clearly lower on the first, one that ignores it the same."""
-        from uniact_gesture.verifier import pointing_error
+        from uniact_gesture.verifier import distance, window_pointing
 
         points = np.asarray(raw, dtype=np.float64)
-        end = min(motion.duration, len(points) / self.token_rate)
-        return {"pointing_error": pointing_error(points, motion, 0.0, end),
-                "pointing_error_reversed": pointing_error(points[::-1], motion, 0.0, end)}  # fmt: skip
+        hand, index = window_pointing(points, motion, 0.0, min(motion.duration, len(points) / self.token_rate))
+        return {"pointing_error": distance(hand, points[index]), "pointing_error_reversed": distance(hand, points[::-1][index])}
 
     def decode(self, codes) -> np.ndarray:
         codes = self.check_codes(codes)

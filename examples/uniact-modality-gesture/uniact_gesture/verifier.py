@@ -14,19 +14,29 @@ from uniact_gesture.pointing import RATE, pointing
 FAR = 0.5  # mean distance (in units of the [0, 1] grid) that scores 0: half the grid away
 
 
-def pointing_error(condition: np.ndarray, motion: MotionClip, t0: float, t1: float) -> float:
-    """Mean distance between the hand's point and the gesture's over the condition's samples in ``[t0, t1)``."""
+def window_pointing(condition: np.ndarray, motion: MotionClip, t0: float, t1: float) -> tuple[np.ndarray, np.ndarray]:
+    """Where the hand points ``[K, 2]`` at the condition's samples in ``[t0, t1)``, and those samples'
+    indices ``[K]`` into the condition (none once the gesture is over)."""
     points = np.asarray(condition, dtype=np.float64)
     if points.ndim != 2 or points.shape[1] != 2 or not len(points):
         raise UniactInputError(f"gesture must be [N, 2] points, got shape {list(points.shape)}")
     a, b = window_frames(motion, t0, t1)
     times = np.arange(int(np.ceil(t0 * RATE - 1e-9)), int(np.ceil(t1 * RATE - 1e-9))) / RATE
     times = times[times < len(points) / RATE]
-    if not len(times):  # the gesture is over: nothing left to follow
-        return 0.0
     frames = np.clip(np.round(times * motion.fps).astype(int), a, b - 1)
-    hand = pointing(motion.dof_pos[frames])
-    return float(np.linalg.norm(hand - points[np.round(times * RATE).astype(int)], axis=1).mean())
+    hand = pointing(motion.dof_pos[frames]) if len(times) else np.zeros((0, 2))
+    return hand, np.round(times * RATE).astype(int)
+
+
+def distance(hand: np.ndarray, targets: np.ndarray) -> float:
+    """Mean distance between the hand's points and the gesture's (0 when there are none to follow)."""
+    return float(np.linalg.norm(hand - targets, axis=1).mean()) if len(hand) else 0.0
+
+
+def pointing_error(condition: np.ndarray, motion: MotionClip, t0: float, t1: float) -> float:
+    """Mean distance between the hand's point and the gesture's over the condition's samples in ``[t0, t1)``."""
+    hand, index = window_pointing(condition, motion, t0, t1)
+    return distance(hand, np.asarray(condition, dtype=np.float64)[index])
 
 
 class GestureVerifier(Verifier):
