@@ -177,6 +177,31 @@ def test_chunked_decoding_equals_offline(downsample: int, pattern: list[int]) ->
     torch.testing.assert_close(decoder.push(indices[:4]), offline[: 4 * downsample], rtol=0, atol=1e-5)
 
 
+@pytest.mark.parametrize("downsample", [2, 4])
+def test_candidate_chunks_decode_in_one_batch_as_one_by_one(downsample: int) -> None:
+    """push_candidates: each row is the push it stands for, from the same state, and each state it
+    returns continues the stream as if that row had been pushed; the decoder itself does not move."""
+    model = small_model(downsample)
+    g = torch.Generator().manual_seed(3)
+    history, rivals, after = (torch.randint(0, 15360, shape, generator=g) for shape in [(5,), (3, 2), (4,)])
+    for start in ([], history):  # from a fresh stream and from one under way
+        decoder = ChunkedDecoder(model)
+        if len(start):
+            decoder.push(start)
+        before = decoder.state()
+        frames, states = decoder.push_candidates(rivals)
+        assert frames.shape == (3, 2 * downsample, 7) and decoder.tokens_seen == len(start)
+        for row, state in zip(range(3), states):
+            decoder.restore(before)
+            torch.testing.assert_close(frames[row], decoder.push(rivals[row]), rtol=0, atol=1e-5)
+            expected = decoder.push(after)
+            decoder.restore(state)
+            assert decoder.tokens_seen == len(start) + 2
+            torch.testing.assert_close(decoder.push(after), expected, rtol=0, atol=1e-5)
+    with pytest.raises(ValueError):
+        decoder.push_candidates(torch.zeros(3, dtype=torch.int64))
+
+
 def test_chunked_decoder_rejects_bad_tokens() -> None:
     decoder = ChunkedDecoder(small_model())
     with pytest.raises(ValueError):

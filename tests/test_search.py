@@ -92,9 +92,12 @@ def run_search(generator, conditions, search, seconds=2.0, seed=3):
     tokens = pipeline.tokens(conditions, seconds=seconds, sampling=Sampling(seed=seed), search=search)
     decoder = pipeline.target.stream_decoder()
     frames, chunks = [], []
-    while chunk := pipeline.next_chunk(tokens, decoder):
+    while True:
+        chunk, decoded = pipeline.next_chunk(tokens, decoder)
+        if not chunk:
+            break
         chunks.append(chunk)
-        frames.append(decoder.push(chunk))
+        frames.append(decoded)
     return tokens, chunks, frames
 
 
@@ -161,6 +164,9 @@ def test_each_chunk_is_the_best_scored_candidate_decoded_from_the_decoders_state
             np.testing.assert_array_equal(m[: len(done)], done)
         np.testing.assert_allclose(motions[best][len(done) :], chunk_frames, atol=1e-6)
         done = np.concatenate([done, chunk_frames])
+    # the kept chunks, decoded in batches beside their rivals, are one offline decode of the tokens kept
+    offline = generator.vocab.tokenizer(generator.spec.target_modality).decode(np.concatenate(chunks)).dof_pos
+    np.testing.assert_allclose(done, offline, atol=1e-5)
     # the search is deterministic
     _, again_chunks, _ = run_search(generator, conditions, Search(4, {"hand": "left"}, registry=registry))
     assert again_chunks == chunks

@@ -591,3 +591,25 @@ def test_stop_without_cut_settles_after_the_queued_frames(make_server):
     assert again["type"] == "stopped" and again["rest_seq"] == stopped["rest_seq"] and again["replaced"] == 0
     q = np.stack([f.dof_pos for f in frames])
     assert float(np.abs(np.diff(q, axis=0)).max()) < JUMP_BOUND
+
+
+def test_a_searched_instruction_streams_the_searchs_chosen_chunks(make_server):
+    """With ``"search": 3`` the session streams whole chosen chunks, decoded once (in its own decoder,
+    beside their rivals): the frames are those the one pipeline's search gives offline, the same seed."""
+    from uniact_core.generator.pipeline import Pipeline
+    from uniact_core.generator.sampling import Sampling
+    from uniact_core.generator.search import Search
+
+    server = make_server(lead=float("inf"))
+    text = "wave the left hand"
+    with connect(server.url, open_timeout=5) as ws:
+        ws.send(json.dumps({"type": "instruct", "text": text, "seconds": 2, "min_seconds": 2, "search": 3, "seed": 4}))
+        frames, events = collect(ws, timeout=60)
+    assert [e["type"] for e in events] == ["started", "done"], events
+    assert [f.seq for f in frames] == list(range(60))
+    timing = events[1]["timing"]
+    assert timing["tokens"] == 60 // server.target.downsample and timing["decode_ms_per_chunk"] > 0
+    pipeline = Pipeline(server.generator, chunk=server.config.chunk)
+    offline = pipeline.generate({"text": server.generator.condition_tokenizer("text").encode(text)}, seconds=2, min_seconds=2,
+                                sampling=Sampling(temperature=server.config.temperature, seed=4), search=Search(3, {"text": text}))  # fmt: skip
+    np.testing.assert_allclose(np.stack([f.dof_pos for f in frames]), offline.dof_pos, atol=1e-4)

@@ -25,7 +25,13 @@ from uniact_core.tokenizer import ModalityTokenizer
 class StreamDecoder(Protocol):
     """A causal decoder of a target's codes: frames chunk by chunk, the same frames one offline
     :meth:`MotionTarget.decode` gives (the server keeps a :meth:`state` per chunk and rewinds to one
-    when an instruction preempts the motion)."""
+    when an instruction preempts the motion).
+
+    Optional: ``push_candidates(chunks) -> (frames, states)``, equal-length alternative next chunks
+    decoded in one batch from the current state, each one's frames and the :meth:`state` after it,
+    the decoder left where it was. A verifier-guided search uses it to decode its N candidates for
+    about the price of one push (:func:`uniact_core.generator.search.decode_candidates`); without
+    it they are pushed one after another with :meth:`restore` between them."""
 
     def push(self, codes: Any) -> np.ndarray:
         """The next local codes (a chunk, in order) → their frames ``[codes · downsample, D]`` at

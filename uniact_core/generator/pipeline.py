@@ -22,9 +22,9 @@ chunk of tokens the decoder turns into frames; by default it takes the next ``ch
 the one sampled stream. A search over continuations (e.g. verifier-guided decoding, issue 32)
 overrides it: sample N candidate chunks from the same state (the token loop's KV cache holds
 several rows side by side, :class:`~uniact_core.generator.kv_decode.KVCache`, as guidance uses
-it), decode each from ``decoder.state()`` (``restore()`` between them), score the frames and
-return the chosen chunk with the decoder left at its state. Everything after it (frames, the
-clip) is unchanged.
+it), decode them from the decoder's state, score the frames and return the chosen chunk with
+its frames, the decoder left after it. Everything after it (the clip, the server's stream) is
+unchanged.
 """
 
 from __future__ import annotations
@@ -92,21 +92,25 @@ class Pipeline:
         n = max(1, round((seconds or self.generator.spec.max_seconds) * self.token_rate))
         return generate_tokens(self.generator, conditions, history, n, round(min_seconds * self.token_rate), sampling, timing)
 
-    def next_chunk(self, tokens: Iterator[int], decoder) -> list[int]:
-        """The next chunk of codes to decode (empty: the motion ended). The extension point for a
-        search over continuations (module docstring); ``decoder`` is the stream's decoder, at the
-        state the chunk continues from."""
+    def next_chunk(self, tokens: Iterator[int], decoder) -> tuple[list[int], np.ndarray | None]:
+        """The next chunk of codes and its frames ``[n, D]`` (``[]``, None: the motion ended), with
+        ``decoder`` (the stream's, at the state the chunk continues from) left after it. The
+        extension point for a search over continuations (module docstring)."""
         if hasattr(tokens, "next_chunk"):  # a search chooses among continuations (search.py)
             return tokens.next_chunk(decoder, self.chunk)
-        return list(itertools.islice(tokens, self.chunk))
+        codes = list(itertools.islice(tokens, self.chunk))
+        return codes, decoder.push(codes) if codes else None
 
     def stream(self, conditions: dict[str, np.ndarray], decoder=None, **options) -> Iterator[np.ndarray]:
         """Frames ``[n, D]`` as each chunk is decoded (``options``: those of :meth:`tokens`)."""
         decoder = decoder if decoder is not None else self.target.stream_decoder()
         tokens = self.tokens(conditions, **options)
         try:
-            while chunk := self.next_chunk(tokens, decoder):
-                yield decoder.push(chunk)
+            while True:
+                codes, frames = self.next_chunk(tokens, decoder)
+                if not codes:
+                    break
+                yield frames
         finally:
             tokens.close()
 

@@ -11,12 +11,14 @@ chunk is chosen like this:
 2. the N rows sample the chunk side by side, one batched forward per token, each candidate with a
    random generator of its own (seeded from the sampling seed, the window, the chunk and the
    candidate), through the same logits processors as plain sampling;
-3. each candidate is decoded from the stream decoder's ``state()`` (``restore()`` between them)
-   and scored on the chunk's window ``[t0, t1)`` by the verifier of each condition's modality
+3. each candidate is decoded from the stream decoder's state (:func:`decode_candidates`: in one
+   batch where the decoder has ``push_candidates``, else ``restore()`` between pushes) and scored
+   on the chunk's window ``[t0, t1)`` by the verifier of each condition's modality
    (``registry.verifier(modality)``, given the raw condition the tokenizer encoded), weighted per
    modality (default 1); modalities without a verifier are not scored;
 4. the best candidate (the first one on a tie) is kept: the cache keeps its row, the decoder is
-   left at the state the chunk continues from, and the pipeline decodes the chosen chunk as any other.
+   left at the state after it, and its frames, already decoded, are the chunk's (nothing is
+   decoded twice).
 
 The core names no modality here: a third-party modality gets search by registering a verifier
 (``register_verifiers``, docs/plugins/hooks.md). ``n = 1`` (or an instruction none of whose
@@ -208,9 +210,9 @@ class _Window:
 
 
 class SearchTokens(Iterator[int]):
-    """The tokens a search chooses: chunk by chunk through :meth:`next_chunk` (the pipeline, with its
-    decoder), or one by one as an iterator (the server: candidates are then scored through a
-    decoder of the search's own, from the instruction's start)."""
+    """The tokens a search chooses: chunk by chunk with their frames through :meth:`next_chunk`
+    (the pipeline and the server, with their decoder), or one by one as a plain token iterator
+    (candidates are then scored through a decoder of the search's own, from the stream's start)."""
 
     def __init__(self, pipeline, conditions: dict[str, np.ndarray], search: Search, history=None, seconds=None,
                  min_seconds: float = 0.0, sampling=None, timing=None):  # fmt: skip
@@ -233,6 +235,7 @@ class SearchTokens(Iterator[int]):
         self._queue: list[int] = []
         self._started = None
         self.chosen: list[int] = []  # the winning candidate of each chunk (reports, tests)
+        self.decode_s = 0.0  # seconds the last chunk's candidates took to decode (the server's timing)
         self.closed = False
 
     # -- the windows of plain sampling (generate_tokens / generate_conditioned), one prompt each ----
@@ -297,17 +300,16 @@ class SearchTokens(Iterator[int]):
             )
         return total
 
-    def next_chunk(self, decoder, size: int) -> list[int]:
-        """The chosen next chunk of up to ``size`` tokens, or of the search's horizon when that is longer
-        (empty: the motion ended); ``decoder`` is left
-        at the state the chunk continues from (the caller pushes the chunk)."""
+    def next_chunk(self, decoder, size: int) -> tuple[list[int], np.ndarray | None]:
+        """The chosen next chunk of up to ``size`` tokens, or of the search's horizon when that is
+        longer, and its frames (empty, None: the motion ended); ``decoder`` is left after the chunk."""
         import time
 
         if self.closed:
-            return []
+            return [], None
         while self.window is None or self.window.ended:
             if not self._next_window():
-                return []
+                return [], None
         w = self.window
         rngs = [
             _candidate_rng(self.sampling.seed + self.window_index, self.window_index, self.chunk_index, c)
@@ -317,21 +319,24 @@ class SearchTokens(Iterator[int]):
         full = min(size, w.max_tokens - w.step)
         candidates = w.sample(size, rngs)
         self.chunk_index += 1
-        start = decoder.state()
-        decoded = []
-        for tokens in candidates:
-            decoder.restore(start)
-            decoded.append(decoder.push(tokens) if tokens else None)
-        decoder.restore(start)
+        decoded: list[np.ndarray | None] = [None] * len(candidates)
+        states: list[Any] = [None] * len(candidates)
         scores = np.full(len(candidates), -np.inf)
         t0 = self.n_frames / self.fps
-        lengths = {len(f) for f in decoded if f is not None}
-        for length in sorted(lengths):  # an early <EOM> makes a shorter window: one window per length
-            group = [i for i, f in enumerate(decoded) if f is not None and len(f) == length]
-            scores[group] = self.scores([decoded[i] for i in group], t0, (self.n_frames + length) / self.fps)
+        lengths = sorted({len(c) for c in candidates if c})
+        self.decode_s = 0.0
+        for length in lengths:  # an early <EOM> makes a shorter window: one batch and window per length
+            group = [i for i, c in enumerate(candidates) if len(c) == length]
+            decoding = time.perf_counter()
+            frames, after = decode_candidates(decoder, [candidates[i] for i in group])
+            self.decode_s += time.perf_counter() - decoding
+            for i, f, a in zip(group, frames, after):
+                decoded[i], states[i] = f, a
+            scores[group] = self.scores(frames, t0, (self.n_frames + len(frames[0])) / self.fps)
         empty = [i for i, f in enumerate(decoded) if f is None]
         if empty and self.n_frames:  # ending the motion here scores what it ends with: its last chunk
-            span = min(self.n_frames, max(lengths) if lengths else self.n_frames)
+            longest = max((len(f) for f in decoded if f is not None), default=self.n_frames)
+            span = min(self.n_frames, longest)
             clip = MotionClip(np.concatenate(self.frames), self.fps)
             t0, t1 = (self.n_frames - span) / self.fps, self.n_frames / self.fps
             scores[empty] = sum(
@@ -343,6 +348,7 @@ class SearchTokens(Iterator[int]):
         self.chosen.append(best)
         w.keep(best, tokens, ended)
         if decoded[best] is not None:
+            decoder.restore(states[best])
             self.frames.append(decoded[best])
             self.n_frames += len(decoded[best])
         self.produced.extend(tokens)
@@ -353,23 +359,41 @@ class SearchTokens(Iterator[int]):
             self.timing.seconds = time.perf_counter() - self._started
         if ended:
             self.closed = True  # <EOM>: the motion ends after these tokens
-        return tokens
+        return tokens, decoded[best]
 
     # -- as a plain token iterator (the server decodes the tokens itself) -------------------------
     def __next__(self) -> int:
         if not self._queue:
             if self._own_decoder is None:
                 self._own_decoder = self.pipeline.target.stream_decoder()
-            chunk = self.next_chunk(self._own_decoder, self.pipeline.chunk)
+            chunk, _ = self.next_chunk(self._own_decoder, self.pipeline.chunk)
             if not chunk:
                 raise StopIteration
-            self._own_decoder.push(chunk)
             self._queue = list(chunk)
         return self._queue.pop(0)
 
     def close(self) -> None:
         self.closed = True
         self.window = None
+
+
+def decode_candidates(decoder, chunks: list[list[int]]) -> tuple[list[np.ndarray], list[Any]]:
+    """Each of the equal-length ``chunks`` decoded as the next chunk from ``decoder``'s current
+    state, and the state after it; the decoder is left as it was. A decoder with the optional
+    ``push_candidates`` (:class:`~uniact_core.target.StreamDecoder`) decodes them in one batch, any
+    other one after another."""
+    batch = getattr(decoder, "push_candidates", None)
+    if batch is not None:
+        frames, states = batch(chunks)
+        return list(frames), list(states)
+    start = decoder.state()
+    frames, states = [], []
+    for chunk in chunks:
+        decoder.restore(start)
+        frames.append(decoder.push(chunk))
+        states.append(decoder.state())
+    decoder.restore(start)
+    return frames, states
 
 
 def weights_of(items: list[str] | None, what: str = "a search weight") -> dict[str, float]:

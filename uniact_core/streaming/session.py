@@ -1,7 +1,8 @@
 """One connection's session worker (:class:`Session`): instructions run on its own thread, their
 tokens decoded by its own stream decoder into paced frames, handed to the event loop's queue.
 
-The model is shared under the server's lock, token by token, so sessions interleave. A new
+The model is shared under the server's lock, token by token (chunk by chunk under a
+verifier-guided search), so sessions interleave. A new
 instruction preempts the current one at the next token and starts from the last motion tokens
 (``history``), pushed into the *same* decoder, so the joint stream stays continuous.
 
@@ -347,6 +348,9 @@ class Session:
         timing.mark("started_event")
         tokens = server.token_stream(conditions, list(self.history), seconds, min_seconds, seed,
                                      server.conditions.guidance(instr.fields), server.conditions.search(instr.fields, raws))  # fmt: skip
+        # A search chooses whole chunks among candidates it has decoded already (in this session's
+        # decoder, left after the chosen one): they go out as they come, without a second decode.
+        searching = hasattr(tokens, "next_chunk")
         pending: list[int] = []
         first, reason = True, "complete"
         try:
@@ -358,18 +362,29 @@ class Session:
                     if timing.first_token is None:
                         timing.mark("prefill_lock")
                         cpu = time.thread_time()
-                    token = next(tokens, None)
-                if token is None:
+                    if searching:
+                        codes, frames = server.pipeline.next_chunk(tokens, self.decoder)
+                    else:
+                        token = next(tokens, None)
+                        codes, frames = ([] if token is None else [int(token)]), None
+                if not codes:
                     break
                 if timing.first_token is None:
-                    timing.first_token = time.monotonic()
+                    # a searched chunk's candidates were decoded before it was chosen: that share is the decode's
+                    timing.first_token = time.monotonic() - (tokens.decode_s if searching else 0.0)
                     timing.mark("prefill", timing.first_token)
                     # this thread's CPU time in the prefill: far below its wall time means the
                     # thread waited for a core or the GIL (other threads, other processes)
                     timing.prefill_cpu = time.thread_time() - cpu
-                timing.tokens += 1
-                self.history.append(int(token))
-                pending.append(int(token))
+                timing.tokens += len(codes)
+                self.history.extend(int(c) for c in codes)
+                if searching:
+                    timing.decode_s.append(tokens.decode_s)
+                    if not self._emit(np.asarray(frames, dtype=np.float32), first, timing):
+                        return
+                    first = False
+                    continue
+                pending.extend(codes)
                 if len(pending) >= self.config.chunk:
                     if not self._decode_emit(pending, first, timing):
                         return

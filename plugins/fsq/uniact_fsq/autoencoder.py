@@ -500,6 +500,21 @@ class ChunkedDecoder:
         self.tokens_seen += idx.numel()
         return frames[0]
 
+    def push_candidates(self, chunks: Tensor | np.ndarray) -> tuple[Tensor, list[tuple[ConvCache, int]]]:
+        """``[N, n]`` alternative next chunks, each continuing the current state, in one batched
+        decode: ``(frames [N, n * downsample, D], the state after each)``; the decoder itself stays
+        where it was. A search scores N continuations for the price of about one push."""
+        device = _weight(self.model).device
+        idx = torch.as_tensor(np.asarray(chunks) if not isinstance(chunks, Tensor) else chunks, device=device)
+        if idx.ndim != 2 or idx.shape[1] == 0:
+            raise ValueError(f"expected candidate chunks [N, n >= 1], got shape {tuple(idx.shape)}")
+        rows = idx.shape[0]
+        cache: ConvCache = {m: v.expand(rows, *v.shape[1:]) for m, v in self._cache.items()}
+        with torch.inference_mode():
+            frames = self.model.decode(idx, cache)
+        seen = self.tokens_seen + idx.shape[1]
+        return frames, [({m: v[r : r + 1] for m, v in cache.items()}, seen) for r in range(rows)]
+
 
 class StreamingEncoder:
     """Tokenize live frames as they arrive (requires ``causal_encoder=True``).

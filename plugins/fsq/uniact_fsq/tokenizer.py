@@ -206,6 +206,17 @@ class FeatureStream:
             frames = self.chunked.push(torch.from_numpy(codes)).numpy()
         return self.tokenizer.postprocess(frames * self.std + self.mean)
 
+    def push_candidates(self, chunks) -> tuple[list[np.ndarray], list]:
+        """Equal-length alternative next chunks → each one's frames and the state after it, in one
+        batched decode (the optional member of the core's ``StreamDecoder`` a search uses); the
+        decoder stays where it was."""
+        import torch
+
+        codes = np.stack([self.tokenizer.check_codes(np.asarray(c)) for c in chunks])
+        with torch.no_grad():
+            frames, states = self.chunked.push_candidates(torch.from_numpy(codes))
+        return [self.tokenizer.postprocess(f * self.std + self.mean) for f in frames.numpy()], states
+
     def reset(self) -> None:
         self.chunked.reset()
 
