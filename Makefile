@@ -119,14 +119,17 @@ results: install
 		--json-out runs/results/generation_real.json --md-out runs/results/generation_real.md
 	$(PY) bench/bench_real_song_bas.py --data data/real-music --model ours=models/generator --clips 40 \
 		--json-out runs/results/bas_real.json
-	@# Issue 32's levers on the held-out walks, tracked in physics: none (guidance 1), the shipped default
-	@# (guidance 2 for paths), search with a 1 s horizon, both; and the real songs with guidance.
-	for lever in "--guidance 1" "" "--guidance 1 --search 4 --search-horizon 1" "--search 4 --search-horizon 1"; do \
+	@# Issue 32's levers, one run per arm (docs/RESULTS.md, "the generator's levers"): none, guidance W = 2,
+	@# search (4 candidates, 1 s horizon), both; on the held-out walks tracked in physics, UA-Net-mini's test
+	@# split with its held-out paraphrases, and the real songs.
+	for arm in "none:--guidance 1" "guidance:--guidance 2" "search:--guidance 1 --search 4 --search-horizon 1" \
+		"both:--guidance 2 --search 4 --search-horizon 1"; do name=$${arm%%:*}; lever=$${arm#*:}; \
 		$(VENV)/bin/uniact eval generation --data data/ua-net-mini-walks-full-s9 --modalities trajectory --clips 64 --replications 20 \
-		--tracker trajectory=holosoma-loco --model ours=models/generator $$lever \
-		--json-out "runs/results/levers_walks$$(echo $$lever | tr -d ' -').json" || exit 1; done
-	$(PY) bench/bench_real_song_bas.py --data data/real-music --model ours=models/generator --clips 40 --guidance 2 \
-		--json-out runs/results/bas_real_guidance2.json
+			--tracker trajectory=holosoma-loco --model ours=models/generator $$lever --json-out runs/results/levers_walks_$$name.json || exit 1; \
+		$(VENV)/bin/uniact eval generation --data $(DATA) --clips 32 --replications 10 --held-out paraphrases --no-held-out-template \
+			--model ours=models/generator $$lever --json-out runs/results/levers_demo_$$name.json || exit 1; \
+		$(PY) bench/bench_real_song_bas.py --data data/real-music --model ours=models/generator --clips 20 $$lever \
+			--json-out runs/results/levers_songs_$$name.json || exit 1; done
 	$(VENV)/bin/uniact eval tracking --data $(DATA) --trackers $(TRACKERS) --noise-scale 0,1,8 --clips 10 \
 		--fsq --variant "0.25x codes=runs/tok_motion_c3840" --variant "downsample 4=runs/tok_motion_ds4" \
 		--unseen $(REAL) --no-dance \

@@ -96,3 +96,40 @@ def test_keep_rewrites_the_tables_that_were_re_run_and_keeps_the_others(tmp_path
     assert f"_not produced: `{results / 'tracking.md'}` is missing_" in text  # never produced: still said so
     write_report(results, out)  # without keep a missing table is said missing
     assert f"_not produced: `{results / 'bas_real.json'}` is missing_" in out.read_text()
+
+
+def test_levers_section_labels_each_arm_from_its_own_run(tmp_path):
+    """One run per arm: the row's lever comes from the run's configuration (an explicit weight, the
+    generator's recorded default, the search), ordered none, guidance, search, both, whatever the files."""
+    results = tmp_path / "results"
+    results.mkdir()
+    made = {"commit": "abc1234", "date": "2026-12-25 15:00 UTC", "machine": "test machine"}
+
+    def walks(config, root_error):
+        row = {"root_error_m": [root_error, 0.1], "turn_r": [0.5, 0.2], "success_pct": 25.0, "fid": 0.05}
+        return {"config": {"models": {"v7": "models/generator"}, **config}, "made": made, "cases": {"trajectory": 64},
+                "tables": {"trajectory": {"ground truth": {}, "v7": row}}}  # fmt: skip
+
+    runs = {"both": walks({"search": 4, "search_horizon": 1.0, "default_guidance": {"v7": {"trajectory": 2.0}}}, 1.28),
+            "none": walks({"guidance": 1.0}, 2.04), "guidance": walks({"guidance": 2.0}, 1.92),
+            "search": walks({"guidance": 1.0, "search": 4, "search_horizon": 1.0}, 1.54)}  # fmt: skip
+    for arm, run in runs.items():
+        (results / f"levers_walks_{arm}.json").write_text(json.dumps(run))
+    (results / "levers_songs_none.json").write_text(json.dumps({"guidance": None, "search": 1, "made": made, "models": {
+        "v7": {"bas": [0.245, 0.05], "bas_half_beat": [0.25, 0.055], "margin": [-0.004, 0.086]}}}))  # fmt: skip
+    out = tmp_path / "RESULTS.md"
+    write_report(results, out)
+    text = out.read_text().split("## Table 1, the generator's levers: guidance and search\n", 1)[1].split("\n## ")[0]
+    rows = [line for line in text.splitlines() if line.startswith("| v7 |")]
+    assert rows == [
+        "| v7 | no guidance | 2.040 ± 0.100 | 0.500 ± 0.200 | 25.0 | 0.050 |",
+        "| v7 | guidance W = 2 | 1.920 ± 0.100 | 0.500 ± 0.200 | 25.0 | 0.050 |",
+        "| v7 | no guidance + search 4, 1 s horizon | 1.540 ± 0.100 | 0.500 ± 0.200 | 25.0 | 0.050 |",
+        "| v7 | recorded default guidance (trajectory W = 2) + search 4, 1 s horizon | 1.280 ± 0.100 | 0.500 ± 0.200 | 25.0 | 0.050 |",
+        "| v7 | no guidance | 0.245 ± 0.050 | 0.250 ± 0.055 | -0.004 ± 0.086 |",
+    ]
+    assert "(trajectory 64 clips)" in text and "**demo**" not in text  # a set without runs is left out
+    for path in results.glob("levers_*.json"):
+        path.unlink()
+    write_report(results, out, keep=True)  # no lever run now: the section as it was
+    assert "| v7 | guidance W = 2 | 1.920 ± 0.100" in out.read_text()

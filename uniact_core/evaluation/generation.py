@@ -315,6 +315,10 @@ def evaluate_generation(
     # outside the identity: the template-wording row only adds pieces under keys of its own, so runs
     # with and without it share every finished generation
     result["config"]["held_out_template"] = held_out_template
+    if guidance is None:  # what each generator samples with then: its recorded default, per modality
+        defaults = {name: dict(g.spec.default_guidance) for name, g in generators.items() if g.spec.default_guidance}
+        if defaults:
+            result["config"]["default_guidance"] = defaults
     for modality in modalities:
         tokenizer = vocab.tokenizer(modality)
         cases = test_cases(dataset, modality, clips, seconds, seed, tokenizer)

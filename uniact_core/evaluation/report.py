@@ -13,6 +13,7 @@ import json
 from pathlib import Path
 
 from uniact_core.atomic import write_text_atomic
+from uniact_core.evaluation.levers import levers_markdown
 from uniact_core.provenance import commit, machine
 
 # Paper Table 1: FID, Diversity, MM-Dist, R@1, R@2, R@3 (%), root error (m), Genre, success (%).
@@ -23,6 +24,7 @@ T1_LOWER_BETTER = {"fid", "mm_dist", "root_error_m"}
 # (``register(..., paper_table2=...)``).
 #: our ``--model`` / ``--variant`` names (Makefile ``results``) → the paper's row names
 ABLATIONS = {"0.25x codes": "Ours (0.25× codes)", "downsample 4": "Ours (2× downsamp.)"}
+LEVERS = "levers_*.json"  # the lever section's runs (uniact_core.evaluation.levers)
 T2_SETTINGS = ("low_quality", "unseen", "reconstruction")
 T2_METRICS = (("mpjpe_cm", False), ("body_vel_err_cm_s", False), ("success_rate", True))  # (key, higher is better)
 
@@ -206,11 +208,18 @@ def write_report(results: Path, out: Path, keep: bool = False) -> None:
          "generation_walks_tracked.json", None),
         ("Table 1, held-out real walks (trajectory)", "generation_real.md", "generation_real.json", None),
         ("Table 1, held-out real songs (Beat Align Score)", None, "bas_real.json", None),
+        ("Table 1, the generator's levers: guidance and search", None, LEVERS, None),
         ("Table 2 analog: tracking with and without FSQ", "tracking.md", "tracking.json", table2_comparison),
         ("Table 3 analog: latency", None, "latency.json", None),
     )
     for title, md, js, compare in sections:
         parts += [f"## {title}", ""]
+        if js is LEVERS:  # many runs, one per arm (levers.py)
+            text = levers_markdown(results)
+            if text is None and title in previous:
+                text = previous[title]
+            parts += [text or f"_not produced: no `{results}/levers_*.json`_", ""]
+            continue
         produced = (results / md).is_file() if md else (results / js).is_file()
         if not produced and title in previous:
             parts += [previous[title], ""]
