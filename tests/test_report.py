@@ -129,6 +129,7 @@ def test_levers_section_labels_each_arm_from_its_own_run(tmp_path):
         "| v7 | no guidance | 0.245 ± 0.050 | 0.250 ± 0.055 | -0.004 ± 0.086 |",
     ]
     assert "(trajectory 64 clips)" in text and "**demo**" not in text  # a set without runs is left out
+    assert "| ground truth | - |" in text and text.count("ground truth") == 1  # the references, once per set
     for path in results.glob("levers_*.json"):
         path.unlink()
     write_report(results, out, keep=True)  # no lever run now: the section as it was

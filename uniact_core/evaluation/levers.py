@@ -17,6 +17,8 @@ from typing import Any
 
 #: the arms in the order they are shown (file name ``levers_<set>_<arm>*.json``)
 ARMS = ("none", "guidance", "search", "both")
+#: the rows of an ``eval generation`` run that no generator makes, shown once per set
+REFERENCES = ("ground truth", "retrieval")
 
 
 def _mean(value: Any) -> str:
@@ -118,8 +120,12 @@ def levers_markdown(results: Path) -> str | None:
             for model in models:
                 cells = [fn(run, model) for _, fn in columns]
                 rows.append(f"| {model} | {lever(config, model)} | " + " | ".join(cells) + " |")
+        first = json.loads(runs[0].read_text())
+        for reference in REFERENCES if name != "songs" else ():  # what the generators are read against
+            if any(reference in table for table in first.get("tables", {}).values()):
+                rows.append(f"| {reference} | - | " + " | ".join(fn(first, reference) for _, fn in columns) + " |")
         head = ["generator", "levers"] + [c for c, _ in columns]
-        clips = json.loads(runs[0].read_text()).get("cases")
+        clips = first.get("cases")
         size = f" ({', '.join(f'{m} {n}' for m, n in clips.items())} clips)" if clips else ""
         blocks += [f"**{name}**: {what}{size}; commits {', '.join(sorted(made))}.", "",
                    "| " + " | ".join(head) + " |", "|" + "---|" * 2 + "---:|" * len(columns), *rows, ""]  # fmt: skip
