@@ -257,7 +257,8 @@ def test_search_option_is_checked():
     result = run_cli("generate", "--text", "wave", "--search", "0", "--out", "/tmp/never.npz")
     assert result.returncode == 2 and "--search must be a whole number" in result.stderr
     for args in (["generate", "--text", "wave", "--search", "4", "--search-horizon", "-1", "--out", "/tmp/never.npz"],
-                 ["eval", "latency", "--search", "0"], ["eval", "latency", "--guidance", "nan"]):  # fmt: skip
+                 ["eval", "latency", "--search", "0"], ["eval", "latency", "--guidance", "nan"],
+                 ["serve", "--search", "4", "--search-horizon", "11", "--port", "0"]):  # fmt: skip
         result = run_cli(*args)
         assert result.returncode == 2 and "Traceback" not in result.stderr, args
 
@@ -273,8 +274,12 @@ def test_server_instruction_field(hand):
     with pytest.raises(Exception, match="search must be a whole number"):
         server.conditions.prepare({"text": "wave the left hand", "search": 0})
     assert server.conditions.search({}, {}) is None and server.conditions.search({"search": 1}, {}) is None
+    with pytest.raises(Exception, match="search_horizon must be in"):
+        server.conditions.prepare({"text": "wave the left hand", "search": 2, "search_horizon": -1})
+    assert server.conditions.search({"search": 2, "search_horizon": 1.5}, {}).horizon == 1.5
+    assert StreamServer(generator, ServerConfig(search=2, search_horizon=0.5)).conditions.search({}, {}).horizon == 0.5
     search = server.conditions.search({"search": 3}, {"hand": "left"})
-    assert search.n == 3
+    assert search.n == 3 and search.horizon == 0.0
     search.registry = registry  # the test-only verifier lives in this registry, not the loaded plugins
     conditions = {"hand": generator.vocab.tokenizer("hand").encode("left")}
     verifier.calls.clear()

@@ -50,6 +50,13 @@ def check_search(n, what: str = "search") -> int:
     return int(n)
 
 
+def check_horizon(seconds, what: str = "search horizon") -> float:
+    """A search horizon as a user gives it: seconds in [0, MAX_HORIZON_S] (0: one chunk)."""
+    if isinstance(seconds, bool) or not isinstance(seconds, (int, float)) or not 0.0 <= seconds <= MAX_HORIZON_S:
+        raise UniactInputError(f"{what} must be in [0, {MAX_HORIZON_S:g}] s (0: one chunk), got {seconds!r}")
+    return float(seconds)
+
+
 @dataclass
 class Search:
     """``n`` candidates per chunk, scored by the verifiers of ``raws``' modalities (modality → the raw
@@ -65,8 +72,7 @@ class Search:
     horizon: float = 0.0
 
     def __post_init__(self) -> None:
-        if not (isinstance(self.horizon, (int, float)) and 0.0 <= self.horizon <= MAX_HORIZON_S):
-            raise UniactInputError(f"search horizon must be in [0, {MAX_HORIZON_S:g}] s (0: one chunk), got {self.horizon!r}")
+        self.horizon = check_horizon(self.horizon)
 
     def verifiers(self) -> dict[str, Any]:
         """Modality → its verifier, for the conditions that have one and a non-zero weight."""

@@ -21,13 +21,15 @@ def serve_command(
     idle_timeout: float = typer.Option(DEFAULT_IDLE_TIMEOUT, "--idle-timeout", help="Close a connection after this many seconds with nothing received or sent, freeing its slot (inf: never)."),
     guidance: float | None = typer.Option(None, "--guidance", help="Classifier-free guidance weight W of instructions without a \"guidance\" field (unset: the model's recorded default for the instruction's conditions, none if it records none; 1: none; docs/STREAMING.md)."),
     search: int = typer.Option(1, "--search", help="Verifier-guided decoding: N candidates per chunk for instructions without a \"search\" field (1: none; docs/STREAMING.md)."),
+    search_horizon: float = typer.Option(0.0, "--search-horizon", help="Seconds of motion each search decision samples, scores and keeps, for instructions without a \"search_horizon\" field (0: one chunk)."),
 ) -> None:
     """Serve motion generation over WebSocket: instructions in, 29-DoF frames out (docs/STREAMING.md);
     the same port serves the live viewer page at http://HOST:PORT/ (docs/VIEWER.md)."""
     from uniact_core.streaming.server import run_server
 
     run_server(model, host=host, port=port, token=token, allowed_root=allowed_root, chunk=chunk, lead=lead,
-               max_sessions=max_sessions, idle_timeout=idle_timeout, guidance=guidance, search=search)  # fmt: skip
+               max_sessions=max_sessions, idle_timeout=idle_timeout, guidance=guidance, search=search,
+               search_horizon=search_horizon)  # fmt: skip
 
 
 def client_command(

@@ -69,16 +69,17 @@ class ConditionReader:
         return conditions, seconds, min_seconds, seed
 
     def search(self, fields: dict[str, Any], raws: dict[str, Any]):
-        """An instruction's verifier-guided search (its ``search`` field, else ``--search``) over
-        ``raws``; None when it is 1 (plain sampling)."""
-        from uniact_core.generator.search import Search, check_search
+        """An instruction's verifier-guided search (its ``search`` and ``search_horizon`` fields, else
+        ``--search`` and ``--search-horizon``) over ``raws``; None when it is 1 (plain sampling)."""
+        from uniact_core.generator.search import Search, check_horizon, check_search
 
         n = self.config.search if fields.get("search") is None else fields["search"]
+        horizon = self.config.search_horizon if fields.get("search_horizon") is None else fields["search_horizon"]
         try:
-            n = check_search(n)
+            n, horizon = check_search(n), check_horizon(horizon, "search_horizon")
         except UniactInputError as exc:
             raise Violation(str(exc)) from None
-        return Search(n, raws) if n > 1 else None
+        return Search(n, raws, horizon=horizon) if n > 1 else None
 
     def guidance(self, fields: dict[str, Any]) -> float | None:
         """An instruction's classifier-free guidance weight: its ``guidance`` field, else ``--guidance``."""

@@ -39,6 +39,7 @@ class ServerConfig:
     temperature: float = 0.8
     guidance: float | None = None  # classifier-free guidance of an instruction without a "guidance" field (None: none)
     search: int = 1  # verifier-guided decoding, candidates per chunk, of an instruction without a "search" field (1: none)
+    search_horizon: float = 0.0  # seconds each search decision keeps, of an instruction without a "search_horizon" field (0: one chunk)
 
     @property
     def transport_max_size(self) -> int:
@@ -61,9 +62,10 @@ class ServerConfig:
         from uniact_core.generator.sampling import check_guidance
 
         self.guidance = check_guidance(self.guidance, "--guidance")
-        from uniact_core.generator.search import check_search
+        from uniact_core.generator.search import check_horizon, check_search
 
         self.search = check_search(self.search, "--search")
+        self.search_horizon = check_horizon(self.search_horizon, "--search-horizon")
         if self.max_sessions is not None and (isinstance(self.max_sessions, bool) or not isinstance(self.max_sessions, int)
                                               or not 1 <= self.max_sessions <= MAX_SESSIONS_CEILING):  # fmt: skip
             raise UniactInputError(f"--max-sessions must be an integer in [1, {MAX_SESSIONS_CEILING}], got {self.max_sessions!r}")

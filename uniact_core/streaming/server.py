@@ -166,7 +166,8 @@ def load_server(model: Path | None, config: ServerConfig) -> StreamServer:
 
 
 def run_server(model: Path | None, *, host: str, port: int, token: str | None, allowed_root: Path | None, chunk: int,
-               lead: float, max_sessions: int | None, idle_timeout: float, guidance: float | None, search: int) -> None:  # fmt: skip
+               lead: float, max_sessions: int | None, idle_timeout: float, guidance: float | None, search: int,
+               search_horizon: float = 0.0) -> None:  # fmt: skip
     """``uniact serve`` with its options' values (declared once, in :mod:`.commands`): serve until Ctrl-C."""
     import torch
     import typer
@@ -175,7 +176,7 @@ def run_server(model: Path | None, *, host: str, port: int, token: str | None, a
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     config = ServerConfig(host=host, port=port, token=token or os.environ.get("UNIACT_SERVE_TOKEN") or None,
                           allowed_root=allowed_root, chunk=chunk, lead=lead, max_sessions=max_sessions, guidance=guidance,
-                          idle_timeout=idle_timeout, search=search)  # fmt: skip
+                          idle_timeout=idle_timeout, search=search, search_horizon=search_horizon)  # fmt: skip
     server = load_server(model, config)
     if max_sessions is None:
         capacity = server.measure_capacity()
