@@ -102,6 +102,11 @@ def test_held_out_paraphrases_are_generated_and_checked(trained, tiny_evaluator,
         assert 0.0 <= row["r1"][0] <= row["r3"][0] <= 1.0
     assert "Held-out set `paraphrases` (text)" in markdown(result)
     assert len(held["entries"]) == len(waves) and all("checks" in e for e in held["entries"])
+    # the held-out rows sample as the test split's: a search reaches them too
+    searched = evaluate_generation(root / "data", {"ours": root / "gen"}, tiny_evaluator, seconds=3.0, replications=2, modalities=("none",),
+                                   held_out=("paraphrases",), progress=said.append, registry=registry, search=3)  # fmt: skip
+    assert searched["held_out"]["paraphrases"]["rows"]["ours"] != rows["ours"]
+    assert searched["held_out"]["paraphrases"]["rows"]["ground truth"] == rows["ground truth"]
     with pytest.raises(UniactInputError, match="no held-out set 'nope'; the plugins ship: paraphrases"):
         evaluate_generation(root / "data", {"ours": root / "gen"}, tiny_evaluator, modalities=("none",),
                             held_out=("nope",), progress=said.append, registry=registry)  # fmt: skip

@@ -370,7 +370,7 @@ def evaluate_generation(
 
         result.setdefault("held_out", {})[set_name] = evaluate_held_out(set_name, entries, modality, dataset, generators, evaluator,
                                                                         run, seed, replications, seconds, progress, held_out_template,
-                                                                        guidance)  # fmt: skip
+                                                                        guidance, search, search_horizon)  # fmt: skip
     if run.resumed:
         progress(f"resumed {run.resumed} finished pieces of an interrupted run")
     run.finish()

@@ -146,8 +146,9 @@ def _unit(x: np.ndarray) -> np.ndarray:
 
 def evaluate_held_out(name: str, entries: list[dict[str, Any]], modality: str, dataset, generators: dict, evaluator,
                       run, seed: int, replications: int, seconds: float, progress, template: bool = True,
-                      guidance: float | None = None) -> dict[str, Any]:  # fmt: skip
-    """Every row of one held-out set: class R@1/R@3 and the kinematic checks (see the module doc)."""
+                      guidance: float | None = None, search: int = 1, search_horizon: float = 0.0) -> dict[str, Any]:  # fmt: skip
+    """Every row of one held-out set: class R@1/R@3 and the kinematic checks (see the module doc);
+    the generators sample as the test split's rows do (``guidance``, ``search``, ``search_horizon``)."""
     from uniact_core.evaluation.generation import Case, generate_for
     from uniact_core.robot import g1
 
@@ -183,7 +184,8 @@ def evaluate_held_out(name: str, entries: list[dict[str, Any]], modality: str, d
     for model, generator in generators.items():
         def make(key: str, text: str, i: int, generator=generator) -> MotionClip:
             case = Case(None, None, text=text, raw=text)
-            return run.motion(key, lambda: generate_for(generator, modality, case, dataset, seed + i, seconds, guidance=guidance))
+            return run.motion(key, lambda: generate_for(generator, modality, case, dataset, seed + i, seconds, guidance=guidance,
+                                                        search=search, search_horizon=search_horizon))  # fmt: skip
 
         rows[model] = [make(f"{name}/{model}/{i}", e["input"], i) for i, e in enumerate(entries)]
         progress(f"{name}: generated {len(entries)} clips with {model}")
