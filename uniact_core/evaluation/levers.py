@@ -110,14 +110,16 @@ def levers_markdown(results: Path) -> str | None:
         runs = sorted(results.glob(f"levers_{name}_*.json"), key=lambda p: _arm_order(p, name))
         if not runs:
             continue
-        rows = []
-        made = set()
+        rows: list[str] = []
+        made: set[str] = set()
+        paths: dict[str, str] = {}
         for path in runs:
             run = json.loads(path.read_text())
             config = run.get("config", run)  # the songs' runs keep their settings at the top level
             made.add(run.get("made", {}).get("commit", "?"))
             models = run.get("models") if name == "songs" else config.get("models", {})
-            for model in models:
+            for model, where in models.items():
+                paths[model] = where.get("path", "?") if isinstance(where, dict) else where
                 cells = [fn(run, model) for _, fn in columns]
                 rows.append(f"| {model} | {lever(config, model)} | " + " | ".join(cells) + " |")
         first = json.loads(runs[0].read_text())
@@ -127,6 +129,7 @@ def levers_markdown(results: Path) -> str | None:
         head = ["generator", "levers"] + [c for c, _ in columns]
         clips = first.get("cases")
         size = f" ({', '.join(f'{m} {n}' for m, n in clips.items())} clips)" if clips else ""
-        blocks += [f"**{name}**: {what}{size}; commits {', '.join(sorted(made))}.", "",
+        generators = ", ".join(f"{m} = `{p}`" for m, p in paths.items())
+        blocks += [f"**{name}**: {what}{size}; generators {generators}; commits {', '.join(sorted(made))}.", "",
                    "| " + " | ".join(head) + " |", "|" + "---|" * 2 + "---:|" * len(columns), *rows, ""]  # fmt: skip
     return "\n".join(blocks).strip() if blocks else None
