@@ -108,7 +108,7 @@ def test_levers_section_labels_each_arm_from_its_own_run(tmp_path):
     def walks(config, root_error):
         row = {"root_error_m": [root_error, 0.1], "turn_r": [0.5, 0.2], "success_pct": 25.0, "fid": 0.05}
         return {"config": {"models": {"v7": "models/generator"}, **config}, "made": made, "cases": {"trajectory": 64},
-                "tables": {"trajectory": {"ground truth": {}, "v7": row}}}  # fmt: skip
+                "tables": {"trajectory": {"ground truth": {"root_error_m": [0.0, 0.0], "success_pct": 51.6}, "v7": row}}}  # fmt: skip
 
     runs = {"both": walks({"search": 4, "search_horizon": 1.0, "default_guidance": {"v7": {"trajectory": 2.0}}}, 1.28),
             "none": walks({"guidance": 1.0}, 2.04), "guidance": walks({"guidance": 2.0}, 1.92),
@@ -117,8 +117,15 @@ def test_levers_section_labels_each_arm_from_its_own_run(tmp_path):
         (results / f"levers_walks_{arm}.json").write_text(json.dumps(run))
     (results / "levers_songs_none.json").write_text(json.dumps({"guidance": None, "search": 1, "made": made, "models": {
         "v7": {"bas": [0.245, 0.05], "bas_half_beat": [0.25, 0.055], "margin": [-0.004, 0.086]}}}))  # fmt: skip
+    (results / "levers_demo_search.json").write_text(json.dumps({  # several modalities: columns say whose metric
+        "config": {"models": {"v7": "models/generator"}, "guidance": 1.0, "search": 4}, "made": made,
+        "tables": {"text": {"v7": {"r1": [0.41, 0.0], "fid": 0.5}}, "music": {"v7": {"r1": [0.09, 0.0], "bas": [0.34, 0.05]}}},
+        "held_out": {"paraphrases": {"rows": {"v7": {"pass_pct": [61.5, 8.1]}}}}}))  # fmt: skip
     out = tmp_path / "RESULTS.md"
     write_report(results, out)
+    demo = out.read_text().split("**demo**", 1)[1].split("**songs**")[0]
+    assert "| generator | levers | text R@1 ↑ | music R@1 ↑ | music BAS ↑ | paraphrases pass % ↑ |" in demo
+    assert "| v7 | no guidance + search 4, one chunk | 0.410 ± 0.000 | 0.090 ± 0.000 | 0.340 ± 0.050 | 61.5 ± 8.1 |" in demo
     text = out.read_text().split("## Table 1, the generator's levers: guidance and search\n", 1)[1].split("\n## ")[0]
     rows = [line for line in text.splitlines() if line.startswith("| v7 |")]
     assert rows == [
@@ -126,10 +133,11 @@ def test_levers_section_labels_each_arm_from_its_own_run(tmp_path):
         "| v7 | guidance W = 2 | 1.920 ± 0.100 | 0.500 ± 0.200 | 25.0 | 0.050 |",
         "| v7 | no guidance + search 4, 1 s horizon | 1.540 ± 0.100 | 0.500 ± 0.200 | 25.0 | 0.050 |",
         "| v7 | recorded default guidance (trajectory W = 2) + search 4, 1 s horizon | 1.280 ± 0.100 | 0.500 ± 0.200 | 25.0 | 0.050 |",
+        "| v7 | no guidance + search 4, one chunk | 0.410 ± 0.000 | 0.090 ± 0.000 | 0.340 ± 0.050 | 61.5 ± 8.1 |",
         "| v7 | no guidance | 0.245 ± 0.050 | 0.250 ± 0.055 | -0.004 ± 0.086 |",
     ]
-    assert "(trajectory 64 clips)" in text and "**demo**" not in text  # a set without runs is left out
-    assert "| ground truth | - |" in text and text.count("ground truth") == 1  # the references, once per set
+    assert "(trajectory 64 clips)" in text
+    assert "| ground truth | - | 0.000 ± 0.000 | - | 51.6 | - |" in text and text.count("ground truth") == 1  # once per set
     for path in results.glob("levers_*.json"):
         path.unlink()
     write_report(results, out, keep=True)  # no lever run now: the section as it was

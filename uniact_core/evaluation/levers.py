@@ -11,7 +11,6 @@ from the run's own configuration, never from its file name.
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -21,66 +20,47 @@ ARMS = ("none", "guidance", "search", "both")
 REFERENCES = ("ground truth", "retrieval")
 
 
-def _mean(value: Any) -> str:
+def _cell(value: Any, digits: int = 3) -> str:
     if value is None:
         return "-"
     if isinstance(value, list):
-        return f"{value[0]:.3f} ± {value[1]:.3f}"
-    return f"{value:.3f}" if isinstance(value, float) else str(value)
+        return f"{value[0]:.{digits}f} ± {value[1]:.{digits}f}"
+    return f"{value:.{digits}f}" if isinstance(value, float) else str(value)
 
 
-def _pct(value: Any) -> str:
-    if value is None:
-        return "-"
-    if isinstance(value, list):
-        return f"{value[0]:.1f} ± {value[1]:.1f}"
-    return f"{value:.1f}"
+#: metric key → (column label, digits); the core names no modality: a set's columns are these
+#: metrics of whichever modalities its runs scored
+METRICS = {
+    "r1": ("R@1 ↑", 3), "fid": ("FID ↓", 3), "bas": ("BAS ↑", 3), "bas_half_beat": ("half-beat control", 3),
+    "margin": ("BAS − control ↑", 3), "root_error_m": ("root error (m) ↓", 3), "turn_r": ("turn r ↑", 3),
+    "success_pct": ("tracked % ↑", 1), "pass_pct": ("pass % ↑", 1),
+}  # fmt: skip
+#: set → (what it is, the metrics shown of each modality it scored, in this order)
+SETS: dict[str, tuple[str, tuple[str, ...]]] = {
+    "walks": (("held-out procedural walks (synthesis seed 9), each generated clip tracked in physics by the "
+               "path-walking tracker; tracked: path RMSE < 1 m and performed"),
+              ("root_error_m", "turn_r", "success_pct", "fid")),
+    "demo": ("UA-Net-mini's test split and its held-out sets (pass: the kinematic check of each held-out instruction)",
+             ("r1", "bas", "bas_half_beat", "root_error_m", "pass_pct")),
+    "songs": ("held-out real songs, first 10 s: Beat Align Score against the beats shifted by half a beat",
+              ("bas", "bas_half_beat", "margin")),
+}  # fmt: skip
 
 
-def _table(run: dict, modality: str, model: str, metric: str) -> Any:
-    return run.get("tables", {}).get(modality, {}).get(model, {}).get(metric)
-
-
-def _paraphrase(run: dict, model: str) -> Any:
-    return run.get("held_out", {}).get("paraphrases", {}).get("rows", {}).get(model, {}).get("pass_pct")
-
-
-def _song(run: dict, model: str, key: str) -> Any:
-    return run.get("models", {}).get(model, {}).get(key)
-
-
-Column = tuple[str, Callable[[dict, str], str]]
-#: set → (what it is, its columns)
-SETS: dict[str, tuple[str, list[Column]]] = {
-    "walks": (
-        ("held-out procedural walks (synthesis seed 9), each generated clip tracked in physics by the "
-         "path-walking tracker; tracked: path RMSE < 1 m and performed"),
-        [
-            ("root error (m) ↓", lambda r, m: _mean(_table(r, "trajectory", m, "root_error_m"))),
-            ("turn r ↑", lambda r, m: _mean(_table(r, "trajectory", m, "turn_r"))),
-            ("tracked % ↑", lambda r, m: _pct(_table(r, "trajectory", m, "success_pct"))),
-            ("FID ↓", lambda r, m: _mean(_table(r, "trajectory", m, "fid"))),
-        ],
-    ),
-    "demo": (
-        "UA-Net-mini's test split: text R@1, the held-out paraphrases' kinematic pass, music and the 10 walks",
-        [
-            ("text R@1 ↑", lambda r, m: _mean(_table(r, "text", m, "r1"))),
-            ("paraphrase pass % ↑", lambda r, m: _pct(_paraphrase(r, m))),
-            ("music BAS ↑", lambda r, m: _mean(_table(r, "music", m, "bas"))),
-            ("music half-beat control", lambda r, m: _mean(_table(r, "music", m, "bas_half_beat"))),
-            ("walks root error (m) ↓", lambda r, m: _mean(_table(r, "trajectory", m, "root_error_m"))),
-        ],
-    ),
-    "songs": (
-        "held-out real songs, first 10 s: Beat Align Score against the beats shifted by half a beat",
-        [
-            ("BAS ↑", lambda r, m: _mean(_song(r, m, "bas"))),
-            ("half-beat control", lambda r, m: _mean(_song(r, m, "bas_half_beat"))),
-            ("BAS − control ↑", lambda r, m: _mean(_song(r, m, "margin"))),
-        ],
-    ),
-}
+def _values(run: dict, model: str) -> dict[tuple[str, str], Any]:
+    """(where, metric) → value of one generator's row: per scored modality (``eval generation``),
+    per held-out set, or the run's own (``bench_real_song_bas``: where is "")."""
+    found: dict[tuple[str, str], Any] = {}
+    for modality, table in run.get("tables", {}).items():
+        for key, value in table.get(model, {}).items():
+            found[(modality, key)] = value
+    for name, held in run.get("held_out", {}).items():
+        for key, value in held.get("rows", {}).get(model, {}).items():
+            found[(name, key)] = value
+    if "tables" not in run:
+        for key, value in run.get("models", {}).get(model, {}).items():
+            found[("", key)] = value
+    return found
 
 
 def lever(config: dict, model: str) -> str:
@@ -106,30 +86,37 @@ def _arm_order(path: Path, name: str) -> tuple[int, str]:
 def levers_markdown(results: Path) -> str | None:
     """The lever tables of the runs in ``results`` (None: no lever run there)."""
     blocks = []
-    for name, (what, columns) in SETS.items():
+    for name, (what, metrics) in SETS.items():
         runs = sorted(results.glob(f"levers_{name}_*.json"), key=lambda p: _arm_order(p, name))
         if not runs:
             continue
-        rows: list[str] = []
+        rows: list[tuple[str, str, dict]] = []  # (generator, levers, values)
         made: set[str] = set()
         paths: dict[str, str] = {}
         for path in runs:
             run = json.loads(path.read_text())
             config = run.get("config", run)  # the songs' runs keep their settings at the top level
             made.add(run.get("made", {}).get("commit", "?"))
-            models = run.get("models") if name == "songs" else config.get("models", {})
+            models = config.get("models", {}) if "tables" in run else run.get("models", {})
             for model, where in models.items():
                 paths[model] = where.get("path", "?") if isinstance(where, dict) else where
-                cells = [fn(run, model) for _, fn in columns]
-                rows.append(f"| {model} | {lever(config, model)} | " + " | ".join(cells) + " |")
+                rows.append((model, lever(config, model), _values(run, model)))
         first = json.loads(runs[0].read_text())
-        for reference in REFERENCES if name != "songs" else ():  # what the generators are read against
-            if any(reference in table for table in first.get("tables", {}).values()):
-                rows.append(f"| {reference} | - | " + " | ".join(fn(first, reference) for _, fn in columns) + " |")
-        head = ["generator", "levers"] + [c for c, _ in columns]
+        for reference in REFERENCES:  # what the generators are read against
+            values = _values(first, reference)
+            if values:
+                rows.append((reference, "-", values))
+        places = list(dict.fromkeys(where for _, _, values in rows for where, _ in values))
+        columns = [(where, key) for where in places for key in metrics
+                   if any((where, key) in values for _, _, values in rows)]  # fmt: skip
+        single = len({where for where, _ in columns}) == 1
+        head = ["generator", "levers"] + [METRICS[key][0] if single else f"{where} {METRICS[key][0]}" for where, key in columns]
+        lines = ["| " + " | ".join(head) + " |", "|" + "---|" * 2 + "---:|" * len(columns)]
+        for model, levers, values in rows:
+            cells = [_cell(values.get(column), METRICS[column[1]][1]) for column in columns]
+            lines.append(f"| {model} | {levers} | " + " | ".join(cells) + " |")
         clips = first.get("cases")
         size = f" ({', '.join(f'{m} {n}' for m, n in clips.items())} clips)" if clips else ""
         generators = ", ".join(f"{m} = `{p}`" for m, p in paths.items())
-        blocks += [f"**{name}**: {what}{size}; generators {generators}; commits {', '.join(sorted(made))}.", "",
-                   "| " + " | ".join(head) + " |", "|" + "---|" * 2 + "---:|" * len(columns), *rows, ""]  # fmt: skip
+        blocks += [f"**{name}**{size}: {what}; generators {generators}; commits {', '.join(sorted(made))}.", "", *lines, ""]
     return "\n".join(blocks).strip() if blocks else None
