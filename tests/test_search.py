@@ -258,6 +258,7 @@ def test_search_option_is_checked():
     assert result.returncode == 2 and "--search must be a whole number" in result.stderr
     for args in (["generate", "--text", "wave", "--search", "4", "--search-horizon", "-1", "--out", "/tmp/never.npz"],
                  ["eval", "latency", "--search", "0"], ["eval", "latency", "--guidance", "nan"],
+                 ["eval", "latency", "--search", "2", "--search-horizon", "20"],
                  ["serve", "--search", "4", "--search-horizon", "11", "--port", "0"]):  # fmt: skip
         result = run_cli(*args)
         assert result.returncode == 2 and "Traceback" not in result.stderr, args

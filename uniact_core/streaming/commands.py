@@ -61,8 +61,9 @@ def bench_latency_command(
     adaptive: bool = typer.Option(True, "--adaptive-lead/--fixed-lead", help="Size the lead from measured production times (--lead the ceiling) or keep --lead."),
     guidance: float | None = typer.Option(None, "--guidance", help="The server's classifier-free guidance weight for every instruction (unset: the model's recorded default; 1: none)."),
     search: int = typer.Option(1, "--search", help="The server's verifier-guided search, candidates per chunk, for every instruction (1: none)."),
+    search_horizon: float = typer.Option(0.0, "--search-horizon", help="Seconds of motion each search decision samples, scores and keeps (0: one chunk)."),
 ) -> None:
     """Table 3 latency breakdown: generation, decode, track, transmission, model latency, total delay."""
     from uniact_core.streaming.latency import bench_latency_command as run
 
-    run(model, instructions, chunk, json_out, lead, cut, adaptive, guidance, search)
+    run(model, instructions, chunk, json_out, lead, cut, adaptive, guidance, search, search_horizon)

@@ -68,11 +68,13 @@ def make_tracker(registry, name: str | None = None):
 
 def measure_chunk(generator, chunk: int, instructions: int, registry=None, tracker: str | None = None,
                   lead: float = DEFAULT_LEAD, interval: float = 0.4, seed: int = 0, cut: bool = True,
-                  adaptive: bool = True, guidance: float | None = None, search: int = 1) -> dict[str, Any]:  # fmt: skip
+                  adaptive: bool = True, guidance: float | None = None, search: int = 1,
+                  search_horizon: float = 0.0) -> dict[str, Any]:  # fmt: skip
     """One server with ``chunk``; ``instructions`` preempting instructions (in place when ``cut``,
     else queued behind the motion sent); raw samples in ms. ``adaptive``: the lead is sized from
     the measured production times with ``lead`` its ceiling, else fixed at ``lead``. ``guidance`` and
-    ``search``: the server's defaults for every instruction (classifier-free guidance, candidates per chunk)."""
+    ``search``, ``search_horizon``: the server's defaults for every instruction (classifier-free
+    guidance, candidates per chunk, seconds per search decision)."""
     from uniact_core.plugins import get_registry
     from uniact_core.streaming.client import Player, StreamClient
     from uniact_core.streaming.config import ServerConfig
@@ -81,7 +83,8 @@ def measure_chunk(generator, chunk: int, instructions: int, registry=None, track
     registry = registry or get_registry()
     tracker, robot = make_tracker(registry, tracker)
     rng = random.Random(seed)
-    server = StreamServer(generator, ServerConfig(port=0, chunk=chunk, lead=lead, adaptive_lead=adaptive, guidance=guidance, search=search))
+    server = StreamServer(generator, ServerConfig(port=0, chunk=chunk, lead=lead, adaptive_lead=adaptive, guidance=guidance,
+                                                  search=search, search_horizon=search_horizon))  # fmt: skip
     server.start_in_thread()
     lock = threading.Lock()
     track_s: list[float] = []
@@ -195,7 +198,8 @@ def markdown_table(summaries: list[dict[str, Any]], title: str) -> str:
 
 def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple[int, ...] = (1, 2, 4),
                 json_out: Path | None = None, lead: float = DEFAULT_LEAD, generator=None, registry=None,
-                cut: bool = True, adaptive: bool = True, guidance: float | None = None, search: int = 1) -> dict[str, Any]:  # fmt: skip
+                cut: bool = True, adaptive: bool = True, guidance: float | None = None, search: int = 1,
+                search_horizon: float = 0.0) -> dict[str, Any]:  # fmt: skip
     import platform
 
     import torch
@@ -213,12 +217,13 @@ def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple
     # quieter hour had given 11 ms).
     load_start = os.getloadavg()[0]
     summaries = [summarize(measure_chunk(generator, c, instructions, registry, lead=lead, cut=cut, adaptive=adaptive,
-                                         guidance=guidance, search=search)) for c in chunks]  # fmt: skip
+                                         guidance=guidance, search=search, search_horizon=search_horizon)) for c in chunks]  # fmt: skip
     load = (round(load_start, 2), round(os.getloadavg()[0], 2))
-    report = {"model": str(model), "guidance": guidance, "search": search, "machine": f"{platform.processor() or platform.machine()}, torch {torch.__version__}, "
+    report = {"model": str(model), "guidance": guidance, "search": search, "search_horizon": search_horizon, "machine": f"{platform.processor() or platform.machine()}, torch {torch.__version__}, "
               f"{torch.get_num_threads()} thread(s)", "loadavg": load, "results": summaries}  # fmt: skip
     report["made"] = provenance()
-    levers = "".join([f", guidance {guidance:g}" if guidance is not None else "", f", search {search}" if search > 1 else ""])
+    levers = "".join([f", guidance {guidance:g}" if guidance is not None else "", f", search {search}" if search > 1 else "",
+                      f", {search_horizon:g} s horizon" if search > 1 and search_horizon else ""])  # fmt: skip
     report["markdown"] = markdown_table(summaries, f"Latency, {model.name}{levers} on {report['machine']}, load average {load[0]:g} → {load[1]:g}")
     if json_out:
         write_text_atomic(json_out, json.dumps(report, indent=2))
@@ -227,12 +232,13 @@ def run_latency(model: Path | None = None, instructions: int = 50, chunks: tuple
 
 def bench_latency_command(model: Path | None = None, instructions: int = 50, chunk: str = "1,2,4",
                           json_out: Path | None = None, lead: float = DEFAULT_LEAD, cut: bool = True,
-                          adaptive: bool = True, guidance: float | None = None, search: int = 1) -> None:  # fmt: skip
+                          adaptive: bool = True, guidance: float | None = None, search: int = 1,
+                          search_horizon: float = 0.0) -> None:  # fmt: skip
     import typer
 
     from uniact_core.errors import UniactInputError
     from uniact_core.generator.sampling import check_guidance
-    from uniact_core.generator.search import check_search
+    from uniact_core.generator.search import check_horizon, check_search
 
     try:
         chunks = tuple(int(c) for c in chunk.split(",") if c.strip())
@@ -241,7 +247,9 @@ def bench_latency_command(model: Path | None = None, instructions: int = 50, chu
     if not chunks or min(chunks) < 1 or not 1 <= instructions <= 10_000:
         raise UniactInputError("--chunk values must be >= 1 and --instructions in 1..10000")
     guidance, search = check_guidance(guidance, "--guidance"), check_search(search, "--search")
-    report = run_latency(model, instructions, chunks, json_out, lead, cut=cut, adaptive=adaptive, guidance=guidance, search=search)
+    search_horizon = check_horizon(search_horizon, "--search-horizon")
+    report = run_latency(model, instructions, chunks, json_out, lead, cut=cut, adaptive=adaptive, guidance=guidance, search=search,
+                         search_horizon=search_horizon)  # fmt: skip
     typer.echo(report["markdown"])
     if json_out:
         typer.echo(f"wrote {json_out}")
