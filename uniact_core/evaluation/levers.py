@@ -33,7 +33,7 @@ def _cell(value: Any, digits: int = 3) -> str:
 METRICS = {
     "r1": ("R@1 ↑", 3), "fid": ("FID ↓", 3), "bas": ("BAS ↑", 3), "bas_half_beat": ("half-beat control", 3),
     "margin": ("BAS − control ↑", 3), "root_error_m": ("root error (m) ↓", 3), "turn_r": ("turn r ↑", 3),
-    "success_pct": ("tracked % ↑", 1), "pass_pct": ("pass % ↑", 1),
+    "genre": ("Genre ↑", 3), "success_pct": ("tracked % ↑", 1), "pass_pct": ("pass % ↑", 1),
 }  # fmt: skip
 #: set → (what it is, the metrics shown of each modality it scored, in this order)
 SETS: dict[str, tuple[str, tuple[str, ...]]] = {
@@ -41,7 +41,7 @@ SETS: dict[str, tuple[str, tuple[str, ...]]] = {
                "path-walking tracker; tracked: path RMSE < 1 m and performed"),
               ("root_error_m", "turn_r", "success_pct", "fid")),
     "demo": ("UA-Net-mini's test split and its held-out sets (pass: the kinematic check of each held-out instruction)",
-             ("r1", "bas", "bas_half_beat", "root_error_m", "pass_pct")),
+             ("r1", "bas", "bas_half_beat", "genre", "root_error_m", "pass_pct")),
     "songs": ("held-out real songs, first 10 s: Beat Align Score against the beats shifted by half a beat",
               ("bas", "bas_half_beat", "margin")),
 }  # fmt: skip
