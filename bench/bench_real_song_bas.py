@@ -59,7 +59,7 @@ def main() -> None:
     parser.add_argument("--clips", type=int, default=40, help="held-out clips, spread over the held-out songs")
     parser.add_argument("--seconds", type=float, default=10.0)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--guidance", type=float, default=None, help="classifier-free guidance weight W (unset: none)")
+    parser.add_argument("--guidance", type=float, default=None, help="classifier-free guidance weight W (unset: the model's recorded default for music; v7 records none)")
     parser.add_argument("--search", type=int, default=1, help="verifier-guided search: candidates per chunk (1: none)")
     parser.add_argument("--search-horizon", type=float, default=0.0, help="seconds each search decision keeps (0: one chunk)")
     parser.add_argument("--json-out", type=Path)

@@ -382,10 +382,7 @@ TABLE1_KEYS = ("fid", "diversity", "mm_dist", "r1", "r2", "r3", "multimodality",
 
 
 def _cell(row: dict[str, Any], key: str, digits: int = 3) -> str:
-    value = row.get(key)
-    if value is None:
-        return "-"
-    return f"{value[0]:.{digits}f} ± {value[1]:.{digits}f}" if isinstance(value, list) else f"{value:.{digits}f}"
+    return metrics.format_value(row.get(key), digits)
 
 
 def markdown(result: dict[str, Any]) -> str:

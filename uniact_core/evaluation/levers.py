@@ -14,18 +14,12 @@ import json
 from pathlib import Path
 from typing import Any
 
+from uniact_core.evaluation.metrics import format_value
+
 #: the arms in the order they are shown (file name ``levers_<set>_<arm>*.json``)
 ARMS = ("none", "guidance", "search", "both")
 #: the rows of an ``eval generation`` run that no generator makes, shown once per set
 REFERENCES = ("ground truth", "retrieval")
-
-
-def _cell(value: Any, digits: int = 3) -> str:
-    if value is None:
-        return "-"
-    if isinstance(value, list):
-        return f"{value[0]:.{digits}f} ± {value[1]:.{digits}f}"
-    return f"{value:.{digits}f}" if isinstance(value, float) else str(value)
 
 
 #: metric key → (column label, digits); the core names no modality: a set's columns are these
@@ -87,21 +81,21 @@ def levers_markdown(results: Path) -> str | None:
     """The lever tables of the runs in ``results`` (None: no lever run there)."""
     blocks = []
     for name, (what, metrics) in SETS.items():
-        runs = sorted(results.glob(f"levers_{name}_*.json"), key=lambda p: _arm_order(p, name))
-        if not runs:
+        files = sorted(results.glob(f"levers_{name}_*.json"), key=lambda p: _arm_order(p, name))
+        if not files:
             continue
+        runs = [json.loads(path.read_text()) for path in files]
         rows: list[tuple[str, str, dict]] = []  # (generator, levers, values)
         made: set[str] = set()
         paths: dict[str, str] = {}
-        for path in runs:
-            run = json.loads(path.read_text())
+        for run in runs:
             config = run.get("config", run)  # the songs' runs keep their settings at the top level
             made.add(run.get("made", {}).get("commit", "?"))
             models = config.get("models", {}) if "tables" in run else run.get("models", {})
             for model, where in models.items():
                 paths[model] = where.get("path", "?") if isinstance(where, dict) else where
                 rows.append((model, lever(config, model), _values(run, model)))
-        first = json.loads(runs[0].read_text())
+        first = runs[0]
         for reference in REFERENCES:  # what the generators are read against
             values = _values(first, reference)
             if values:
@@ -113,7 +107,7 @@ def levers_markdown(results: Path) -> str | None:
         head = ["generator", "levers"] + [METRICS[key][0] if single else f"{where} {METRICS[key][0]}" for where, key in columns]
         lines = ["| " + " | ".join(head) + " |", "|" + "---|" * 2 + "---:|" * len(columns)]
         for model, levers, values in rows:
-            cells = [_cell(values.get(column), METRICS[column[1]][1]) for column in columns]
+            cells = [format_value(values.get(column), METRICS[column[1]][1]) for column in columns]
             lines.append(f"| {model} | {levers} | " + " | ".join(cells) + " |")
         clips = first.get("cases")
         size = f" ({', '.join(f'{m} {n}' for m, n in clips.items())} clips)" if clips else ""

@@ -201,6 +201,15 @@ class Replicated:
         return ", ".join(f"{m:.4f} ± {c:.4f}" for m, c in zip(np.ravel(self.mean), np.ravel(self.interval)))
 
 
+def format_value(value: Any, digits: int = 3) -> str:
+    """A stored figure as a table cell: ``[mean, interval]`` → "m ± i", a number as it is, None → "-"."""
+    if value is None:
+        return "-"
+    if isinstance(value, (list, tuple)):
+        return f"{value[0]:.{digits}f} ± {value[1]:.{digits}f}"
+    return f"{value:.{digits}f}" if isinstance(value, (int, float)) else str(value)
+
+
 def replicate(fn: Callable[[int], Any], n: int = 20, seed: int = 0) -> Replicated | dict[str, Replicated]:
     """Run ``fn(seed_i)`` for ``n`` seeds derived from ``seed``; report mean ± 95 % interval.
 

@@ -167,7 +167,7 @@ def load_server(model: Path | None, config: ServerConfig) -> StreamServer:
 
 def run_server(model: Path | None, *, host: str, port: int, token: str | None, allowed_root: Path | None, chunk: int,
                lead: float, max_sessions: int | None, idle_timeout: float, guidance: float | None, search: int,
-               search_horizon: float = 0.0) -> None:  # fmt: skip
+               search_horizon: float) -> None:  # fmt: skip
     """``uniact serve`` with its options' values (declared once, in :mod:`.commands`): serve until Ctrl-C."""
     import torch
     import typer

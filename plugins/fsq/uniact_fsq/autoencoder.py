@@ -506,7 +506,7 @@ class ChunkedDecoder:
         where it was. A search scores N continuations for the price of about one push."""
         device = _weight(self.model).device
         idx = torch.as_tensor(np.asarray(chunks) if not isinstance(chunks, Tensor) else chunks, device=device)
-        if idx.ndim != 2 or idx.shape[1] == 0:
+        if idx.ndim != 2 or idx.shape[1] == 0:  # one chunk per row, all of one length
             raise ValueError(f"expected candidate chunks [N, n >= 1], got shape {tuple(idx.shape)}")
         rows = idx.shape[0]
         cache: ConvCache = {m: v.expand(rows, *v.shape[1:]) for m, v in self._cache.items()}
